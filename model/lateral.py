@@ -1,0 +1,140 @@
+"""Lateral Ritz space of the multi-span BHA, symbolic in the component lengths.
+
+Per span j of length l_j (local coordinate xi in [0, 1]) the deflection is
+`v = l_j theta_j h1(xi) + l_j theta_{j+1} h2(xi) + sum_k beta_jk B_k(xi)`:
+Hermite cubics carry the support rotations theta (shared by neighbouring spans, so the
+slope is continuous; the moment is continuous as the natural condition of the Ritz
+method), and clamped bubbles `16 xi^2 (1 - xi)^2 P_k(2 xi - 1)` enrich each span. The
+displacement is zero at the bit and every stabilizer centre (pinned supports). The
+multi-span eigenfunctions are computed in this space (model.reduction), and the whole
+space stretches smoothly with the stabilizer positions.
+"""
+
+from __future__ import annotations
+
+import functools
+
+import casadi as ca
+import numpy as np
+
+from model.layout import Layout, boundaries, height, quadrature_points, support_heights
+
+
+def _legendre(x, count: int):
+    """P_0..P_{count-1} at x with their first and second derivatives (Bonnet recurrences)."""
+    p, d1, d2 = [1 + 0 * x, x], [0 * x, 1 + 0 * x], [0 * x, 0 * x]
+    for n in range(1, count - 1):
+        p.append(((2 * n + 1) * x * p[n] - n * p[n - 1]) / (n + 1))
+        d1.append(d1[n - 1] + (2 * n + 1) * p[n])
+        d2.append(d2[n - 1] + (2 * n + 1) * d1[n])
+    return p[:count], d1[:count], d2[:count]
+
+
+def local_shapes(xi, span_length, bubbles: int):
+    """Values, d/ds and d2/ds2 of a span's local functions at xi (CasADi columns)."""
+    h = [span_length * xi * (1 - xi) ** 2, -span_length * xi**2 * (1 - xi)]
+    dh = [(1 - xi) ** 2 - 2 * xi * (1 - xi), -2 * xi * (1 - xi) + xi**2]
+    d2h = [(-4 * (1 - xi) + 2 * xi) / span_length, (-2 + 6 * xi) / span_length]
+    p, dp, d2p = _legendre(2 * xi - 1, bubbles)
+    q = 16 * xi**2 * (1 - xi) ** 2
+    dq = 32 * xi * (1 - xi) * (1 - 2 * xi)
+    d2q = 32 * (1 - 6 * xi + 6 * xi**2)
+    for k in range(bubbles):
+        pk, dpk, d2pk = p[k], 2 * dp[k], 4 * d2p[k]  # derivatives in xi
+        h.append(q * pk)
+        dh.append((dq * pk + q * dpk) / span_length)
+        d2h.append((d2q * pk + 2 * dq * dpk + q * d2pk) / span_length**2)
+    return ca.vertcat(*h), ca.vertcat(*dh), ca.vertcat(*d2h)
+
+
+def space_size(layout: Layout, bubbles: int) -> int:
+    """Functions per plane: one rotation per support plus the bubbles of every span."""
+    return layout.span_count + 1 + layout.span_count * bubbles
+
+
+def local_indices(layout: Layout, span: int, bubbles: int) -> list[int]:
+    """Global indices of a span's local functions."""
+    first = layout.span_count + 1 + span * bubbles
+    return [span, span + 1] + list(range(first, first + bubbles))
+
+
+@functools.lru_cache(maxsize=8)
+def _shape_function(bubbles: int) -> ca.Function:
+    xi, length = ca.SX.sym("xi"), ca.SX.sym("span_length")
+    return ca.Function("span_shapes", [xi, length], list(local_shapes(xi, length, bubbles)))
+
+
+def local_shapes_at(geometry, span: int, component: int, fraction: float, bubbles: int):
+    """A span's local function values, slopes, curvatures at (component, fraction); and xi.
+
+    `geometry` is (lengths, boundaries, support heights) of `span_geometry`.
+    """
+    lengths, bounds, supports = geometry
+    a, b = supports[span], supports[span + 1]
+    xi = (height(lengths, bounds, component, fraction) - a) / (b - a)
+    return (*_shape_function(bubbles)(xi, b - a), xi)
+
+
+def span_geometry(layout: Layout, lengths):
+    """Lengths, component boundaries and support heights (symbolic), computed once."""
+    return lengths, boundaries(lengths), support_heights(layout, lengths)
+
+
+def scatter(layout: Layout, span: int, bubbles: int, local):
+    """A full-space column from a span's local column."""
+    col = ca.SX.zeros(space_size(layout, bubbles))
+    col[local_indices(layout, span, bubbles)] = local
+    return col
+
+
+def static_axial_force(layout: Layout, lengths, bounds, component: int, fraction, p):
+    """N0(s) = int_0^s w_b ds - WOB, tension positive (N)."""
+    rho_m = p["mud_density_kg_m3"]
+    below = sum(
+        (layout.sections[c].buoyed_weight_n_m(rho_m) * lengths[c] for c in range(component)),
+        0 * rho_m,
+    )
+    own = layout.sections[component].buoyed_weight_n_m(rho_m) * fraction * lengths[component]
+    return below + own - p["weight_on_bit_n"]
+
+
+def ritz_matrices(layout: Layout, p: dict, bubbles: int, order: int) -> dict:
+    """Symbolic lateral Ritz matrices of one plane (Gauss quadrature per segment).
+
+    mass: int m_lat psi psi^T; bending: int EI psi'' psi''^T; geometric: int N0 psi' psi'^T;
+    unit_compression: -int psi' psi'^T (geometric stiffness per newton of WOB);
+    damping: c int psi psi^T (mud); torque: int psi' psi''^T (times T_b it couples the
+    planes); eccentric_load: int rho_s A_s e psi (times Omega^2, N); initial_shape:
+    int m_lat v0 psi with v0 = sin(pi xi) in every span (the seed, per metre).
+    """
+    lengths = p["lengths_m"]
+    geometry = span_geometry(layout, lengths)
+    bounds = geometry[1]
+    n = space_size(layout, bubbles)
+    names = ("mass", "bending", "geometric", "unit_compression", "damping", "torque")
+    mats = {k: ca.SX.zeros(n, n) for k in names}
+    vecs = {"eccentric_load": ca.SX.zeros(n), "initial_shape": ca.SX.zeros(n)}
+    rho_m, added = p["mud_density_kg_m3"], p["added_mass_coefficient"]
+    for span, comp, frac, wfrac in quadrature_points(layout, order):
+        sec = layout.sections[comp]
+        w = wfrac * lengths[comp]
+        val, d1, d2, xi = local_shapes_at(geometry, span, comp, frac, bubbles)
+        m_lat = sec.lateral_mass_kg_m(rho_m, added)
+        n0 = static_axial_force(layout, lengths, bounds, comp, frac, p)
+        idx = local_indices(layout, span, bubbles)
+        local = {
+            "mass": w * m_lat * (val @ val.T),
+            "bending": w * sec.bending_stiffness_n_m2 * (d2 @ d2.T),
+            "geometric": w * n0 * (d1 @ d1.T),
+            "unit_compression": -w * (d1 @ d1.T),
+            "damping": w * p["viscous_damping_n_s_m2"] * (val @ val.T),
+            "torque": w * (d1 @ d2.T),
+        }
+        for k, block in local.items():
+            mats[k][idx, idx] = mats[k][idx, idx] + block
+        ecc = w * sec.axial_mass_kg_m * sec.mass_eccentricity_m * val
+        vecs["eccentric_load"][idx] = vecs["eccentric_load"][idx] + ecc
+        vecs["initial_shape"][idx] = (
+            vecs["initial_shape"][idx] + w * m_lat * ca.sin(np.pi * xi) * val
+        )
+    return {**mats, **vecs}

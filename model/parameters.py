@@ -1,0 +1,102 @@
+"""Design and operating values: the parameters `p` of a built model.
+
+Everything a design, a sweep or an operating point may change enters the CasADi functions
+as one of these named parameters, so that a built model serves all of them and the
+optimizer gets exact derivatives with respect to each.
+"""
+
+from __future__ import annotations
+
+import math
+
+import casadi as ca
+import numpy as np
+
+from model.layout import STEEL_POISSON, Layout
+
+
+def parameter_sizes(layout: Layout) -> dict[str, int]:
+    """Name and length of every parameter, in the order of the packed vector."""
+    return {
+        "lengths_m": len(layout.sections),
+        "mud_density_kg_m3": 1,
+        "added_mass_coefficient": 1,
+        "viscous_damping_n_s_m2": 1,
+        "formation_axial_stiffness_n_m": 1,
+        "shock_sub_stiffness_n_m": 1,
+        "shock_sub_damping_n_s_m": 1,
+        "weight_on_bit_n": 1,
+        "torque_on_bit_n_m": 1,
+        "rotary_speed_rpm": 1,
+        "vard_force_amplitude_n": 1,
+        "vard_frequency_hz": 1,
+        "hertz_stiffness_n_m1_5": len(layout.stations),
+        "initial_lateral_displacement_m": 1,
+    }
+
+
+def symbols(layout: Layout) -> dict[str, ca.SX]:
+    """One SX symbol per parameter."""
+    return {name: ca.SX.sym(name, n) for name, n in parameter_sizes(layout).items()}
+
+
+def pack(layout: Layout, values: dict[str, object]) -> np.ndarray:
+    """The packed parameter vector from a name -> value dict."""
+    parts = []
+    for name, n in parameter_sizes(layout).items():
+        v = np.atleast_1d(np.asarray(values[name], dtype=float))
+        if v.size != n:
+            raise ValueError(f"parameter {name} has {v.size} values, expected {n}")
+        parts.append(v)
+    return np.concatenate(parts)
+
+
+def unpack(layout: Layout, vector):
+    """Split a packed vector (numeric or symbolic) into the name -> value dict."""
+    out, i = {}, 0
+    for name, n in parameter_sizes(layout).items():
+        out[name] = vector[i : i + n]
+        i += n
+    return out
+
+
+def hertz_stiffness(case, layout: Layout) -> np.ndarray:
+    """k_H = 4/3 E* sqrt(R*) at every contact station, N/m^1.5 (MODEL.md)."""
+    wb = case.wellbore
+    if wb.hertz_stiffness_n_m1_5 is not None:
+        return np.full(len(layout.stations), wb.hertz_stiffness_n_m1_5)
+    out = []
+    hole_radius = layout.hole_diameter_m / 2
+    for st in layout.stations:
+        sec = layout.sections[st.component]
+        inv_e = (1 - STEEL_POISSON**2) / sec.youngs_modulus_pa + (
+            1 - wb.formation_poisson_ratio**2
+        ) / wb.formation_youngs_modulus_pa
+        ro = sec.outer_diameter_m / 2
+        r_star = ro * hole_radius / (hole_radius - ro) if hole_radius > ro else 1e6
+        out.append(4 / 3 / inv_e * math.sqrt(r_star))
+    return np.array(out)
+
+
+def case_values(case, layout: Layout) -> dict[str, object]:
+    """Parameter values of a validated case."""
+    comps = case.string
+    shock = comps[layout.shock_sub] if layout.shock_sub is not None else None
+    vard = comps[layout.vard_tool] if layout.vard_tool is not None else None
+    wb, op = case.wellbore, case.operation
+    return {
+        "lengths_m": [c.length_m for c in comps],
+        "mud_density_kg_m3": wb.mud_density_kg_m3,
+        "added_mass_coefficient": wb.added_mass_coefficient,
+        "viscous_damping_n_s_m2": wb.viscous_damping_n_s_m2,
+        "formation_axial_stiffness_n_m": wb.formation_axial_stiffness_n_m,
+        "shock_sub_stiffness_n_m": shock.axial_stiffness_n_m if shock else 0.0,
+        "shock_sub_damping_n_s_m": shock.axial_damping_n_s_m if shock else 0.0,
+        "weight_on_bit_n": op.weight_on_bit_n,
+        "torque_on_bit_n_m": op.torque_on_bit_n_m,
+        "rotary_speed_rpm": op.rotary_speed_rpm,
+        "vard_force_amplitude_n": vard.force_amplitude_n if vard else 0.0,
+        "vard_frequency_hz": vard.frequency_hz if vard else 0.0,
+        "hertz_stiffness_n_m1_5": hertz_stiffness(case, layout),
+        "initial_lateral_displacement_m": case.simulation.initial_lateral_displacement_m,
+    }

@@ -1,0 +1,184 @@
+"""Assumed modes: multi-span lateral eigenfunctions and axial eigenfunctions + VARD mode.
+
+The Ritz spaces (model.lateral, model.axial) are symbolic in the parameters. Their lowest
+eigenpairs are solved *inside* CasADi as the root of `(K - lambda M) phi = 0,
+phi^T M phi = 1` (a Newton rootfinder started from a numeric eigensolution), so the
+modes, and everything reduced with them, have exact derivatives with respect to every
+parameter (implicit function theorem), stabilizer positions included. The axial basis
+adds the static correction ("force") mode of the VARD force, M-orthogonalised against
+the eigenmodes, so a high forcing frequency needs no high modes (Yigit & Christoforou).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import casadi as ca
+import numpy as np
+import scipy.linalg
+
+from model import axial, lateral
+from model.layout import Layout, axial_dof_at, quadrature_points
+from model.parameters import symbols
+
+
+@dataclass(frozen=True)
+class Resolution:
+    """Mode counts and the Ritz resolution under them."""
+
+    axial_modes: int
+    lateral_modes: int
+    bubbles: int = 8  # clamped bubble functions per span (lateral Ritz space)
+    gauss_order: int = 12  # Gauss points per segment (exact for the mass integrals)
+
+
+def refined_eigenpairs(k, m, guess, count: int):
+    """Eigenpairs of (k, m) by one Newton step from a converged numeric guess (MX).
+
+    Unknowns per mode: phi and lambda with (k - lambda m) phi = 0, phi^T m phi = 1. From a
+    guess that solves these to round-off, one step changes nothing numerically, and its
+    derivative with respect to k and m is the implicit-function derivative of the exact
+    eigenpair (the step's own derivative terms are multiplied by the zero residual).
+    """
+    n = k.shape[0]
+    phis, lams = [], []
+    for i in range(count):
+        phi, lam = guess[i * n : (i + 1) * n], guess[count * n + i]
+        mphi = ca.mtimes(m, phi)
+        residual = ca.vertcat(ca.mtimes(k, phi) - lam * mphi, (ca.dot(phi, mphi) - 1) / 2)
+        jac = ca.blockcat([[k - lam * m, -mphi], [mphi.T, ca.MX(1, 1)]])
+        step = ca.solve(jac, residual, "csparse")
+        phis.append(phi - step[:n])
+        lams.append(lam - step[n])
+    return ca.horzcat(*phis), ca.vertcat(*lams)
+
+
+def numeric_eigen(k: np.ndarray, m: np.ndarray, count: int) -> tuple[np.ndarray, np.ndarray]:
+    """Lowest eigenpairs, mass-normalised, each with its largest entry positive."""
+    lam, phi = scipy.linalg.eigh(k, m, subset_by_index=[0, count - 1])
+    for i in range(count):
+        j = np.argmax(np.abs(phi[:, i]))
+        phi[:, i] *= np.sign(phi[j, i])
+    return lam, phi
+
+
+def guess_vector(lam: np.ndarray, phi: np.ndarray) -> np.ndarray:
+    return np.concatenate([phi.T.ravel(), lam])
+
+
+@dataclass(frozen=True)
+class Reducer:
+    """Built functions turning parameters into the reduced (modal) model."""
+
+    layout: Layout
+    resolution: Resolution
+    ritz: ca.Function  # p -> Ritz matrices (numeric use: eigen guesses)
+    reduce: ca.Function  # (p, lateral_guess, axial_guess) -> reduced model
+
+    def guesses(self, p: np.ndarray) -> dict[str, np.ndarray]:
+        """Numeric eigensolutions of both Ritz spaces at p (the rootfinders' start)."""
+        r = self.ritz(p=p)
+        kl = (r["lateral_bending"] + r["lateral_geometric"]).full()
+        lam_l, phi_l = numeric_eigen(kl, r["lateral_mass"].full(), self.resolution.lateral_modes)
+        ka, ma = r["axial_stiffness"].full(), r["axial_mass"].full()
+        lam_a, phi_a = numeric_eigen(ka, ma, self.resolution.axial_modes)
+        return {
+            "lateral_guess": guess_vector(lam_l, phi_l),
+            "axial_guess": guess_vector(lam_a, phi_a),
+        }
+
+    def __call__(self, p: np.ndarray) -> dict[str, np.ndarray]:
+        """Reduced model at p, as numpy arrays."""
+        out = self.reduce(p=p, **self.guesses(p))
+        return {k: v.full() for k, v in out.items()}
+
+
+def _ritz_function(layout: Layout, res: Resolution):
+    p_sym = symbols(layout)
+    p_vec = ca.vertcat(*p_sym.values())
+    lat = lateral.ritz_matrices(layout, p_sym, res.bubbles, res.gauss_order)
+    ax = axial.fe_matrices(layout, p_sym)
+    lengths = p_sym["lengths_m"]
+    geometry = lateral.span_geometry(layout, lengths)
+    points = quadrature_points(layout, res.gauss_order)
+    slopes, strain, ea_w = [], [], []
+    for span, comp, frac, wfrac in points:
+        _, d1, _, _ = lateral.local_shapes_at(geometry, span, comp, frac, res.bubbles)
+        slopes.append(lateral.scatter(layout, span, res.bubbles, d1))
+        strain.append(axial.strain_row(layout, lengths, comp, frac))
+        ea_w.append(layout.sections[comp].axial_stiffness_n * wfrac * lengths[comp])
+    station_vals = []
+    for st in layout.stations:
+        v, _, _, _ = lateral.local_shapes_at(
+            geometry, st.span, st.component, st.fraction, res.bubbles
+        )
+        station_vals.append(lateral.scatter(layout, st.span, res.bubbles, v))
+    outputs = {
+        **{f"lateral_{k}": v for k, v in lat.items()},
+        **{f"axial_{k}": v for k, v in ax.items()},
+        "lateral_slopes": ca.horzcat(*slopes),
+        "lateral_station_shapes": ca.horzcat(*station_vals),
+        "axial_strain": ca.vertcat(*strain).T,
+        "strain_weights": ca.vertcat(*ea_w),
+        "support_heights_m": ca.vertcat(*geometry[2]),
+    }
+    return ca.Function("ritz", [p_vec], list(outputs.values()), ["p"], list(outputs))
+
+
+def build_reducer(layout: Layout, res: Resolution) -> Reducer:
+    """Build the Ritz and reduction functions of a structure (once per structure)."""
+    ritz = _ritz_function(layout, res)
+    nl, na = res.lateral_modes, res.axial_modes
+    nr_l = ritz.size1_out("lateral_mass")
+    p = ca.MX.sym("p", ritz.size1_in(0))
+    g_l = ca.MX.sym("lateral_guess", nl * (nr_l + 1))
+    g_a = ca.MX.sym("axial_guess", na * (layout.axial_dofs + 1))
+    r = ritz(p=p)
+    kl = r["lateral_bending"] + r["lateral_geometric"]
+    phi_l, _ = refined_eigenpairs(kl, r["lateral_mass"], g_l, nl)
+    ka, ma, cdamp = r["axial_stiffness"], r["axial_mass"], r["axial_damping"]
+    phi_a, _ = refined_eigenpairs(ka, ma, g_a, na)
+    if layout.vard_tool is not None:
+        load = axial.unit_load(layout, axial_dof_at(layout, layout.vard_tool, 0.5))
+        psi = ca.solve(ka, load, "csparse")
+        psi = psi - ca.mtimes(phi_a, ca.mtimes(phi_a.T, ca.mtimes(ma, psi)))
+        psi = psi / ca.sqrt(ca.dot(psi, ca.mtimes(ma, psi)))
+        basis_a = ca.horzcat(phi_a, psi)
+    else:
+        load = axial.unit_load(layout, 0)
+        basis_a = phi_a
+    torque = r["lateral_torque"]
+    seed_coeff = ca.solve(
+        ca.mtimes([phi_l.T, r["lateral_mass"], phi_l]),
+        ca.mtimes(phi_l.T, r["lateral_initial_shape"]),
+    )
+    out = {
+        "axial_mass": ca.mtimes([basis_a.T, ma, basis_a]),
+        "axial_stiffness": ca.mtimes([basis_a.T, ka, basis_a]),
+        "axial_damping": ca.mtimes([basis_a.T, cdamp, basis_a]),
+        "axial_bit": basis_a[0, :].T,
+        "axial_vard": ca.mtimes(basis_a.T, load)
+        if layout.vard_tool is not None
+        else ca.MX.zeros(basis_a.shape[1]),
+        "axial_strain": ca.mtimes(basis_a.T, r["axial_strain"]),
+        "lateral_mass": ca.mtimes([phi_l.T, r["lateral_mass"], phi_l]),
+        "lateral_stiffness": ca.mtimes([phi_l.T, kl, phi_l]),
+        "lateral_damping": ca.mtimes([phi_l.T, r["lateral_damping"], phi_l]),
+        "lateral_torque": ca.mtimes([phi_l.T, torque - torque.T, phi_l]),
+        "lateral_eccentric_load": ca.mtimes(phi_l.T, r["lateral_eccentric_load"]),
+        "lateral_seed": seed_coeff,
+        "lateral_slopes": ca.mtimes(phi_l.T, r["lateral_slopes"]),
+        "lateral_station_shapes": ca.mtimes(phi_l.T, r["lateral_station_shapes"]),
+        "strain_weights": r["strain_weights"],
+        "lateral_basis": phi_l,
+        "axial_basis": basis_a,
+        "support_heights_m": r["support_heights_m"],
+    }
+    reduce = ca.Function(
+        "reduce",
+        [p, g_l, g_a],
+        list(out.values()),
+        ["p", "lateral_guess", "axial_guess"],
+        list(out),
+    )
+    return Reducer(layout, res, ritz, reduce)
