@@ -29,7 +29,8 @@ class Resolution:
     axial_modes: int
     lateral_modes: int
     bubbles: int = 8  # clamped bubble functions per span (lateral Ritz space)
-    gauss_order: int = 12  # Gauss points per segment (exact for the mass integrals)
+    gauss_order: int = 12  # Gauss points per segment for the Ritz matrices (exact)
+    nonlinear_order: int = 6  # Gauss points per segment for the axial-lateral coupling terms
 
 
 def refined_eigenpairs(k, m, guess, count: int):
@@ -100,7 +101,7 @@ def _ritz_function(layout: Layout, res: Resolution):
     ax = axial.fe_matrices(layout, p_sym)
     lengths = p_sym["lengths_m"]
     geometry = lateral.span_geometry(layout, lengths)
-    points = quadrature_points(layout, res.gauss_order)
+    points = quadrature_points(layout, res.nonlinear_order)
     slopes, strain, ea_w = [], [], []
     for span, comp, frac, wfrac in points:
         _, d1, _, _ = lateral.local_shapes_at(geometry, span, comp, frac, res.bubbles)

@@ -1,0 +1,81 @@
+"""Built models, cached per structure: the symbolic work is done once and reused."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import casadi as ca
+import numpy as np
+
+from model.equations import Equations, build_equations
+from model.layout import Layout, build_layout
+from model.parameters import case_values, pack, unpack
+from model.reduction import Reducer, Resolution, build_reducer
+
+
+@dataclass(frozen=True)
+class BuiltModel:
+    """Reduction and equations of one structure; every value enters as a parameter."""
+
+    layout: Layout
+    resolution: Resolution
+    reducer: Reducer
+    equations: Equations
+
+    def data(self, p: np.ndarray) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+        """Packed integrator data and the reduced model at parameters p."""
+        reduced = self.reducer(p)
+        values = unpack(self.layout, p)
+        operation = {k: np.asarray(values[k]) for k in self.equations.data_names if k in values}
+        return self.equations.pack(reduced, operation), reduced
+
+    integrators: dict = field(default_factory=dict, compare=False, repr=False)
+
+    def integrator(self, duration_s: float, samples: int, rtol: float, atol: float) -> ca.Function:
+        """IDAS integrator over an output grid of `samples` points in [0, duration_s] (cached)."""
+        key = (duration_s, samples, rtol, atol)
+        if key in self.integrators:
+            return self.integrators[key]
+        grid = np.linspace(0.0, duration_s, samples)
+        opts = {
+            "abstol": atol,
+            "reltol": rtol,
+            "max_num_steps": 200000,
+            "calc_ic": True,
+            "suppress_algebraic": True,  # accelerations are outputs of the step, not errors
+        }
+        self.integrators[key] = ca.integrator(
+            "drillstring", "idas", self.equations.dae, 0.0, list(grid), opts
+        )
+        return self.integrators[key]
+
+
+def resolution_of(case) -> Resolution:
+    sim = case.simulation
+    return Resolution(axial_modes=sim.axial_modes, lateral_modes=sim.lateral_modes)
+
+
+_BUILT: dict[tuple, BuiltModel] = {}
+
+
+def built_model(case) -> BuiltModel:
+    """The built model of a case's structure, built on first use and then reused."""
+    layout = build_layout(case)
+    resolution = resolution_of(case)
+    key = (layout.key(), resolution)
+    if key not in _BUILT:
+        _BUILT[key] = _build(layout, resolution)
+    return _BUILT[key]
+
+
+def case_parameters(case, model: BuiltModel) -> np.ndarray:
+    return pack(model.layout, case_values(case, model.layout))
+
+
+def _build(layout: Layout, resolution: Resolution) -> BuiltModel:
+    reducer = build_reducer(layout, resolution)
+    shapes = {
+        reducer.reduce.name_out(i): reducer.reduce.size_out(i)
+        for i in range(reducer.reduce.n_out())
+    }
+    return BuiltModel(layout, resolution, reducer, build_equations(layout, shapes))

@@ -1,0 +1,177 @@
+"""Lagrange's equations of the reduced model, derived by CasADi from the energies.
+
+Generalized coordinates q = [a; b; c]: axial modal coordinates a (eigenmodes, then the
+VARD correction mode), lateral modal coordinates b (plane v) and c (plane w), with
+u = U a, v = Y b, w = Y c. From MODEL.md:
+
+  T = 1/2 a_t' Ma a_t + 1/2 b_t' Ml b_t + 1/2 c_t' Ml c_t
+  V = 1/2 a' Ka a + 1/2 b' Kl b + 1/2 c' Kl c + 1/2 T_b b' G c
+      + sum_g EA w_g [u_s (v_s^2 + w_s^2) / 2 + (v_s^2 + w_s^2)^2 / 8]
+  D = 1/2 a_t' Ca a_t + 1/2 b_t' Cl b_t + 1/2 c_t' Cl c_t   (mud and shock-sub dashpot)
+
+and the generalized forces of the VARD force, the rotating mass eccentricity and the
+Hertzian wellbore contact at the stations. The residual
+`d/dt dT/dq_t - dT/dq + dV/dq + dD/dq_t - Q = 0` is the DAE that IDAS integrates, with
+the accelerations as algebraic states.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import casadi as ca
+import numpy as np
+
+from model.layout import Layout
+
+RADIUS_EPS_M2 = 1e-14  # keeps d r / d v finite at r = 0 (m^2)
+
+
+@dataclass(frozen=True)
+class Equations:
+    """Built functions of one structure; `data_names` order the packed data vector."""
+
+    data_names: tuple[str, ...]
+    data_shapes: tuple[tuple[int, int], ...]
+    axial_count: int
+    lateral_count: int
+    station_span: np.ndarray  # span of every contact station
+    clearance_m: np.ndarray  # radial clearance of every contact station
+    dae: dict  # {"x", "z", "p", "t", "ode", "alg"} for casadi.integrator
+    energy: ca.Function  # (q, qd, data) -> mechanical energy, J
+    linear: ca.Function  # data -> (stiffness, mass) of the linearized model at q = 0
+    observe: ca.Function  # (q, data) -> (bit displacement, station radius, station force)
+
+    @property
+    def coordinate_count(self) -> int:
+        return self.axial_count + 2 * self.lateral_count
+
+    def pack(self, reduced: dict, operation: dict) -> np.ndarray:
+        """Packed data vector from reduced-model arrays and operating values."""
+        merged = {**reduced, **operation}
+        return np.concatenate(
+            [np.asarray(merged[k], dtype=float).reshape(-1, order="F") for k in self.data_names]
+        )
+
+    def pack_symbolic(self, reduced: dict, operation: dict):
+        """The same packing for CasADi expressions (the optimizer's path)."""
+        merged = {**reduced, **operation}
+        return ca.vertcat(*[ca.vec(merged[k]) for k in self.data_names])
+
+
+OPERATION_NAMES = (
+    "torque_on_bit_n_m",
+    "rotary_speed_rpm",
+    "vard_force_amplitude_n",
+    "vard_frequency_hz",
+    "hertz_stiffness_n_m1_5",
+)
+
+
+def build_equations(layout: Layout, reduced_shapes: dict[str, tuple[int, int]]) -> Equations:
+    """Derive the equations of motion for reduced data of the given shapes."""
+    names = [
+        "axial_mass",
+        "axial_stiffness",
+        "axial_damping",
+        "axial_bit",
+        "axial_vard",
+        "axial_strain",
+        "lateral_mass",
+        "lateral_stiffness",
+        "lateral_damping",
+        "lateral_torque",
+        "lateral_eccentric_load",
+        "lateral_slopes",
+        "lateral_station_shapes",
+        "strain_weights",
+    ]
+    n_st = len(layout.stations)
+    shapes = {k: reduced_shapes[k] for k in names}
+    shapes.update({k: (1, 1) for k in OPERATION_NAMES})
+    shapes["hertz_stiffness_n_m1_5"] = (n_st, 1)
+    names += list(OPERATION_NAMES)
+    d = {k: ca.SX.sym(k, *shapes[k]) for k in names}
+    data = ca.vertcat(*[ca.vec(d[k]) for k in names])
+
+    na, nl = shapes["axial_mass"][0], shapes["lateral_mass"][0]
+    q, qd, acc = (
+        ca.SX.sym("q", na + 2 * nl),
+        ca.SX.sym("qd", na + 2 * nl),
+        ca.SX.sym("acc", na + 2 * nl),
+    )
+    t = ca.SX.sym("t")
+    a, b, c = q[:na], q[na : na + nl], q[na + nl :]
+    ad, bd, cd = qd[:na], qd[na : na + nl], qd[na + nl :]
+
+    kinetic = 0.5 * (
+        ca.bilin(d["axial_mass"], ad, ad)
+        + ca.bilin(d["lateral_mass"], bd, bd)
+        + ca.bilin(d["lateral_mass"], cd, cd)
+    )
+    u_s = ca.mtimes(d["axial_strain"].T, a)
+    v_s = ca.mtimes(d["lateral_slopes"].T, b)
+    w_s = ca.mtimes(d["lateral_slopes"].T, c)
+    lat2 = v_s**2 + w_s**2
+    potential = (
+        0.5 * ca.bilin(d["axial_stiffness"], a, a)
+        + 0.5 * ca.bilin(d["lateral_stiffness"], b, b)
+        + 0.5 * ca.bilin(d["lateral_stiffness"], c, c)
+        + 0.5 * d["torque_on_bit_n_m"] * ca.bilin(d["lateral_torque"], b, c)
+        + ca.dot(d["strain_weights"], 0.5 * u_s * lat2 + lat2**2 / 8)
+    )
+    dissipation = 0.5 * (
+        ca.bilin(d["axial_damping"], ad, ad)
+        + ca.bilin(d["lateral_damping"], bd, bd)
+        + ca.bilin(d["lateral_damping"], cd, cd)
+    )
+
+    omega = 2 * np.pi * d["rotary_speed_rpm"] / 60
+    clearance = np.array([st.clearance_m for st in layout.stations])
+    v_st = ca.mtimes(d["lateral_station_shapes"].T, b)
+    w_st = ca.mtimes(d["lateral_station_shapes"].T, c)
+    radius = ca.sqrt(v_st**2 + w_st**2 + RADIUS_EPS_M2)
+    force = d["hertz_stiffness_n_m1_5"] * ca.fmax(radius - clearance, 0) ** 1.5
+    shapes_st = d["lateral_station_shapes"]
+    generalized = ca.vertcat(
+        d["vard_force_amplitude_n"]
+        * ca.sin(2 * np.pi * d["vard_frequency_hz"] * t)
+        * d["axial_vard"],
+        omega**2 * ca.cos(omega * t) * d["lateral_eccentric_load"]
+        - ca.mtimes(shapes_st, force * v_st / radius),
+        omega**2 * ca.sin(omega * t) * d["lateral_eccentric_load"]
+        - ca.mtimes(shapes_st, force * w_st / radius),
+    )
+
+    # Lagrange: d/dt(dT/dqd) = (d2T/dqd dqd) qdd + (d2T/dqd dq) qd, with T free of q here
+    dT_dqd = ca.gradient(kinetic, qd)
+    residual = (
+        ca.mtimes(ca.jacobian(dT_dqd, qd), acc)
+        + ca.mtimes(ca.jacobian(dT_dqd, q), qd)
+        - ca.gradient(kinetic, q)
+        + ca.gradient(potential, q)
+        + ca.gradient(dissipation, qd)
+        - generalized
+    )
+    x = ca.vertcat(q, qd)
+    dae = {"x": x, "z": acc, "p": data, "t": t, "ode": ca.vertcat(qd, acc), "alg": residual}
+    q0 = ca.DM.zeros(q.shape[0])
+    stiffness = ca.substitute(ca.hessian(potential, q)[0], q, q0)
+    mass = ca.hessian(kinetic, qd)[0]
+    bit = ca.dot(d["axial_bit"], a)
+    return Equations(
+        data_names=tuple(names),
+        data_shapes=tuple(shapes[k] for k in names),
+        axial_count=na,
+        lateral_count=nl,
+        station_span=np.array([st.span for st in layout.stations]),
+        clearance_m=clearance,
+        dae=dae,
+        energy=ca.Function(
+            "energy", [q, qd, data], [kinetic + potential], ["q", "qd", "data"], ["e"]
+        ),
+        linear=ca.Function("linear", [data], [stiffness, mass], ["data"], ["stiffness", "mass"]),
+        observe=ca.Function(
+            "observe", [q, data], [bit, radius, force], ["q", "data"], ["bit", "radius", "force"]
+        ),
+    )

@@ -1,0 +1,90 @@
+"""Time integration of the reduced model with IDAS."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from model.build import BuiltModel, built_model, case_parameters
+from model.parameters import unpack
+
+
+@dataclass(frozen=True)
+class Trajectory:
+    """Sampled response: times (s), coordinates q and rates qd (samples x n), solver stats."""
+
+    success: bool
+    message: str
+    time_s: np.ndarray
+    q: np.ndarray
+    qd: np.ndarray
+    steps: int
+    rhs_evaluations: int
+    wall_time_s: float
+
+
+def initial_state(model: BuiltModel, p: np.ndarray, reduced: dict) -> np.ndarray:
+    """q(0): each span's first pinned-pinned shape in the v plane; at rest otherwise."""
+    eq = model.equations
+    x0 = np.zeros(2 * eq.coordinate_count)
+    seed = float(unpack(model.layout, p)["initial_lateral_displacement_m"][0])
+    start = eq.axial_count
+    x0[start : start + eq.lateral_count] = seed * reduced["lateral_seed"].ravel()
+    return x0
+
+
+def integrate(
+    model: BuiltModel,
+    p: np.ndarray,
+    duration_s: float,
+    rate_hz: float,
+    rtol: float,
+    atol: float,
+    x0: np.ndarray | None = None,
+):
+    """Integrate from the static state; returns (Trajectory, packed data, reduced model)."""
+    data, reduced = model.data(p)
+    if x0 is None:
+        x0 = initial_state(model, p, reduced)
+    samples = int(round(duration_s * rate_hz)) + 1
+    integrator = model.integrator(float(duration_s), samples, float(rtol), float(atol))
+    n = model.equations.coordinate_count
+    start = time.perf_counter()
+    try:
+        out = integrator(x0=x0, p=data)
+        success, message = True, "integration finished"
+        x = out["xf"].full().T
+    except RuntimeError as exc:  # IDAS failure: a status, not an exception
+        success, message = False, f"IDAS failed: {str(exc).splitlines()[-1]}"
+        x = np.full((samples, 2 * n), np.nan)
+    wall = time.perf_counter() - start
+    stats = integrator.stats()
+    traj = Trajectory(
+        success=success and bool(stats.get("success", True)),
+        message=message,
+        time_s=np.linspace(0.0, duration_s, samples),
+        q=x[:, :n],
+        qd=x[:, n:],
+        steps=int(stats.get("nsteps", 0)),
+        rhs_evaluations=int(stats.get("nfevals", 0)),
+        wall_time_s=wall,
+    )
+    return traj, data, reduced
+
+
+def simulate_case(case):
+    """Built model, parameters and trajectory of a validated case."""
+    model = built_model(case)
+    p = case_parameters(case, model)
+    sim = case.simulation
+    traj, data, reduced = integrate(
+        model,
+        p,
+        sim.duration_s,
+        sim.output_sample_rate_hz,
+        sim.relative_tolerance,
+        sim.absolute_tolerance,
+    )
+    return model, p, traj, data, reduced
