@@ -22,9 +22,8 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 
+from model.contact import hertz_force, radial_displacement
 from model.layout import Layout
-
-RADIUS_EPS_M2 = 1e-14  # keeps d r / d v finite at r = 0 (m^2)
 
 
 @dataclass(frozen=True)
@@ -40,7 +39,6 @@ class Equations:
     dae: dict  # {"x", "z", "p", "t", "ode", "alg"} for casadi.integrator
     energy: ca.Function  # (q, qd, data) -> mechanical energy, J
     linear: ca.Function  # data -> (stiffness, mass) of the linearized model at q = 0
-    observe: ca.Function  # (q, data) -> (bit displacement, station radius, station force)
 
     @property
     def coordinate_count(self) -> int:
@@ -130,8 +128,8 @@ def build_equations(layout: Layout, reduced_shapes: dict[str, tuple[int, int]]) 
     clearance = np.array([st.clearance_m for st in layout.stations])
     v_st = ca.mtimes(d["lateral_station_shapes"].T, b)
     w_st = ca.mtimes(d["lateral_station_shapes"].T, c)
-    radius = ca.sqrt(v_st**2 + w_st**2 + RADIUS_EPS_M2)
-    force = d["hertz_stiffness_n_m1_5"] * ca.fmax(radius - clearance, 0) ** 1.5
+    radius = radial_displacement(v_st, w_st)
+    force = hertz_force(radius, clearance, d["hertz_stiffness_n_m1_5"])
     shapes_st = d["lateral_station_shapes"]
     generalized = ca.vertcat(
         d["vard_force_amplitude_n"]
@@ -158,7 +156,6 @@ def build_equations(layout: Layout, reduced_shapes: dict[str, tuple[int, int]]) 
     q0 = ca.DM.zeros(q.shape[0])
     stiffness = ca.substitute(ca.hessian(potential, q)[0], q, q0)
     mass = ca.hessian(kinetic, qd)[0]
-    bit = ca.dot(d["axial_bit"], a)
     return Equations(
         data_names=tuple(names),
         data_shapes=tuple(shapes[k] for k in names),
@@ -171,7 +168,4 @@ def build_equations(layout: Layout, reduced_shapes: dict[str, tuple[int, int]]) 
             "energy", [q, qd, data], [kinetic + potential], ["q", "qd", "data"], ["e"]
         ),
         linear=ca.Function("linear", [data], [stiffness, mass], ["data"], ["stiffness", "mass"]),
-        observe=ca.Function(
-            "observe", [q, data], [bit, radius, force], ["q", "data"], ["bit", "radius", "force"]
-        ),
     )

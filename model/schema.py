@@ -290,7 +290,7 @@ class Simulation(_SchemaModel):
         default=1e-6, gt=0, lt=1e-2, description="Integrator relative tolerance, dimensionless."
     )
     absolute_tolerance: float = Field(
-        default=1e-9,
+        default=1e-6,
         gt=0,
         description="Integrator absolute tolerance, in the units of the generalized coordinates.",
     )

@@ -1,0 +1,187 @@
+"""The model's public analyses: `modes` (frequencies, shapes) and `simulate` (response)."""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from model import outputs
+from model.build import BuiltModel, built_model, case_parameters
+from model.layout import boundaries
+from model.parameters import unpack
+from model.results import ModeShapes, ModesResult, SimulationResult
+from model.schema import CaseError
+from model.simulate import integrate
+from model.stability import critical_weight_on_bit
+
+
+def _prepare(case):
+    """Built model, parameters, data, reduced model; rejects a buckling WOB."""
+    start = time.perf_counter()
+    model = built_model(case)
+    built = time.perf_counter()
+    p = case_parameters(case, model)
+    critical = critical_weight_on_bit(model, p)
+    wob = case.operation.weight_on_bit_n
+    if wob >= critical:
+        raise CaseError(
+            f"operation.weight_on_bit_n: {wob / 1e3:.1f} kN buckles the BHA "
+            f"(critical weight on bit {critical / 1e3:.1f} kN)"
+        )
+    data, reduced = model.data(p)
+    stats = {"build_s": built - start, "reduce_s": time.perf_counter() - built}
+    return model, p, data, reduced, critical, stats
+
+
+def _vard_hz(case) -> float | None:
+    tools = [c for c in case.string if c.kind == "vard_tool"]
+    return tools[0].frequency_hz if tools and tools[0].force_amplitude_n > 0 else None
+
+
+def _mode_counts(model: BuiltModel) -> dict:
+    eq = model.equations
+    return {
+        "axial_modes": model.resolution.axial_modes,
+        "axial_correction_modes": eq.axial_count - model.resolution.axial_modes,
+        "lateral_modes_per_plane": eq.lateral_count,
+        "generalized_coordinates": eq.coordinate_count,
+    }
+
+
+def _normalised(columns: np.ndarray) -> list[list[float]]:
+    scale = np.abs(columns).max(axis=0)
+    return (columns / np.where(scale > 0, scale, 1)).T.tolist()
+
+
+def mode_shapes(model: BuiltModel, p: np.ndarray, reduced: dict) -> ModeShapes:
+    """Lateral shapes at the supports and stations; axial shapes at the bar nodes."""
+    lay = model.layout
+    lengths = np.asarray(unpack(lay, p)["lengths_m"], dtype=float)
+    bounds = boundaries(lengths)
+    supports = reduced["support_heights_m"].ravel()
+    st_heights = np.array(
+        [bounds[s.component] + s.fraction * lengths[s.component] for s in lay.stations]
+    )
+    shapes = reduced["lateral_station_shapes"].T  # stations x modes
+    heights = np.concatenate([supports, st_heights])
+    values = np.vstack([np.zeros((len(supports), shapes.shape[1])), shapes])
+    order = np.argsort(heights)
+    node_h = np.zeros(lay.axial_dofs)
+    for e in lay.axial_elements:
+        node_h[e.left] = bounds[e.component] + e.index / e.count * lengths[e.component]
+    axial = reduced["axial_basis"][:, : model.resolution.axial_modes]
+    return ModeShapes(
+        lateral_heights_m=heights[order].tolist(),
+        lateral=_normalised(values[order]),
+        axial_heights_m=node_h.tolist(),
+        axial=_normalised(axial),
+    )
+
+
+def run_modes(case) -> ModesResult:
+    """Natural frequencies, critical WOB, resonance margins and mode shapes of a case."""
+    model, p, data, reduced, critical, stats = _prepare(case)
+    freqs = outputs.natural_frequencies(model.equations, data)
+    res = outputs.resonance(freqs, case.resonance, case.operation.rotary_speed_rpm, _vard_hz(case))
+    return ModesResult(
+        success=True,
+        status="ok",
+        message="modes computed",
+        case=case.name,
+        natural_frequencies_hz=freqs,
+        critical_weight_on_bit_n=critical,
+        resonance=res,
+        mode_shapes=mode_shapes(model, p, reduced),
+        stats={**stats, **_mode_counts(model)},
+    )
+
+
+def run_simulation(case, with_series: bool = False):
+    """Simulate a case; returns (SimulationResult, series dict or None)."""
+    model, p, data, reduced, critical, stats = _prepare(case)
+    sim, eq = case.simulation, model.equations
+    traj, _, _ = integrate(
+        model,
+        p,
+        sim.duration_s,
+        sim.output_sample_rate_hz,
+        sim.relative_tolerance,
+        sim.absolute_tolerance,
+    )
+    freqs = outputs.natural_frequencies(eq, data)
+    vard_hz = _vard_hz(case)
+    start = sim.analysis_start_s
+    if traj.success:
+        hertz = unpack(model.layout, p)["hertz_stiffness_n_m1_5"]
+        obs = outputs.observe(eq, traj.q, reduced, hertz)
+    else:
+        n = len(traj.time_s)
+        obs = {
+            "bit": np.zeros(n),
+            "radius": np.zeros((len(eq.clearance_m), n)),
+            "force": np.zeros((len(eq.clearance_m), n)),
+        }
+    supports = reduced["support_heights_m"].ravel()
+    contact = outputs.contact_statistics(
+        eq, traj.time_s, obs["radius"], obs["force"], supports, start
+    )
+    k_rock = case.wellbore.formation_axial_stiffness_n_m
+    result = SimulationResult(
+        success=traj.success,
+        status="ok" if traj.success else "integration_failed",
+        message=traj.message,
+        case=case.name,
+        natural_frequencies_hz=freqs,
+        critical_weight_on_bit_n=critical,
+        spectral_peaks_hz=outputs.spectral_peaks(eq, traj.time_s, traj.q, start),
+        contact=contact,
+        contact_severity_n=float(sum(c.mean_force_n for c in contact)),
+        bit_force=outputs.bit_force(
+            traj.time_s, obs["bit"].ravel(), k_rock, case.operation.weight_on_bit_n, vard_hz, start
+        ),
+        resonance=outputs.resonance(
+            freqs, case.resonance, case.operation.rotary_speed_rpm, vard_hz
+        ),
+        stats={
+            **stats,
+            "integrate_s": traj.wall_time_s,
+            "steps": traj.steps,
+            "residual_evaluations": traj.rhs_evaluations,
+            "samples": len(traj.time_s),
+            **_mode_counts(model),
+        },
+    )
+    series = None
+    if with_series:
+        series = _series(
+            eq, traj, obs, k_rock, reduced["lateral_station_shapes"], len(supports) - 1
+        )
+    return result, series
+
+
+def _series(eq, traj, obs, k_rock, station_shapes, spans) -> dict:
+    """Time histories (documented in the README, 'Series file')."""
+    r_span, f_span = outputs.span_series(eq, obs["radius"], obs["force"], spans)
+    na, nl = eq.axial_count, eq.lateral_count
+    worst = []
+    for j in range(spans):
+        in_span = np.flatnonzero(eq.station_span == j)
+        worst.append(int(in_span[obs["radius"][in_span].max(axis=1).argmax()]))
+    v = traj.q[:, na : na + nl] @ station_shapes[:, worst]
+    w = traj.q[:, na + nl :] @ station_shapes[:, worst]
+    names = (
+        [f"a{i}" for i in range(na)] + [f"b{i}" for i in range(nl)] + [f"c{i}" for i in range(nl)]
+    )
+    return {
+        "time_s": traj.time_s.tolist(),
+        "bit_force_n": (k_rock * obs["bit"].ravel()).tolist(),
+        "span_max_radial_displacement_m": r_span.tolist(),
+        "span_contact_force_n": f_span.tolist(),
+        "span_clearance_m": [
+            float(eq.clearance_m[eq.station_span == j].min()) for j in range(spans)
+        ],
+        "worst_station_orbit_v_m": v.T.tolist(),
+        "worst_station_orbit_w_m": w.T.tolist(),
+        "generalized_coordinates": {"names": names, "values": traj.q.T.tolist()},
+    }

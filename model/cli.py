@@ -1,0 +1,65 @@
+"""`bha` command line: modes and simulate a case document (JSON)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from model.schema import CaseError, load_case
+
+EXIT_INPUT = 2
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> None:  # one line and exit code 2, no usage dump
+        sys.stderr.write(f"bha: {message}\n")
+        raise SystemExit(EXIT_INPUT)
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="bha", description="Drillstring BHA vibration model")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    modes = sub.add_parser("modes", help="natural frequencies and mode shapes (fast)")
+    modes.add_argument("case", type=Path, help="case document (JSON)")
+    modes.add_argument("-o", "--output", type=Path, help="write the result here, not stdout")
+    sim = sub.add_parser("simulate", help="simulate the case and report contact, bit force")
+    sim.add_argument("case", type=Path, help="case document (JSON)")
+    sim.add_argument("-o", "--output", type=Path, help="write the result here, not stdout")
+    sim.add_argument("--series", type=Path, help="write the time histories here (JSON)")
+    return parser
+
+
+def _write(document: dict, path: Path | None) -> None:
+    text = json.dumps(document, indent=2, allow_nan=False)
+    if path is None:
+        sys.stdout.write(text + "\n")
+    else:
+        path.write_text(text + "\n")
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
+    from model.analysis import run_modes, run_simulation  # heavy imports after parsing
+
+    try:
+        case = load_case(args.case)
+        if args.command == "modes":
+            _write(run_modes(case).to_dict(), args.output)
+            return 0
+        result, series = run_simulation(case, with_series=args.series is not None)
+    except CaseError as exc:
+        sys.stderr.write(f"bha: {exc}\n")
+        return EXIT_INPUT
+    except OSError as exc:
+        sys.stderr.write(f"bha: cannot write output: {exc}\n")
+        return EXIT_INPUT
+    _write(result.to_dict(), args.output)
+    if series is not None:
+        _write(series, args.series)
+    return 0 if result.success else 1
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,162 @@
+"""Outputs of MODEL.md from the reduced model and a sampled trajectory."""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.linalg
+import scipy.signal
+
+from model.contact import hertz_force, radial_displacement
+from model.equations import Equations
+from model.results import (
+    BitForce,
+    NaturalFrequencies,
+    Resonance,
+    ResonanceMargin,
+    SpanContact,
+)
+
+
+def _frequencies_hz(k: np.ndarray, m: np.ndarray) -> list[float]:
+    lam = scipy.linalg.eigh(k, m, eigvals_only=True)
+    return [float(np.sign(x) * np.sqrt(abs(x)) / (2 * np.pi)) for x in np.sort(lam)]
+
+
+def natural_frequencies(eq: Equations, data: np.ndarray) -> NaturalFrequencies:
+    """Eigenfrequencies of the model linearized about the static state, no contact (Hz)."""
+    lin = eq.linear(data=data)
+    k, m = lin["stiffness"].full(), lin["mass"].full()
+    na = eq.axial_count
+    return NaturalFrequencies(
+        axial=_frequencies_hz(k[:na, :na], m[:na, :na]),
+        lateral=_frequencies_hz(k[na:, na:], m[na:, na:]),
+    )
+
+
+def analysis_window(time_s: np.ndarray, start_s: float) -> np.ndarray:
+    return time_s >= start_s - 1e-12
+
+
+def _peaks(signal: np.ndarray, dt: float, count: int = 3) -> list[float]:
+    """Frequencies (Hz) of the largest FFT peaks of a signal (Hann window, zero padding)."""
+    x = signal - signal.mean()
+    if not np.any(x):
+        return []
+    n = 8 * len(x)
+    spec = np.abs(np.fft.rfft(x * np.hanning(len(x)), n))
+    freq = np.fft.rfftfreq(n, dt)
+    idx, _ = scipy.signal.find_peaks(spec, height=0.1 * spec.max())
+    idx = idx[np.argsort(spec[idx])[::-1][:count]]
+    out = []
+    for i in idx:  # parabolic interpolation of the peak on the log spectrum
+        a, b, c = np.log(spec[i - 1 : i + 2] + 1e-300)
+        shift = 0.5 * (a - c) / (a - 2 * b + c) if a - 2 * b + c != 0 else 0.0
+        out.append(float(freq[i] + shift * (freq[1] - freq[0])))
+    return out
+
+
+def spectral_peaks(eq: Equations, time_s: np.ndarray, q: np.ndarray, start_s: float) -> dict:
+    """Peaks of the FFT of every generalized coordinate over the analysis window (Hz)."""
+    w = analysis_window(time_s, start_s)
+    dt = float(time_s[1] - time_s[0])
+    na, nl = eq.axial_count, eq.lateral_count
+    cols = {
+        "axial": range(na),
+        "lateral_v": range(na, na + nl),
+        "lateral_w": range(na + nl, na + 2 * nl),
+    }
+    return {k: [_peaks(q[w, i], dt) for i in r] for k, r in cols.items()}
+
+
+def observe(eq: Equations, q: np.ndarray, reduced: dict, hertz: np.ndarray) -> dict:
+    """Bit displacement (samples), station radius and contact force (stations x samples)."""
+    na, nl = eq.axial_count, eq.lateral_count
+    shapes = reduced["lateral_station_shapes"]
+    radius = radial_displacement(shapes.T @ q[:, na : na + nl].T, shapes.T @ q[:, na + nl :].T)
+    force = hertz_force(radius, eq.clearance_m[:, None], np.asarray(hertz)[:, None])
+    return {"bit": q[:, :na] @ reduced["axial_bit"].ravel(), "radius": radius, "force": force}
+
+
+def span_series(eq: Equations, radius: np.ndarray, force: np.ndarray, spans: int):
+    """Per span: largest radial displacement (m) and total contact force (N) at each sample."""
+    r = np.array([radius[eq.station_span == j].max(axis=0) for j in range(spans)])
+    f = np.array([force[eq.station_span == j].sum(axis=0) for j in range(spans)])
+    return r, f
+
+
+def contact_statistics(eq, time_s, radius, force, supports_m, start_s) -> list[SpanContact]:
+    """Impulse, peak and mean force, contact time fraction, impacts of every span."""
+    w = analysis_window(time_s, start_s)
+    t = time_s[w]
+    duration = float(t[-1] - t[0]) if len(t) > 1 else 0.0
+    spans = len(supports_m) - 1
+    r_span, f_span = span_series(eq, radius, force, spans)
+    out = []
+    for j in range(spans):
+        f = f_span[j, w]
+        touching = f > 0
+        impulse = float(np.trapezoid(f, t)) if len(t) > 1 else 0.0
+        out.append(
+            SpanContact(
+                span=j,
+                bottom_m=float(supports_m[j]),
+                top_m=float(supports_m[j + 1]),
+                clearance_m=float(eq.clearance_m[eq.station_span == j].min()),
+                max_radial_displacement_m=float(r_span[j, w].max()),
+                impulse_n_s=impulse,
+                peak_force_n=float(f.max()),
+                mean_force_n=impulse / duration if duration > 0 else 0.0,
+                contact_time_fraction=float(touching.mean()),
+                impact_count=int(np.count_nonzero(touching[1:] & ~touching[:-1])),
+            )
+        )
+    return out
+
+
+def bit_force(time_s, bit_displacement_m, rock_stiffness, wob, vard_hz, start_s) -> BitForce:
+    """Static WOB and the steady dynamic bit force k_rock u(0, t) (N)."""
+    w = analysis_window(time_s, start_s)
+    f = rock_stiffness * bit_displacement_m[w]
+    t = time_s[w]
+    if vard_hz and vard_hz > 0:
+        basis = np.column_stack(
+            [np.sin(2 * np.pi * vard_hz * t), np.cos(2 * np.pi * vard_hz * t), np.ones_like(t)]
+        )
+        coef, *_ = np.linalg.lstsq(basis, f, rcond=None)
+        amplitude = float(np.hypot(coef[0], coef[1]))
+    else:
+        amplitude = float((f.max() - f.min()) / 2)
+    return BitForce(
+        weight_on_bit_n=float(wob),
+        dynamic_amplitude_n=amplitude,
+        dynamic_peak_n=float(np.abs(f).max()),
+        amplitude_frequency_hz=float(vard_hz) if vard_hz else None,
+    )
+
+
+def distinct_lateral(frequencies: NaturalFrequencies) -> list[float]:
+    """One lateral frequency per mode: the two planes give each one twice."""
+    return frequencies.lateral[0::2]
+
+
+def resonance(frequencies: NaturalFrequencies, settings, rpm: float, vard_hz: float | None):
+    """Every resonance margin of MODEL.md and the binding (smallest) one."""
+    req = settings.margin
+    rotary = [(f"rotary x{k}", k * rpm / 60) for k in settings.rotary_harmonics]
+    axial_exc = ([("vard", vard_hz)] if vard_hz else []) + rotary
+    margins = []
+
+    def add(mode, fn, name, fe, ref):
+        m = abs(fn - fe) / ref
+        margins.append(ResonanceMargin(mode, fn, name, fe, m, req, bool(m >= req)))
+
+    for i, fn in enumerate(frequencies.axial[: settings.modes]):
+        for name, fe in axial_exc:
+            add(f"axial {i + 1}", fn, name, fe, fn)
+    for i, fn in enumerate(distinct_lateral(frequencies)[: settings.modes]):
+        for name, fe in rotary:
+            add(f"lateral {i + 1}", fn, name, fe, fn)
+        if vard_hz:  # principal parametric resonance: f_V near twice a lateral frequency
+            add(f"lateral {i + 1}", fn, "vard vs 2 x lateral", vard_hz, 2 * fn)
+    binding = min(margins, key=lambda m: m.margin) if margins else None
+    return Resonance(req, all(m.satisfied for m in margins), binding, margins)
