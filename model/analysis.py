@@ -164,12 +164,17 @@ def _series(eq, traj, obs, k_rock, station_shapes, spans) -> dict:
     """Time histories (documented in the README, 'Series file')."""
     r_span, f_span = outputs.span_series(eq, obs["radius"], obs["force"], spans)
     na, nl = eq.axial_count, eq.lateral_count
-    worst = []
+    worst = []  # the station of largest radial displacement in each span (None: no station)
     for j in range(spans):
         in_span = np.flatnonzero(eq.station_span == j)
-        worst.append(int(in_span[obs["radius"][in_span].max(axis=1).argmax()]))
-    v = traj.q[:, na : na + nl] @ station_shapes[:, worst]
-    w = traj.q[:, na + nl :] @ station_shapes[:, worst]
+        worst.append(
+            int(in_span[obs["radius"][in_span].max(axis=1).argmax()]) if in_span.size else None
+        )
+    orbit_v, orbit_w = [], []
+    for k in worst:
+        shape = station_shapes[:, k] if k is not None else np.zeros(nl)
+        orbit_v.append((traj.q[:, na : na + nl] @ shape).tolist())
+        orbit_w.append((traj.q[:, na + nl :] @ shape).tolist())
     names = (
         [f"a{i}" for i in range(na)] + [f"b{i}" for i in range(nl)] + [f"c{i}" for i in range(nl)]
     )
@@ -181,7 +186,7 @@ def _series(eq, traj, obs, k_rock, station_shapes, spans) -> dict:
         "span_clearance_m": [
             float(eq.clearance_m[eq.station_span == j].min()) for j in range(spans)
         ],
-        "worst_station_orbit_v_m": v.T.tolist(),
-        "worst_station_orbit_w_m": w.T.tolist(),
+        "worst_station_orbit_v_m": orbit_v,
+        "worst_station_orbit_w_m": orbit_w,
         "generalized_coordinates": {"names": names, "values": traj.q.T.tolist()},
     }

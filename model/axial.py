@@ -59,17 +59,26 @@ def fe_matrices(layout: Layout, p: dict) -> dict:
     return {"stiffness": k, "mass": m, "damping": c}
 
 
-def strain_row(layout: Layout, lengths, component: int, fraction: float):
-    """Row r with u_s = r @ U at (component, fraction): the slope of its element (1/m)."""
-    row = ca.SX(ca.Sparsity(1, layout.axial_dofs))
-    for e in layout.axial_elements:
-        if e.component == component and e.index <= fraction * e.count < e.index + 1:
-            h = lengths[component] / e.count
-            if e.right >= 0:
-                row[0, e.right] = 1 / h
-            row[0, e.left] = -1 / h
-            return row
-    raise ValueError(f"no axial element at component {component} fraction {fraction}")
+def span_compliance(layout: Layout, lengths, shock_sub_stiffness):
+    """Axial compliance of every lateral span, int ds / EA (+ 1 / k_ss if it holds the spring).
+
+    The axial force of a span under the foreshortening of its lateral deflection is
+    (stretch + foreshortening) / compliance (model.equations).
+    """
+    out = []
+    for segs in layout.spans:
+        c = 0
+        for seg in segs:
+            c = (
+                c
+                + (seg.f1 - seg.f0)
+                * lengths[seg.component]
+                / layout.sections[seg.component].axial_stiffness_n
+            )
+            if seg.component == layout.shock_sub and seg.f0 <= 0.5 <= seg.f1:
+                c = c + 1 / shock_sub_stiffness
+        out.append(c)
+    return out
 
 
 def unit_load(layout: Layout, dof: int):

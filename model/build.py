@@ -29,6 +29,17 @@ class BuiltModel:
         operation = {k: np.asarray(values[k]) for k in self.equations.data_names if k in values}
         return self.equations.pack(reduced, operation), reduced
 
+    def symbolic_data(self, p, guesses: dict[str, np.ndarray]):
+        """Integrator data and reduced model as CasADi expressions of parameters p (MX).
+
+        `guesses` are the numeric eigensolutions at the point of interest
+        (`reducer.guesses`); derivatives with respect to p are exact there.
+        """
+        reduced = self.reducer.reduce(p=p, **guesses)
+        values = unpack(self.layout, p)
+        operation = {k: values[k] for k in self.equations.data_names if k in values}
+        return self.equations.pack_symbolic(reduced, operation), reduced
+
     integrators: dict = field(default_factory=dict, compare=False, repr=False)
 
     def integrator(self, duration_s: float, samples: int, rtol: float, atol: float) -> ca.Function:
@@ -41,8 +52,6 @@ class BuiltModel:
             "abstol": atol,
             "reltol": rtol,
             "max_num_steps": 200000,
-            "calc_ic": True,
-            "suppress_algebraic": True,  # accelerations are outputs of the step, not errors
         }
         self.integrators[key] = ca.integrator(
             "drillstring", "idas", self.equations.dae, 0.0, list(grid), opts
@@ -78,4 +87,6 @@ def _build(layout: Layout, resolution: Resolution) -> BuiltModel:
         reducer.reduce.name_out(i): reducer.reduce.size_out(i)
         for i in range(reducer.reduce.n_out())
     }
-    return BuiltModel(layout, resolution, reducer, build_equations(layout, shapes))
+    return BuiltModel(
+        layout, resolution, reducer, build_equations(layout, shapes, resolution.nonlinear_order)
+    )

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import numpy as np
+
 RADIUS_EPS_M2 = 1e-14  # keeps d r / d v finite at r = 0 (m^2)
 
 
@@ -10,7 +12,12 @@ def radial_displacement(v, w):
     return (v**2 + w**2 + RADIUS_EPS_M2) ** 0.5
 
 
-def hertz_force(radius, clearance, stiffness):
-    """F = k_H delta^(3/2) for delta = r - c > 0, else 0 (N), toward the axis (MODEL.md)."""
+def hertz_force(radius, clearance, stiffness, where=np.where, maximum=np.maximum):
+    """F = k_H delta^(3/2) for delta = r - c > 0, else 0 (N), toward the axis (MODEL.md).
+
+    Written as a branch (`where`: np.where, or casadi.if_else for expressions) so that
+    every derivative is exactly zero out of contact: the second derivative of delta^(3/2)
+    is infinite at delta = 0, and IDAS's sensitivity equations need it.
+    """
     delta = radius - clearance
-    return stiffness * ((delta + abs(delta)) / 2) ** 1.5
+    return where(delta > 0, stiffness * maximum(delta, 0) ** 1.5, 0)

@@ -6,13 +6,22 @@ u = U a, v = Y b, w = Y c. From MODEL.md:
 
   T = 1/2 a_t' Ma a_t + 1/2 b_t' Ml b_t + 1/2 c_t' Ml c_t
   V = 1/2 a' Ka a + 1/2 b' Kl b + 1/2 c' Kl c + 1/2 T_b b' G c
-      + sum_g EA w_g [u_s (v_s^2 + w_s^2) / 2 + (v_s^2 + w_s^2)^2 / 8]
+      + sum_spans [stretch_j F_j + F_j^2 / 2] / C_j
+
+The last line is 1/2 int EA eps^2 with eps = u_s + (v_s^2 + w_s^2)/2 less its linear
+part, with the axial field inside each span condensed statically: the span's axial force
+is uniform, N_j = (stretch_j + F_j) / C_j, where stretch_j = u(top) - u(bottom) from the
+axial modes, F_j = int_span (v_s^2 + w_s^2)/2 ds the foreshortening of its deflection and
+C_j = int_span ds/EA (+ 1/k_ss) its compliance. Pointwise strain with a few long axial
+modes would lock (a deflected span could not shorten, and would stiffen spuriously); the
+local axial field it leaves out equilibrates at hundreds of hertz. Each span's
+shortening is carried to the rest of the string by its axial correction mode.
   D = 1/2 a_t' Ca a_t + 1/2 b_t' Cl b_t + 1/2 c_t' Cl c_t   (mud and shock-sub dashpot)
 
 and the generalized forces of the VARD force, the rotating mass eccentricity and the
-Hertzian wellbore contact at the stations. The residual
-`d/dt dT/dq_t - dT/dq + dV/dq + dD/dq_t - Q = 0` is the DAE that IDAS integrates, with
-the accelerations as algebraic states.
+Hertzian wellbore contact at the stations. CasADi differentiates the energies into the
+residual `d/dt dT/dq_t - dT/dq + dV/dq + dD/dq_t - Q = M q_tt - f`; IDAS integrates
+`q_tt = M^-1 f` (M is the constant modal mass, its inverse part of the data).
 """
 
 from __future__ import annotations
@@ -23,7 +32,7 @@ import casadi as ca
 import numpy as np
 
 from model.contact import hertz_force, radial_displacement
-from model.layout import Layout
+from model.layout import Layout, quadrature_points
 
 
 @dataclass(frozen=True)
@@ -36,7 +45,7 @@ class Equations:
     lateral_count: int
     station_span: np.ndarray  # span of every contact station
     clearance_m: np.ndarray  # radial clearance of every contact station
-    dae: dict  # {"x", "z", "p", "t", "ode", "alg"} for casadi.integrator
+    dae: dict  # {"x", "p", "t", "ode"} for casadi.integrator
     energy: ca.Function  # (q, qd, data) -> mechanical energy, J
     linear: ca.Function  # data -> (stiffness, mass) of the linearized model at q = 0
 
@@ -66,23 +75,28 @@ OPERATION_NAMES = (
 )
 
 
-def build_equations(layout: Layout, reduced_shapes: dict[str, tuple[int, int]]) -> Equations:
+def build_equations(
+    layout: Layout, reduced_shapes: dict[str, tuple[int, int]], nonlinear_order: int
+) -> Equations:
     """Derive the equations of motion for reduced data of the given shapes."""
     names = [
         "axial_mass",
+        "axial_mass_inverse",
         "axial_stiffness",
         "axial_damping",
         "axial_bit",
         "axial_vard",
-        "axial_strain",
+        "axial_span_stretch",
         "lateral_mass",
+        "lateral_mass_inverse",
         "lateral_stiffness",
         "lateral_damping",
         "lateral_torque",
         "lateral_eccentric_load",
         "lateral_slopes",
         "lateral_station_shapes",
-        "strain_weights",
+        "slope_weights",
+        "span_compliance",
     ]
     n_st = len(layout.stations)
     shapes = {k: reduced_shapes[k] for k in names}
@@ -93,11 +107,12 @@ def build_equations(layout: Layout, reduced_shapes: dict[str, tuple[int, int]]) 
     data = ca.vertcat(*[ca.vec(d[k]) for k in names])
 
     na, nl = shapes["axial_mass"][0], shapes["lateral_mass"][0]
-    q, qd, acc = (
-        ca.SX.sym("q", na + 2 * nl),
-        ca.SX.sym("qd", na + 2 * nl),
-        ca.SX.sym("acc", na + 2 * nl),
-    )
+    points = quadrature_points(layout, nonlinear_order)
+    span_sum = np.zeros((layout.span_count, len(points)))  # sums a span's quadrature points
+    for g, (span, *_) in enumerate(points):
+        span_sum[span, g] = 1.0
+    nq = na + 2 * nl
+    q, qd, acc = ca.SX.sym("q", nq), ca.SX.sym("qd", nq), ca.SX.sym("acc", nq)
     t = ca.SX.sym("t")
     a, b, c = q[:na], q[na : na + nl], q[na + nl :]
     ad, bd, cd = qd[:na], qd[na : na + nl], qd[na + nl :]
@@ -107,16 +122,16 @@ def build_equations(layout: Layout, reduced_shapes: dict[str, tuple[int, int]]) 
         + ca.bilin(d["lateral_mass"], bd, bd)
         + ca.bilin(d["lateral_mass"], cd, cd)
     )
-    u_s = ca.mtimes(d["axial_strain"].T, a)
     v_s = ca.mtimes(d["lateral_slopes"].T, b)
     w_s = ca.mtimes(d["lateral_slopes"].T, c)
-    lat2 = v_s**2 + w_s**2
+    foreshortening = ca.mtimes(span_sum, d["slope_weights"] * (v_s**2 + w_s**2) / 2)
+    stretch = ca.mtimes(d["axial_span_stretch"].T, a)
     potential = (
         0.5 * ca.bilin(d["axial_stiffness"], a, a)
         + 0.5 * ca.bilin(d["lateral_stiffness"], b, b)
         + 0.5 * ca.bilin(d["lateral_stiffness"], c, c)
         + 0.5 * d["torque_on_bit_n_m"] * ca.bilin(d["lateral_torque"], b, c)
-        + ca.dot(d["strain_weights"], 0.5 * u_s * lat2 + lat2**2 / 8)
+        + ca.sum1((stretch * foreshortening + foreshortening**2 / 2) / d["span_compliance"])
     )
     dissipation = 0.5 * (
         ca.bilin(d["axial_damping"], ad, ad)
@@ -129,7 +144,7 @@ def build_equations(layout: Layout, reduced_shapes: dict[str, tuple[int, int]]) 
     v_st = ca.mtimes(d["lateral_station_shapes"].T, b)
     w_st = ca.mtimes(d["lateral_station_shapes"].T, c)
     radius = radial_displacement(v_st, w_st)
-    force = hertz_force(radius, clearance, d["hertz_stiffness_n_m1_5"])
+    force = hertz_force(radius, clearance, d["hertz_stiffness_n_m1_5"], ca.if_else, ca.fmax)
     shapes_st = d["lateral_station_shapes"]
     generalized = ca.vertcat(
         d["vard_force_amplitude_n"]
@@ -151,8 +166,14 @@ def build_equations(layout: Layout, reduced_shapes: dict[str, tuple[int, int]]) 
         + ca.gradient(dissipation, qd)
         - generalized
     )
+    # The residual is M acc - f with M the constant modal mass: integrate qdd = M^-1 f,
+    # with M^-1 from the reduction (block diagonal: axial, v plane, w plane).
+    inverse = ca.diagcat(
+        d["axial_mass_inverse"], d["lateral_mass_inverse"], d["lateral_mass_inverse"]
+    )
+    force = -ca.substitute(residual, acc, ca.DM.zeros(nq))
     x = ca.vertcat(q, qd)
-    dae = {"x": x, "z": acc, "p": data, "t": t, "ode": ca.vertcat(qd, acc), "alg": residual}
+    dae = {"x": x, "p": data, "t": t, "ode": ca.vertcat(qd, ca.mtimes(inverse, force))}
     q0 = ca.DM.zeros(q.shape[0])
     stiffness = ca.substitute(ca.hessian(potential, q)[0], q, q0)
     mass = ca.hessian(kinetic, qd)[0]

@@ -79,9 +79,19 @@ def observe(eq: Equations, q: np.ndarray, reduced: dict, hertz: np.ndarray) -> d
 
 def span_series(eq: Equations, radius: np.ndarray, force: np.ndarray, spans: int):
     """Per span: largest radial displacement (m) and total contact force (N) at each sample."""
-    r = np.array([radius[eq.station_span == j].max(axis=0) for j in range(spans)])
-    f = np.array([force[eq.station_span == j].sum(axis=0) for j in range(spans)])
+    samples = radius.shape[1]
+    r, f = np.zeros((spans, samples)), np.zeros((spans, samples))
+    for j in range(spans):
+        mine = eq.station_span == j
+        if mine.any():  # a span of bit and stabilizer halves only has no station
+            r[j], f[j] = radius[mine].max(axis=0), force[mine].sum(axis=0)
     return r, f
+
+
+def span_clearance(eq: Equations, span: int) -> float | None:
+    """Smallest radial clearance of a span's stations (m); None if it has none."""
+    mine = eq.clearance_m[eq.station_span == span]
+    return float(mine.min()) if mine.size else None
 
 
 def contact_statistics(eq, time_s, radius, force, supports_m, start_s) -> list[SpanContact]:
@@ -96,13 +106,14 @@ def contact_statistics(eq, time_s, radius, force, supports_m, start_s) -> list[S
         f = f_span[j, w]
         touching = f > 0
         impulse = float(np.trapezoid(f, t)) if len(t) > 1 else 0.0
+        clearance = span_clearance(eq, j)
         out.append(
             SpanContact(
                 span=j,
                 bottom_m=float(supports_m[j]),
                 top_m=float(supports_m[j + 1]),
-                clearance_m=float(eq.clearance_m[eq.station_span == j].min()),
-                max_radial_displacement_m=float(r_span[j, w].max()),
+                clearance_m=clearance,
+                max_radial_displacement_m=float(r_span[j, w].max()) if clearance else None,
                 impulse_n_s=impulse,
                 peak_force_n=float(f.max()),
                 mean_force_n=impulse / duration if duration > 0 else 0.0,

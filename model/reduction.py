@@ -67,6 +67,25 @@ def guess_vector(lam: np.ndarray, phi: np.ndarray) -> np.ndarray:
     return np.concatenate([phi.T.ravel(), lam])
 
 
+def correction_modes(k, m, modes, loads):
+    """Modes plus the static responses to `loads`, M-orthonormalised (MX).
+
+    Static ("force") correction modes carry the quasi-static part of a response that the
+    retained eigenmodes cannot: the VARD force at its tool, and each span's axial
+    shortening under its lateral deflection (a pair of opposite forces at its supports).
+    Each is `k^-1 (f - m Phi Phi^T f)`, M-orthogonal to the eigenmodes Phi by construction
+    (Phi^T m k^-1 = Lambda^-1 Phi^T), which avoids subtracting nearly equal displacements;
+    then orthogonalised against the correction modes before it.
+    """
+    basis = modes
+    for f in loads:
+        psi = ca.solve(k, f - ca.mtimes(m, ca.mtimes(modes, ca.mtimes(modes.T, f))), "csparse")
+        extra = basis[:, modes.shape[1] :]
+        psi = psi - ca.mtimes(extra, ca.mtimes(extra.T, ca.mtimes(m, psi)))
+        basis = ca.horzcat(basis, psi / ca.sqrt(ca.dot(psi, ca.mtimes(m, psi))))
+    return basis
+
+
 @dataclass(frozen=True)
 class Reducer:
     """Built functions turning parameters into the reduced (modal) model."""
@@ -102,12 +121,11 @@ def _ritz_function(layout: Layout, res: Resolution):
     lengths = p_sym["lengths_m"]
     geometry = lateral.span_geometry(layout, lengths)
     points = quadrature_points(layout, res.nonlinear_order)
-    slopes, strain, ea_w = [], [], []
+    slopes, weights = [], []
     for span, comp, frac, wfrac in points:
         _, d1, _, _ = lateral.local_shapes_at(geometry, span, comp, frac, res.bubbles)
         slopes.append(lateral.scatter(layout, span, res.bubbles, d1))
-        strain.append(axial.strain_row(layout, lengths, comp, frac))
-        ea_w.append(layout.sections[comp].axial_stiffness_n * wfrac * lengths[comp])
+        weights.append(wfrac * lengths[comp])
     station_vals = []
     for st in layout.stations:
         v, _, _, _ = lateral.local_shapes_at(
@@ -118,9 +136,11 @@ def _ritz_function(layout: Layout, res: Resolution):
         **{f"lateral_{k}": v for k, v in lat.items()},
         **{f"axial_{k}": v for k, v in ax.items()},
         "lateral_slopes": ca.horzcat(*slopes),
-        "lateral_station_shapes": ca.horzcat(*station_vals),
-        "axial_strain": ca.vertcat(*strain).T,
-        "strain_weights": ca.vertcat(*ea_w),
+        "lateral_station_shapes": ca.horzcat(ca.SX(lat["mass"].shape[0], 0), *station_vals),
+        "slope_weights": ca.vertcat(*weights),
+        "span_compliance": ca.vertcat(
+            *axial.span_compliance(layout, lengths, p_sym["shock_sub_stiffness_n_m"])
+        ),
         "support_heights_m": ca.vertcat(*geometry[2]),
     }
     return ca.Function("ritz", [p_vec], list(outputs.values()), ["p"], list(outputs))
@@ -139,30 +159,36 @@ def build_reducer(layout: Layout, res: Resolution) -> Reducer:
     phi_l, _ = refined_eigenpairs(kl, r["lateral_mass"], g_l, nl)
     ka, ma, cdamp = r["axial_stiffness"], r["axial_mass"], r["axial_damping"]
     phi_a, _ = refined_eigenpairs(ka, ma, g_a, na)
+    ends = [0] + [axial_dof_at(layout, i, 0.5) for i in layout.stabilizers]
+    loads = [
+        axial.unit_load(layout, ends[j + 1]) - axial.unit_load(layout, ends[j])
+        for j in range(layout.span_count)
+    ]
     if layout.vard_tool is not None:
-        load = axial.unit_load(layout, axial_dof_at(layout, layout.vard_tool, 0.5))
-        psi = ca.solve(ka, load, "csparse")
-        psi = psi - ca.mtimes(phi_a, ca.mtimes(phi_a.T, ca.mtimes(ma, psi)))
-        psi = psi / ca.sqrt(ca.dot(psi, ca.mtimes(ma, psi)))
-        basis_a = ca.horzcat(phi_a, psi)
-    else:
-        load = axial.unit_load(layout, 0)
-        basis_a = phi_a
+        vard = axial.unit_load(layout, axial_dof_at(layout, layout.vard_tool, 0.5))
+        loads.insert(0, vard)
+    basis_a = correction_modes(ka, ma, phi_a, loads)
     torque = r["lateral_torque"]
     seed_coeff = ca.solve(
         ca.mtimes([phi_l.T, r["lateral_mass"], phi_l]),
         ca.mtimes(phi_l.T, r["lateral_initial_shape"]),
     )
+    mass_a = ca.mtimes([basis_a.T, ma, basis_a])
+    mass_l = ca.mtimes([phi_l.T, r["lateral_mass"], phi_l])
     out = {
-        "axial_mass": ca.mtimes([basis_a.T, ma, basis_a]),
+        "axial_mass": mass_a,
+        "axial_mass_inverse": ca.inv(mass_a),
         "axial_stiffness": ca.mtimes([basis_a.T, ka, basis_a]),
         "axial_damping": ca.mtimes([basis_a.T, cdamp, basis_a]),
         "axial_bit": basis_a[0, :].T,
-        "axial_vard": ca.mtimes(basis_a.T, load)
+        "axial_vard": ca.mtimes(basis_a.T, vard)
         if layout.vard_tool is not None
         else ca.MX.zeros(basis_a.shape[1]),
-        "axial_strain": ca.mtimes(basis_a.T, r["axial_strain"]),
-        "lateral_mass": ca.mtimes([phi_l.T, r["lateral_mass"], phi_l]),
+        "axial_span_stretch": ca.horzcat(
+            *[(basis_a[ends[j + 1], :] - basis_a[ends[j], :]).T for j in range(layout.span_count)]
+        ),
+        "lateral_mass": mass_l,
+        "lateral_mass_inverse": ca.inv(mass_l),
         "lateral_stiffness": ca.mtimes([phi_l.T, kl, phi_l]),
         "lateral_damping": ca.mtimes([phi_l.T, r["lateral_damping"], phi_l]),
         "lateral_torque": ca.mtimes([phi_l.T, torque - torque.T, phi_l]),
@@ -170,7 +196,8 @@ def build_reducer(layout: Layout, res: Resolution) -> Reducer:
         "lateral_seed": seed_coeff,
         "lateral_slopes": ca.mtimes(phi_l.T, r["lateral_slopes"]),
         "lateral_station_shapes": ca.mtimes(phi_l.T, r["lateral_station_shapes"]),
-        "strain_weights": r["strain_weights"],
+        "slope_weights": r["slope_weights"],
+        "span_compliance": r["span_compliance"],
         "lateral_basis": phi_l,
         "axial_basis": basis_a,
         "support_heights_m": r["support_heights_m"],

@@ -29,8 +29,8 @@ class SpanContact(_Document):
     span: int
     bottom_m: float
     top_m: float
-    clearance_m: float
-    max_radial_displacement_m: float
+    clearance_m: float | None  # None: no contact station in the span
+    max_radial_displacement_m: float | None
     impulse_n_s: float
     peak_force_n: float
     mean_force_n: float

@@ -1,0 +1,91 @@
+"""The `bha` command line: results on stdout or a file, one-line errors with exit code 2."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+from model.examples import CASES_DIR
+
+REFERENCE = CASES_DIR / "vertical-12in-vard.json"
+
+
+def bha(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, "-m", "model.cli", *args], capture_output=True, text=True, timeout=600
+    )
+
+
+def _bad_case(tmp_path, edit) -> str:
+    doc = json.loads(REFERENCE.read_text())
+    edit(doc)
+    path = tmp_path / "bad.json"
+    path.write_text(json.dumps(doc))
+    return str(path)
+
+
+def test_modes_prints_frequencies_and_shapes():
+    run = bha("modes", str(REFERENCE))
+    assert run.returncode == 0, run.stderr
+    doc = json.loads(run.stdout)
+    assert doc["success"] and doc["status"] == "ok"
+    assert (
+        len(doc["natural_frequencies_hz"]["lateral"]) == 2 * doc["stats"]["lateral_modes_per_plane"]
+    )
+    assert doc["resonance"]["binding"]["mode"] == "lateral 2"  # 53 rpm near 0.877 Hz
+    assert len(doc["mode_shapes"]["lateral"][0]) == len(doc["mode_shapes"]["lateral_heights_m"])
+
+
+def test_simulate_writes_result_and_series(tmp_path):
+    short = _bad_case(tmp_path, lambda d: d["simulation"].update(duration_s=1.0))
+    out, series = tmp_path / "result.json", tmp_path / "series.json"
+    run = bha("simulate", short, "-o", str(out), "--series", str(series))
+    assert run.returncode == 0, run.stderr
+    result, hist = json.loads(out.read_text()), json.loads(series.read_text())
+    assert set(result) >= {
+        "natural_frequencies_hz",
+        "spectral_peaks_hz",
+        "contact",
+        "contact_severity_n",
+        "bit_force",
+        "resonance",
+        "stats",
+    }
+    assert len(hist["time_s"]) == 1001 and len(hist["bit_force_n"]) == 1001
+    assert len(hist["span_contact_force_n"]) == len(result["contact"])
+
+
+@pytest.mark.parametrize(
+    ("edit", "field"),
+    [
+        (lambda d: d["string"][4].update(inner_diameter_m=0.3), "string[4].inner_diameter_m"),
+        (lambda d: d["string"][4].update(outer_diameter_m=0.4), "string[4].outer_diameter_m"),
+        (lambda d: d["operation"].update(weight_on_bit_n=5e5), "operation.weight_on_bit_n"),
+        (
+            lambda d: d["wellbore"].update(viscous_damping_n_s_m2=-1),
+            "wellbore.viscous_damping_n_s_m2",
+        ),
+    ],
+)
+def test_bad_input_is_one_line_and_exit_code_2(tmp_path, edit, field):
+    run = bha("simulate", _bad_case(tmp_path, edit))
+    assert run.returncode == 2
+    assert run.stdout == ""
+    lines = run.stderr.strip().splitlines()
+    assert len(lines) == 1 and field in lines[0], run.stderr
+    assert "Traceback" not in run.stderr
+
+
+def test_buckling_message_names_the_critical_load(tmp_path):
+    run = bha("modes", _bad_case(tmp_path, lambda d: d["operation"].update(weight_on_bit_n=5e5)))
+    assert "critical weight on bit 359." in run.stderr
+
+
+@pytest.mark.parametrize("args", [("simulate", "missing.json"), ("frobnicate",), ()])
+def test_usage_errors_are_one_line(args):
+    run = bha(*args)
+    assert run.returncode == 2
+    assert len(run.stderr.strip().splitlines()) == 1
