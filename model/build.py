@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import casadi as ca
@@ -59,9 +60,17 @@ class BuiltModel:
         return self.integrators[key]
 
 
-def resolution_of(case) -> Resolution:
+def resolution_of(case, layout: Layout) -> Resolution:
+    """Mode counts of the case; a Ritz space at least twice the lateral mode count."""
     sim = case.simulation
-    return Resolution(axial_modes=sim.axial_modes, lateral_modes=sim.lateral_modes)
+    spans = layout.span_count
+    bubbles = max(8, math.ceil((2 * sim.lateral_modes - spans - 1) / spans))
+    return Resolution(
+        axial_modes=sim.axial_modes,
+        lateral_modes=sim.lateral_modes,
+        bubbles=bubbles,
+        gauss_order=bubbles + 4,
+    )
 
 
 _BUILT: dict[tuple, BuiltModel] = {}
@@ -70,7 +79,7 @@ _BUILT: dict[tuple, BuiltModel] = {}
 def built_model(case) -> BuiltModel:
     """The built model of a case's structure, built on first use and then reused."""
     layout = build_layout(case)
-    resolution = resolution_of(case)
+    resolution = resolution_of(case, layout)
     key = (layout.key(), resolution)
     if key not in _BUILT:
         _BUILT[key] = _build(layout, resolution)

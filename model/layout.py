@@ -188,13 +188,13 @@ def _stations(spans, sections, lengths, hole, per_span: int) -> tuple[Station, .
     return tuple(stations)
 
 
-def _axial_elements(sections, lengths, top_support: float, shock_sub):
+def _axial_elements(lengths, top_support: float, shock_sub):
     """Bar elements from the bit up; a double dof at the shock-sub centre; top dof fixed."""
     elements = []
     dof = 0
     shock_dofs = None
     s0 = 0.0
-    for c, (sec, length) in enumerate(zip(sections, lengths, strict=True)):
+    for c, length in enumerate(lengths):
         target = AXIAL_ELEMENT_BHA_M if s0 < top_support else AXIAL_ELEMENT_STRING_M
         n = max(2, 2 * math.ceil(length / target / 2))  # even: the centre is a node
         for k in range(n):
@@ -231,7 +231,10 @@ def quadrature_points(layout: Layout, order: int) -> list[tuple[int, int, float,
     for j, segs in enumerate(layout.spans):
         for seg in segs:
             width = seg.f1 - seg.f0
-            points += [(j, seg.component, seg.f0 + width * ti, width * wi) for ti, wi in zip(t, w)]
+            points += [
+                (j, seg.component, seg.f0 + width * ti, width * wi)
+                for ti, wi in zip(t, w, strict=True)
+            ]
     return points
 
 
@@ -259,7 +262,7 @@ def build_layout(case) -> Layout:
     stations = _stations(spans, sections, lengths, hole, case.simulation.contact_stations_per_span)
     bounds = np.concatenate([[0.0], np.cumsum(lengths)])
     top = float(bounds[stabilizers[-1]] + lengths[stabilizers[-1]] / 2)
-    elements, ndof, shock_dofs = _axial_elements(sections, lengths, top, shock_sub)
+    elements, ndof, shock_dofs = _axial_elements(lengths, top, shock_sub)
     layout = Layout(
         sections=sections,
         lengths_m=lengths,

@@ -29,7 +29,7 @@ class Resolution:
     axial_modes: int
     lateral_modes: int
     bubbles: int = 8  # clamped bubble functions per span (lateral Ritz space)
-    gauss_order: int = 12  # Gauss points per segment for the Ritz matrices (exact)
+    gauss_order: int = 12  # Gauss points per segment for the Ritz matrices (bubbles + 4: exact)
     nonlinear_order: int = 6  # Gauss points per segment for the axial-lateral coupling terms
 
 

@@ -281,7 +281,7 @@ class Simulation(_SchemaModel):
         default=8, ge=1, le=40, description="Number of axial assumed modes (count)."
     )
     lateral_modes: int = Field(
-        default=6, ge=1, le=20, description="Number of lateral assumed modes per plane (count)."
+        default=16, ge=1, le=40, description="Number of lateral assumed modes per plane (count)."
     )
     contact_stations_per_span: int = Field(
         default=24, ge=3, le=200, description="Wall-contact check stations per span (count)."

@@ -38,7 +38,10 @@ def test_energy_is_conserved_without_damping_forcing_or_contact():
     traj, _, _ = integrate(model, p, 10.0, 100.0, 1e-10, 1e-10, x0=x0)
     assert traj.success
     energy = np.array(
-        [float(eq.energy(q=q, qd=qd, data=data)["e"]) for q, qd in zip(traj.q, traj.qd)]
+        [
+            float(eq.energy(q=q, qd=qd, data=data)["e"])
+            for q, qd in zip(traj.q, traj.qd, strict=True)
+        ]
     )
     assert energy[0] > 0
     assert np.max(np.abs(energy / energy[0] - 1)) < 1e-5

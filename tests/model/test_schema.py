@@ -80,7 +80,7 @@ def test_shared_case_gets_defaults() -> None:
     case = load_case(EXAMPLE)
     assert case.schema_version == 1
     assert case.simulation.axial_modes == 8
-    assert case.simulation.lateral_modes == 6
+    assert case.simulation.lateral_modes == 16
     assert case.simulation.contact_stations_per_span == 24
     assert case.simulation.steady_state_start_s is None
     assert case.simulation.analysis_start_s == pytest.approx(5.0)
@@ -303,7 +303,7 @@ def test_steady_state_start_not_before_end(doc: dict[str, Any], start: float) ->
 
 
 def test_settings_bounds(doc: dict[str, Any]) -> None:
-    doc["simulation"].update(axial_modes=0, lateral_modes=21, relative_tolerance=0.1)
+    doc["simulation"].update(axial_modes=0, lateral_modes=41, relative_tolerance=0.1)
     doc["resonance"] = {"rotary_harmonics": []}
     message = rejection(doc)
     assert message.startswith("simulation.axial_modes: must be greater than or equal to 1")
