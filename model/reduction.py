@@ -48,7 +48,7 @@ def refined_eigenpairs(k, m, guess, count: int):
         mphi = ca.mtimes(m, phi)
         residual = ca.vertcat(ca.mtimes(k, phi) - lam * mphi, (ca.dot(phi, mphi) - 1) / 2)
         jac = ca.blockcat([[k - lam * m, -mphi], [mphi.T, ca.MX(1, 1)]])
-        step = ca.solve(jac, residual, "csparse")
+        step = ca.solve(jac, residual, "qr")  # sparse QR: J is indefinite, zero diagonal
         phis.append(phi - step[:n])
         lams.append(lam - step[n])
     return ca.horzcat(*phis), ca.vertcat(*lams)

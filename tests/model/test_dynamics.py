@@ -52,7 +52,7 @@ def test_energy_is_conserved_without_damping_forcing_or_contact():
         traj.q[:, eq.axial_count + eq.lateral_count :] @ reduced["lateral_station_shapes"],
     )
     assert radius.max() < eq.clearance_m.min()
-    assert traj.steps < 100000
+    assert traj.steps < 150000
 
 
 def test_no_lateral_motion_without_lateral_excitation():

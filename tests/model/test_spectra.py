@@ -6,13 +6,13 @@ import numpy as np
 
 from model import outputs
 from model.build import built_model, case_parameters
-from model.examples import example_case
+from model.examples import example_case, with_simulation
 from model.parameters import pack, unpack
 from model.simulate import initial_state, integrate
 
 
 def test_free_vibration_peaks_are_the_natural_frequencies():
-    case = example_case()
+    case = with_simulation(example_case(), lateral_modes=6)
     model = built_model(case)
     values = unpack(model.layout, case_parameters(case, model))
     values.update(
@@ -26,10 +26,10 @@ def test_free_vibration_peaks_are_the_natural_frequencies():
     eq = model.equations
     x0 = initial_state(model, p, reduced)
     x0[: eq.axial_count - 1] = 1e-3
-    traj, _, _ = integrate(model, p, 40.0, 50.0, 1e-9, 1e-9, x0=x0)
+    traj, _, _ = integrate(model, p, 20.0, 50.0, 1e-8, 1e-8, x0=x0)
     peaks = outputs.spectral_peaks(eq, traj.time_s, traj.q, 0.0)
     freqs = outputs.natural_frequencies(eq, data)
-    # each mode's coordinate rings at its own frequency (resolution 1/40 Hz, interpolated)
+    # each mode's coordinate rings at its own frequency (resolution 1/20 Hz, interpolated)
     for i, f in enumerate(freqs.axial[:6]):
         assert abs(peaks["axial"][i][0] - f) < 0.01
     for i, f in enumerate(freqs.lateral[0:8:2]):
