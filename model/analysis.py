@@ -108,25 +108,34 @@ def run_simulation(case, with_series: bool = False):
         sim.output_sample_rate_hz,
         sim.relative_tolerance,
         sim.absolute_tolerance,
+        max_steps=sim.max_steps_per_sample,
     )
     freqs = outputs.natural_frequencies(eq, data)
     vard_hz = _vard_hz(case)
     start = sim.analysis_start_s
+    supports = reduced["support_heights_m"].ravel()
+    k_rock = case.wellbore.formation_axial_stiffness_n_m
+    response: dict = {
+        "spectral_peaks_hz": {},
+        "contact": [],
+        "contact_severity_n": None,
+        "bit_force": None,
+    }  # no response figures from a failed integration
+    obs = None
     if traj.success:
         hertz = unpack(model.layout, p)["hertz_stiffness_n_m1_5"]
         obs = outputs.observe(eq, traj.q, reduced, hertz)
-    else:
-        n = len(traj.time_s)
-        obs = {
-            "bit": np.zeros(n),
-            "radius": np.zeros((len(eq.clearance_m), n)),
-            "force": np.zeros((len(eq.clearance_m), n)),
+        contact = outputs.contact_statistics(
+            eq, traj.time_s, obs["radius"], obs["force"], supports, start
+        )
+        response = {
+            "spectral_peaks_hz": outputs.spectral_peaks(eq, traj.time_s, traj.q, start),
+            "contact": contact,
+            "contact_severity_n": float(sum(c.mean_force_n for c in contact)),
+            "bit_force": outputs.bit_force(
+                traj.time_s, obs["bit"], k_rock, case.operation.weight_on_bit_n, vard_hz, start
+            ),
         }
-    supports = reduced["support_heights_m"].ravel()
-    contact = outputs.contact_statistics(
-        eq, traj.time_s, obs["radius"], obs["force"], supports, start
-    )
-    k_rock = case.wellbore.formation_axial_stiffness_n_m
     result = SimulationResult(
         success=traj.success,
         status="ok" if traj.success else "integration_failed",
@@ -134,12 +143,7 @@ def run_simulation(case, with_series: bool = False):
         case=case.name,
         natural_frequencies_hz=freqs,
         critical_weight_on_bit_n=critical,
-        spectral_peaks_hz=outputs.spectral_peaks(eq, traj.time_s, traj.q, start),
-        contact=contact,
-        contact_severity_n=float(sum(c.mean_force_n for c in contact)),
-        bit_force=outputs.bit_force(
-            traj.time_s, obs["bit"].ravel(), k_rock, case.operation.weight_on_bit_n, vard_hz, start
-        ),
+        **response,
         resonance=outputs.resonance(
             freqs, case.resonance, case.operation.rotary_speed_rpm, vard_hz
         ),
@@ -153,7 +157,7 @@ def run_simulation(case, with_series: bool = False):
         },
     )
     series = None
-    if with_series:
+    if with_series and obs is not None:
         series = _series(
             eq, traj, obs, k_rock, reduced["lateral_station_shapes"], len(supports) - 1
         )

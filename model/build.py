@@ -43,16 +43,18 @@ class BuiltModel:
 
     integrators: dict = field(default_factory=dict, compare=False, repr=False)
 
-    def integrator(self, duration_s: float, samples: int, rtol: float, atol: float) -> ca.Function:
+    def integrator(
+        self, duration_s: float, samples: int, rtol: float, atol: float, max_steps: int = 200_000
+    ) -> ca.Function:
         """IDAS integrator over an output grid of `samples` points in [0, duration_s] (cached)."""
-        key = (duration_s, samples, rtol, atol)
+        key = (duration_s, samples, rtol, atol, max_steps)
         if key in self.integrators:
             return self.integrators[key]
         grid = np.linspace(0.0, duration_s, samples)
         opts = {
             "abstol": atol,
             "reltol": rtol,
-            "max_num_steps": 200000,
+            "max_num_steps": max_steps,
         }
         self.integrators[key] = ca.integrator(
             "drillstring", "idas", self.equations.dae, 0.0, list(grid), opts

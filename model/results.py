@@ -100,9 +100,9 @@ class SimulationResult(_Document):
     case: str
     natural_frequencies_hz: NaturalFrequencies
     critical_weight_on_bit_n: float
-    spectral_peaks_hz: dict
+    spectral_peaks_hz: dict  # empty, and the next three null/empty, if the integration failed
     contact: list[SpanContact]
-    contact_severity_n: float
-    bit_force: BitForce
+    contact_severity_n: float | None
+    bit_force: BitForce | None
     resonance: Resonance
     stats: dict

@@ -294,6 +294,12 @@ class Simulation(_SchemaModel):
         gt=0,
         description="Integrator absolute tolerance, in the units of the generalized coordinates.",
     )
+    max_steps_per_sample: int = Field(
+        default=200_000,
+        ge=10,
+        le=10_000_000,
+        description="IDAS steps allowed between two output samples, else it fails (count).",
+    )
 
     @field_validator("steady_state_start_s")
     @classmethod

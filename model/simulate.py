@@ -7,7 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from model.build import BuiltModel, built_model, case_parameters
+from model.build import BuiltModel
 from model.parameters import unpack
 
 
@@ -43,13 +43,14 @@ def integrate(
     rtol: float,
     atol: float,
     x0: np.ndarray | None = None,
+    max_steps: int = 200_000,
 ):
     """Integrate from the static state; returns (Trajectory, packed data, reduced model)."""
     data, reduced = model.data(p)
     if x0 is None:
         x0 = initial_state(model, p, reduced)
     samples = int(round(duration_s * rate_hz)) + 1
-    integrator = model.integrator(float(duration_s), samples, float(rtol), float(atol))
+    integrator = model.integrator(float(duration_s), samples, float(rtol), float(atol), max_steps)
     n = model.equations.coordinate_count
     start = time.perf_counter()
     try:
@@ -72,19 +73,3 @@ def integrate(
         wall_time_s=wall,
     )
     return traj, data, reduced
-
-
-def simulate_case(case):
-    """Built model, parameters and trajectory of a validated case."""
-    model = built_model(case)
-    p = case_parameters(case, model)
-    sim = case.simulation
-    traj, data, reduced = integrate(
-        model,
-        p,
-        sim.duration_s,
-        sim.output_sample_rate_hz,
-        sim.relative_tolerance,
-        sim.absolute_tolerance,
-    )
-    return model, p, traj, data, reduced

@@ -89,3 +89,20 @@ def test_usage_errors_are_one_line(args):
     run = bha(*args)
     assert run.returncode == 2
     assert len(run.stderr.strip().splitlines()) == 1
+
+
+def test_integrator_failure_is_a_status_not_a_traceback(tmp_path):
+    """IDAS stopped by its step limit: success false, the reason, exit code 1."""
+    case = _bad_case(
+        tmp_path,
+        lambda d: d["simulation"].update(
+            duration_s=1.0, output_sample_rate_hz=2.0, max_steps_per_sample=20
+        ),
+    )
+    run = bha("simulate", case)
+    assert run.returncode == 1
+    doc = json.loads(run.stdout)
+    assert doc["success"] is False and doc["status"] == "integration_failed"
+    assert "IDAS" in doc["message"]
+    assert doc["contact"] == [] and doc["contact_severity_n"] is None and doc["bit_force"] is None
+    assert "Traceback" not in run.stderr
