@@ -34,6 +34,10 @@ import numpy as np
 from model.contact import hertz_force, radial_displacement
 from model.layout import Layout, quadrature_points
 
+# MX, not SX: the residual is a few dense matrix products (BLAS) instead of ~40k scalar
+# nodes, about 3x faster per IDAS step (bench/simulate.py).
+SYM = ca.MX
+
 
 @dataclass(frozen=True)
 class Equations:
@@ -103,7 +107,7 @@ def build_equations(
     shapes.update({k: (1, 1) for k in OPERATION_NAMES})
     shapes["hertz_stiffness_n_m1_5"] = (n_st, 1)
     names += list(OPERATION_NAMES)
-    d = {k: ca.SX.sym(k, *shapes[k]) for k in names}
+    d = {k: SYM.sym(k, *shapes[k]) for k in names}
     data = ca.vertcat(*[ca.vec(d[k]) for k in names])
 
     na, nl = shapes["axial_mass"][0], shapes["lateral_mass"][0]
@@ -112,8 +116,8 @@ def build_equations(
     for g, (span, *_) in enumerate(points):
         span_sum[span, g] = 1.0
     nq = na + 2 * nl
-    q, qd, acc = ca.SX.sym("q", nq), ca.SX.sym("qd", nq), ca.SX.sym("acc", nq)
-    t = ca.SX.sym("t")
+    q, qd, acc = SYM.sym("q", nq), SYM.sym("qd", nq), SYM.sym("acc", nq)
+    t = SYM.sym("t")
     a, b, c = q[:na], q[na : na + nl], q[na + nl :]
     ad, bd, cd = qd[:na], qd[na : na + nl], qd[na + nl :]
 
