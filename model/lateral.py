@@ -87,7 +87,7 @@ def scatter(layout: Layout, span: int, bubbles: int, local):
     return col
 
 
-def static_axial_force(layout: Layout, lengths, bounds, component: int, fraction, p):
+def static_axial_force(layout: Layout, lengths, component: int, fraction, p):
     """N0(s) = int_0^s w_b ds - WOB, tension positive (N)."""
     rho_m = p["mud_density_kg_m3"]
     below = sum(
@@ -109,7 +109,6 @@ def ritz_matrices(layout: Layout, p: dict, bubbles: int, order: int) -> dict:
     """
     lengths = p["lengths_m"]
     geometry = span_geometry(layout, lengths)
-    bounds = geometry[1]
     n = space_size(layout, bubbles)
     names = ("mass", "bending", "geometric", "unit_compression", "damping", "torque")
     mats = {k: ca.SX.zeros(n, n) for k in names}
@@ -120,7 +119,7 @@ def ritz_matrices(layout: Layout, p: dict, bubbles: int, order: int) -> dict:
         w = wfrac * lengths[comp]
         val, d1, d2, xi = local_shapes_at(geometry, span, comp, frac, bubbles)
         m_lat = sec.lateral_mass_kg_m(rho_m, added)
-        n0 = static_axial_force(layout, lengths, bounds, comp, frac, p)
+        n0 = static_axial_force(layout, lengths, comp, frac, p)
         idx = local_indices(layout, span, bubbles)
         local = {
             "mass": w * m_lat * (val @ val.T),

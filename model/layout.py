@@ -156,7 +156,7 @@ def support_heights(layout: Layout, lengths):
     return [0 * lengths[0]] + [height(lengths, bounds, i, 0.5) for i in layout.stabilizers]
 
 
-def _spans(kinds: list[str], stabilizers: list[int]) -> tuple[tuple[Segment, ...], ...]:
+def _spans(stabilizers: list[int]) -> tuple[tuple[Segment, ...], ...]:
     spans = []
     lower = None  # component index of the stabilizer below, None for the bit
     for stab in stabilizers:
@@ -258,7 +258,7 @@ def build_layout(case) -> Layout:
     shock_sub = kinds.index("shock_sub") if "shock_sub" in kinds else None
     vard = kinds.index("vard_tool") if "vard_tool" in kinds else None
     hole = case.wellbore.hole_diameter_m
-    spans = _spans(kinds, list(stabilizers))
+    spans = _spans(list(stabilizers))
     stations = _stations(spans, sections, lengths, hole, case.simulation.contact_stations_per_span)
     bounds = np.concatenate([[0.0], np.cumsum(lengths)])
     top = float(bounds[stabilizers[-1]] + lengths[stabilizers[-1]] / 2)

@@ -1,12 +1,12 @@
-"""Assumed modes: multi-span lateral eigenfunctions and axial eigenfunctions + VARD mode.
+"""Assumed modes: multi-span lateral eigenfunctions, axial eigenfunctions + correction modes.
 
 The Ritz spaces (model.lateral, model.axial) are symbolic in the parameters. Their lowest
-eigenpairs are solved *inside* CasADi as the root of `(K - lambda M) phi = 0,
-phi^T M phi = 1` (a Newton rootfinder started from a numeric eigensolution), so the
-modes, and everything reduced with them, have exact derivatives with respect to every
-parameter (implicit function theorem), stabilizer positions included. The axial basis
-adds the static correction ("force") mode of the VARD force, M-orthogonalised against
-the eigenmodes, so a high forcing frequency needs no high modes (Yigit & Christoforou).
+eigenpairs are the root of `(K - lambda M) phi = 0, phi^T M phi = 1`, reached inside
+CasADi by one Newton step from a numeric eigensolution, so the modes, and everything
+reduced with them, have exact derivatives with respect to every parameter (implicit
+function theorem), stabilizer positions included. The axial basis adds static correction
+("force") modes: the VARD force's, so a high forcing frequency needs no high modes
+(Yigit & Christoforou), and each span's shortening under its lateral deflection.
 """
 
 from __future__ import annotations
