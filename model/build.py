@@ -47,17 +47,24 @@ class BuiltModel:
         self, duration_s: float, samples: int, rtol: float, atol: float, max_steps: int = 200_000
     ) -> ca.Function:
         """IDAS integrator over an output grid of `samples` points in [0, duration_s] (cached)."""
-        key = (duration_s, samples, rtol, atol, max_steps)
+        return self.grid_integrator(
+            tuple(np.linspace(0.0, duration_s, samples)), rtol, atol, max_steps
+        )
+
+    def grid_integrator(
+        self, grid: tuple[float, ...], rtol: float, atol: float, max_steps: int = 200_000
+    ) -> ca.Function:
+        """IDAS integrator with outputs at the given times, from grid[0] (cached)."""
+        key = (grid, rtol, atol, max_steps)
         if key in self.integrators:
             return self.integrators[key]
-        grid = np.linspace(0.0, duration_s, samples)
         opts = {
             "abstol": atol,
             "reltol": rtol,
             "max_num_steps": max_steps,
         }
         self.integrators[key] = ca.integrator(
-            "drillstring", "idas", self.equations.dae, 0.0, list(grid), opts
+            "drillstring", "idas", self.equations.dae, grid[0], list(grid), opts
         )
         return self.integrators[key]
 

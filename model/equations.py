@@ -49,7 +49,7 @@ class Equations:
     lateral_count: int
     station_span: np.ndarray  # span of every contact station
     clearance_m: np.ndarray  # radial clearance of every contact station
-    dae: dict  # {"x", "p", "t", "ode"} for casadi.integrator
+    dae: dict  # {"x", "p", "t", "ode", "quad"} for casadi.integrator
     energy: ca.Function  # (q, qd, data) -> mechanical energy, J
     linear: ca.Function  # data -> (stiffness, mass) of the linearized model at q = 0
 
@@ -76,6 +76,7 @@ OPERATION_NAMES = (
     "vard_force_amplitude_n",
     "vard_frequency_hz",
     "hertz_stiffness_n_m1_5",
+    "formation_axial_stiffness_n_m",
 )
 
 
@@ -148,16 +149,16 @@ def build_equations(
     v_st = ca.mtimes(d["lateral_station_shapes"].T, b)
     w_st = ca.mtimes(d["lateral_station_shapes"].T, c)
     radius = radial_displacement(v_st, w_st)
-    force = hertz_force(radius, clearance, d["hertz_stiffness_n_m1_5"], ca.if_else, ca.fmax)
+    contact = hertz_force(radius, clearance, d["hertz_stiffness_n_m1_5"], ca.if_else, ca.fmax)
     shapes_st = d["lateral_station_shapes"]
     generalized = ca.vertcat(
         d["vard_force_amplitude_n"]
         * ca.sin(2 * np.pi * d["vard_frequency_hz"] * t)
         * d["axial_vard"],
         omega**2 * ca.cos(omega * t) * d["lateral_eccentric_load"]
-        - ca.mtimes(shapes_st, force * v_st / radius),
+        - ca.mtimes(shapes_st, contact * v_st / radius),
         omega**2 * ca.sin(omega * t) * d["lateral_eccentric_load"]
-        - ca.mtimes(shapes_st, force * w_st / radius),
+        - ca.mtimes(shapes_st, contact * w_st / radius),
     )
 
     # Lagrange: d/dt(dT/dqd) = (d2T/dqd dqd) qdd + (d2T/dqd dq) qd, with T free of q here
@@ -177,7 +178,13 @@ def build_equations(
     )
     force = -ca.substitute(residual, acc, ca.DM.zeros(nq))
     x = ca.vertcat(q, qd)
-    dae = {"x": x, "p": data, "t": t, "ode": ca.vertcat(qd, ca.mtimes(inverse, force))}
+    # quadratures for the design problem: total contact force, and the bit force
+    # k_rock u(0, t) against sin and cos of the VARD frequency (its harmonic amplitude)
+    bit_force = d["formation_axial_stiffness_n_m"] * ca.dot(d["axial_bit"], a)
+    phase = 2 * np.pi * d["vard_frequency_hz"] * t
+    quad = ca.vertcat(ca.sum1(contact), bit_force * ca.sin(phase), bit_force * ca.cos(phase))
+    ode = ca.vertcat(qd, ca.mtimes(inverse, force))
+    dae = {"x": x, "p": data, "t": t, "ode": ode, "quad": quad}
     q0 = ca.DM.zeros(q.shape[0])
     stiffness = ca.substitute(ca.hessian(potential, q)[0], q, q0)
     mass = ca.hessian(kinetic, qd)[0]

@@ -35,6 +35,15 @@ def parameter_sizes(layout: Layout) -> dict[str, int]:
     }
 
 
+def parameter_offsets(layout: Layout) -> dict[str, int]:
+    """Index of every parameter's first entry in the packed vector."""
+    out, i = {}, 0
+    for name, n in parameter_sizes(layout).items():
+        out[name] = i
+        i += n
+    return out
+
+
 def symbols(layout: Layout) -> dict[str, ca.SX]:
     """One SX symbol per parameter."""
     return {name: ca.SX.sym(name, n) for name, n in parameter_sizes(layout).items()}

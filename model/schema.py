@@ -345,7 +345,10 @@ class Resonance(_SchemaModel):
 # ------------------------------------------------------------------------------- case
 
 
-def _error(kind: str, message: str, loc: tuple[str | int, ...], value: Any) -> InitErrorDetails:
+def field_error(
+    kind: str, message: str, loc: tuple[str | int, ...], value: Any
+) -> InitErrorDetails:
+    """A validation error located at a field (for cross-field checks)."""
     return InitErrorDetails(type=PydanticCustomError(kind, message), loc=loc, input=value)
 
 
@@ -388,7 +391,7 @@ class Case(_SchemaModel):
         first = self.string[0]
         if first.kind != "bit":
             errors.append(
-                _error(
+                field_error(
                     "bit_not_first",
                     f"the first component must be the bit (found {first.kind!r})",
                     at(0, "kind"),
@@ -399,7 +402,7 @@ class Case(_SchemaModel):
         for i, comp in enumerate(self.string):
             if comp.kind == "bit" and i > 0:
                 errors.append(
-                    _error(
+                    field_error(
                         "extra_bit",
                         "only one bit is allowed, and it must be the first component",
                         at(i, "kind"),
@@ -409,7 +412,7 @@ class Case(_SchemaModel):
             if comp.kind in ("shock_sub", "vard_tool"):
                 if comp.kind in seen:
                     errors.append(
-                        _error(
+                        field_error(
                             "duplicate_component",
                             f"at most one {comp.kind} is allowed "
                             f"(the first is string[{seen[comp.kind]}])",
@@ -421,7 +424,7 @@ class Case(_SchemaModel):
                     seen[comp.kind] = i
             if comp.outer_diameter_m > hole:
                 errors.append(
-                    _error(
+                    field_error(
                         "wider_than_hole",
                         f"wider than the hole ({_fmt(comp.outer_diameter_m)} m > {_fmt(hole)} m)",
                         at(i, "outer_diameter_m"),
@@ -430,7 +433,7 @@ class Case(_SchemaModel):
                 )
             if isinstance(comp, Stabilizer) and comp.blade_diameter_m > hole:
                 errors.append(
-                    _error(
+                    field_error(
                         "wider_than_hole",
                         f"wider than the hole ({_fmt(comp.blade_diameter_m)} m > {_fmt(hole)} m)",
                         at(i, "blade_diameter_m"),
@@ -439,7 +442,7 @@ class Case(_SchemaModel):
                 )
             if comp.density_kg_m3 <= mud:
                 errors.append(
-                    _error(
+                    field_error(
                         "not_heavier_than_mud",
                         f"must be greater than the mud density ({_fmt(comp.density_kg_m3)} "
                         f"kg/m3 <= {_fmt(mud)} kg/m3), otherwise the buoyed weight is not positive",
@@ -449,7 +452,7 @@ class Case(_SchemaModel):
                 )
         if not any(comp.kind == "stabilizer" for comp in self.string):
             errors.append(
-                _error(
+                field_error(
                     "no_stabilizer",
                     "needs at least one stabilizer (the lateral model spans the BHA "
                     "from the bit to the top stabilizer)",
@@ -481,15 +484,18 @@ def format_loc(loc: tuple[str | int, ...]) -> str:
     The discriminator tag that pydantic inserts after a list index is dropped.
     """
     path = ""
-    previous: str | int | None = None
-    for part in loc:
+    for i, part in enumerate(loc):
         if isinstance(part, int):
             path += f"[{part}]"
-        elif isinstance(previous, int) and part in _KIND_MODELS:
-            pass  # the union tag, not a field
+        elif (
+            i >= 2
+            and loc[i - 2] == "string"
+            and isinstance(loc[i - 1], int)
+            and (part in _KIND_MODELS)
+        ):
+            pass  # the union tag of a string component, not a field
         else:
             path += f".{part}" if path else str(part)
-        previous = part
     return path or "case"
 
 
@@ -612,15 +618,15 @@ def _no_duplicate_keys(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
     return result
 
 
-def _validate(data: Any, prefix: str) -> Case:
+def _validate(data: Any, prefix: str, model: type[BaseModel]) -> Any:
     try:
-        return Case.model_validate(data)
+        return model.model_validate(data)
     except ValidationError as exc:
         issues = tuple(validation_issues(exc))
         raise CaseError(prefix + format_validation_error(exc), issues) from exc
 
 
-def _parse(data: dict[str, Any] | str | bytes, prefix: str) -> Case:
+def _parse(data: dict[str, Any] | str | bytes, prefix: str, model: type[BaseModel]) -> Any:
     if isinstance(data, str | bytes | bytearray):
         try:
             data = json.loads(data, object_pairs_hook=_no_duplicate_keys)
@@ -632,21 +638,26 @@ def _parse(data: dict[str, Any] | str | bytes, prefix: str) -> Case:
             raise CaseError(f"{prefix}invalid JSON: duplicate key {exc.args[0]!r}") from exc
         except UnicodeDecodeError as exc:
             raise CaseError(f"{prefix}not UTF-8 text: {exc.reason}") from exc
-    return _validate(data, prefix)
+    return _validate(data, prefix, model)
 
 
 def parse_case(data: dict[str, Any] | str | bytes) -> Case:
     """Validate a case given as a dict or as JSON text; raises CaseError (one line)."""
-    return _parse(data, "")
+    return _parse(data, "", Case)
 
 
 def load_case(path: str | os.PathLike[str]) -> Case:
     """Read and validate a case JSON file; raises CaseError (one line) on any bad input."""
+    return load_document(path, Case)
+
+
+def load_document(path: str | os.PathLike[str], model: type[BaseModel]) -> Any:
+    """Read and validate a JSON document of `model`; raises CaseError (one line)."""
     try:
         with open(path, "rb") as handle:
             raw = handle.read()
     except FileNotFoundError as exc:
-        raise CaseError(f"case file not found: {os.fspath(path)}") from exc
+        raise CaseError(f"file not found: {os.fspath(path)}") from exc
     except OSError as exc:
-        raise CaseError(f"cannot read case file {os.fspath(path)}: {exc.strerror}") from exc
-    return _parse(raw, f"{os.fspath(path)}: ")
+        raise CaseError(f"cannot read {os.fspath(path)}: {exc.strerror}") from exc
+    return _parse(raw, f"{os.fspath(path)}: ", model)

@@ -8,30 +8,22 @@ import pytest
 
 from model.build import built_model, case_parameters
 from model.examples import example_case
-from model.parameters import parameter_sizes, unpack
+from model.parameters import parameter_offsets, parameter_sizes, unpack
 from model.simulate import initial_state
-
-
-def _offsets(model):
-    out, i = {}, 0
-    for name, n in parameter_sizes(model.layout).items():
-        out[name] = i
-        i += n
-    return out
 
 
 def _stabilizer_move(model, which: int) -> np.ndarray:
     """dp for moving stabilizer `which` up by 1 m: the collar below grows, the one above shrinks."""
     stab = model.layout.stabilizers[which]
     dp = np.zeros(sum(parameter_sizes(model.layout).values()))
-    dp[_offsets(model)["lengths_m"] + stab - 1] = 1.0
-    dp[_offsets(model)["lengths_m"] + stab + 1] = -1.0
+    dp[parameter_offsets(model.layout)["lengths_m"] + stab - 1] = 1.0
+    dp[parameter_offsets(model.layout)["lengths_m"] + stab + 1] = -1.0
     return dp
 
 
 def _unit(model, name: str) -> np.ndarray:
     dp = np.zeros(sum(parameter_sizes(model.layout).values()))
-    dp[_offsets(model)[name]] = 1.0
+    dp[parameter_offsets(model.layout)[name]] = 1.0
     return dp
 
 

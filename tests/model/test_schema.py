@@ -359,7 +359,7 @@ def test_format_loc_drops_union_tag() -> None:
 
 def test_missing_file(tmp_path: Path) -> None:
     path = tmp_path / "nope.json"
-    with pytest.raises(CaseError, match="case file not found") as info:
+    with pytest.raises(CaseError, match="file not found") as info:
         load_case(path)
     assert str(path) in str(info.value)
 

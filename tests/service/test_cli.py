@@ -15,7 +15,7 @@ REFERENCE = CASES_DIR / "vertical-12in-vard.json"
 
 def bha(*args: str) -> subprocess.CompletedProcess:
     return subprocess.run(
-        [sys.executable, "-m", "model.cli", *args], capture_output=True, text=True, timeout=600
+        [sys.executable, "-m", "service.cli", *args], capture_output=True, text=True, timeout=600
     )
 
 

@@ -1,4 +1,4 @@
-"""`bha` command line: modes and simulate a case document (JSON)."""
+"""`bha` command line: modes and simulate a case document, optimize a request (JSON)."""
 
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ import json
 import sys
 from pathlib import Path
 
-from model.schema import CaseError, load_case
+from model.schema import CaseError, load_case, load_document
 
 EXIT_INPUT = 2
 
@@ -28,6 +28,9 @@ def _parser() -> argparse.ArgumentParser:
     sim.add_argument("case", type=Path, help="case document (JSON)")
     sim.add_argument("-o", "--output", type=Path, help="write the result here, not stdout")
     sim.add_argument("--series", type=Path, help="write the time histories here (JSON)")
+    opt = sub.add_parser("optimize", help="choose shock sub, stabilizers, VARD frequency")
+    opt.add_argument("request", type=Path, help="optimize request document (JSON)")
+    opt.add_argument("-o", "--output", type=Path, help="write the result here, not stdout")
     return parser
 
 
@@ -43,6 +46,8 @@ def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     from model.analysis import run_modes, run_simulation  # heavy imports after parsing
 
+    if args.command == "optimize":
+        return _optimize(args)
     try:
         case = load_case(args.case)
         if args.command == "modes":
@@ -59,6 +64,19 @@ def main(argv: list[str] | None = None) -> int:
     if series is not None:
         _write(series, args.series)
     return 0 if result.success else 1
+
+
+def _optimize(args) -> int:
+    from optimizer.request import OptimizeRequest
+    from optimizer.solve import optimize
+
+    try:
+        result = optimize(load_document(args.request, OptimizeRequest))
+    except CaseError as exc:
+        sys.stderr.write(f"bha: {exc}\n")
+        return EXIT_INPUT
+    _write(result.to_dict(), args.output)
+    return 0 if result.status in ("optimal", "infeasible", "max_iterations") else 1
 
 
 if __name__ == "__main__":

@@ -1,0 +1,103 @@
+"""Design variables: how each one moves the model's parameter vector, and the design's case.
+
+A design x (physical units) maps linearly onto the parameters: p = p0 + D (x - x0). A
+stabilizer's centre moving up by d lengthens the collar below it by d and shortens the one
+above by d, so the string's length is unchanged.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from model.build import BuiltModel
+from model.parameters import parameter_offsets
+from model.schema import Case
+
+
+@dataclass(frozen=True)
+class DesignVariable:
+    """One design variable: name, bounds, baseline value and dp per unit of it."""
+
+    name: str
+    key: str  # request key: shock_sub_stiffness_n_m, vard_frequency_hz, stabilizer_positions_m
+    stabilizer: int | None
+    lower: float
+    upper: float
+    baseline: float
+    direction: np.ndarray
+
+
+def design_variables(request, model: BuiltModel, p0: np.ndarray) -> list[DesignVariable]:
+    """The request's variables, in a fixed order (shock sub, VARD, stabilizers)."""
+    offsets, v, case = parameter_offsets(model.layout), request.variables, request.case
+    out = []
+    for key in ("shock_sub_stiffness_n_m", "vard_frequency_hz"):
+        bounds = getattr(v, key)
+        if bounds is None:
+            continue
+        direction = np.zeros(p0.size)
+        direction[offsets[key]] = 1.0
+        out.append(
+            DesignVariable(
+                key, key, None, bounds.min, bounds.max, float(p0[offsets[key]]), direction
+            )
+        )
+    lengths = np.array([c.length_m for c in case.string])
+    bounds_m = np.concatenate([[0.0], np.cumsum(lengths)])
+    for s in v.stabilizer_positions_m:
+        comp = model.layout.stabilizers[s.stabilizer]
+        direction = np.zeros(p0.size)
+        direction[offsets["lengths_m"] + comp - 1] = 1.0
+        direction[offsets["lengths_m"] + comp + 1] = -1.0
+        centre = float(bounds_m[comp] + lengths[comp] / 2)
+        out.append(
+            DesignVariable(
+                f"stabilizer {s.stabilizer}",
+                "stabilizer_positions_m",
+                s.stabilizer,
+                s.min,
+                s.max,
+                centre,
+                direction,
+            )
+        )
+    return out
+
+
+def parameters_at(variables: list[DesignVariable], p0, x):
+    """p = p0 + D (x - x0), for numbers or CasADi expressions."""
+    p = p0
+    for i, var in enumerate(variables):
+        p = p + (x[i] - var.baseline) * var.direction
+    return p
+
+
+def design_document(variables: list[DesignVariable], x) -> dict:
+    """The design in the request's shape: {"shock_sub_stiffness_n_m": .., ...}."""
+    out: dict = {}
+    for var, value in zip(variables, x, strict=True):
+        if var.stabilizer is None:
+            out[var.key] = float(value)
+        else:
+            out.setdefault(var.key, []).append(
+                {"stabilizer": var.stabilizer, "position_m": float(value)}
+            )
+    return out
+
+
+def design_case(case: Case, model: BuiltModel, variables: list[DesignVariable], x) -> Case:
+    """The full case document of a design (what `bha simulate` accepts)."""
+    doc = case.model_dump()
+    for var, value in zip(variables, x, strict=True):
+        if var.key == "shock_sub_stiffness_n_m":
+            doc["string"][model.layout.shock_sub]["axial_stiffness_n_m"] = float(value)
+        elif var.key == "vard_frequency_hz":
+            doc["string"][model.layout.vard_tool]["frequency_hz"] = float(value)
+        else:
+            comp = model.layout.stabilizers[var.stabilizer]
+            move = float(value) - var.baseline
+            doc["string"][comp - 1]["length_m"] += move
+            doc["string"][comp + 1]["length_m"] -= move
+    return Case.model_validate(doc)

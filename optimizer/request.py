@@ -1,0 +1,151 @@
+"""The optimize request document (pydantic v2): case, design variables, constraints, options."""
+
+from __future__ import annotations
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+
+from model.schema import Case, field_error
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, frozen=True)
+
+
+class Bounds(_Strict):
+    min: float = Field(description="Lower bound, in the variable's unit.")
+    max: float = Field(description="Upper bound, in the variable's unit.")
+
+    @model_validator(mode="after")
+    def _ordered(self):
+        if not self.min < self.max:
+            raise ValueError(f"min must be below max ({self.min} >= {self.max})")
+        return self
+
+
+class PositiveBounds(Bounds):
+    min: float = Field(gt=0, description="Lower bound, in the variable's unit (> 0).")
+
+
+class StabilizerBounds(Bounds):
+    stabilizer: int = Field(ge=0, description="Stabilizer index, counted from the bit (0-based).")
+    min: float = Field(gt=0, description="Lowest centre height above the bit, m.")
+    max: float = Field(gt=0, description="Highest centre height above the bit, m.")
+
+
+class Variables(_Strict):
+    shock_sub_stiffness_n_m: PositiveBounds | None = Field(
+        default=None, description="Shock-sub axial stiffness bounds, N/m."
+    )
+    vard_frequency_hz: PositiveBounds | None = Field(
+        default=None, description="VARD force frequency bounds, Hz."
+    )
+    stabilizer_positions_m: list[StabilizerBounds] = Field(
+        default_factory=list,
+        description="Stabilizer centre heights above the bit (m); the collars beside it "
+        "lengthen and shorten so the string length is unchanged.",
+    )
+
+
+class Constraints(_Strict):
+    resonance_margin: float = Field(
+        default=0.10, gt=0, lt=1, description="Relative distance from every excitation (ratio)."
+    )
+    resonance_modes: int = Field(
+        default=4, ge=1, le=20, description="Axial and lateral modes held clear (count)."
+    )
+    rotary_harmonics: list[int] = Field(
+        default_factory=lambda: [1, 2, 3],
+        min_length=1,
+        description="Multiples k of the rotary speed that excite (count).",
+    )
+    min_bit_dynamic_amplitude_n: float | None = Field(
+        default=None, ge=0, description="Smallest VARD harmonic amplitude of the bit force, N."
+    )
+    min_stabilizer_spacing_m: float = Field(
+        default=3.0, gt=0, description="Smallest distance between neighbouring supports, m."
+    )
+
+
+class Options(_Strict):
+    max_iterations: int = Field(
+        default=100, ge=1, le=1000, description="IPOPT iterations per start."
+    )
+    starts: int = Field(default=4, ge=1, le=32, description="Multi-start count (count).")
+    seed: int = Field(default=0, description="Seed of the start points after the first.")
+
+
+class OptimizeRequest(_Strict):
+    case: Case = Field(description="The baseline case document.")
+    variables: Variables = Field(description="Design variables and their bounds.")
+    constraints: Constraints = Field(default_factory=Constraints, description="Design constraints.")
+    options: Options = Field(default_factory=Options, description="Solver options.")
+
+    @model_validator(mode="after")
+    def _consistent(self):
+        errors = self._design_errors()
+        if errors:
+            raise ValidationError.from_exception_data(type(self).__name__, errors)
+        return self
+
+    def _design_errors(self) -> list:
+        v, kinds = self.variables, [c.kind for c in self.case.string]
+        errors = []
+        if (
+            v.shock_sub_stiffness_n_m is None
+            and v.vard_frequency_hz is None
+            and not (v.stabilizer_positions_m)
+        ):
+            errors.append(
+                field_error(
+                    "no_variable", "choose at least one design variable", ("variables",), None
+                )
+            )
+        if v.shock_sub_stiffness_n_m is not None and "shock_sub" not in kinds:
+            errors.append(
+                field_error(
+                    "no_shock_sub",
+                    "the case has no shock sub",
+                    ("variables", "shock_sub_stiffness_n_m"),
+                    None,
+                )
+            )
+        if v.vard_frequency_hz is not None and "vard_tool" not in kinds:
+            errors.append(
+                field_error(
+                    "no_vard_tool",
+                    "the case has no VARD tool",
+                    ("variables", "vard_frequency_hz"),
+                    None,
+                )
+            )
+        stabs = [i for i, k in enumerate(kinds) if k == "stabilizer"]
+        seen: set[int] = set()
+        for n, s in enumerate(v.stabilizer_positions_m):
+            loc = ("variables", "stabilizer_positions_m", n, "stabilizer")
+            if s.stabilizer >= len(stabs):
+                errors.append(
+                    field_error(
+                        "no_such_stabilizer",
+                        f"the case has {len(stabs)} stabilizers (0-based)",
+                        loc,
+                        s.stabilizer,
+                    )
+                )
+                continue
+            if s.stabilizer in seen:
+                errors.append(
+                    field_error("duplicate_stabilizer", "listed twice", loc, s.stabilizer)
+                )
+            seen.add(s.stabilizer)
+            i = stabs[s.stabilizer]
+            if i + 1 >= len(kinds) or kinds[i - 1] != "collar" or kinds[i + 1] != "collar":
+                errors.append(
+                    field_error(
+                        "stabilizer_cannot_move",
+                        "this stabilizer cannot move: it needs a collar on both sides to "
+                        "lengthen and shorten",
+                        loc,
+                        s.stabilizer,
+                    )
+                )
+        return errors

@@ -1,0 +1,51 @@
+"""Multi-start IPOPT: statuses and results, on short simulations of the shared case."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+from optimizer.request import OptimizeRequest
+from optimizer.solve import optimize
+from tests.optimizer.requests import request, short_case
+
+
+def test_bounds_that_cannot_meet_the_margins_end_infeasible():
+    """VARD frequency held within 3 % of the first axial mode (1.44 Hz), margin 10 %."""
+    doc = short_case(1.0)
+    req = OptimizeRequest.model_validate(
+        request(
+            doc,
+            {"vard_frequency_hz": {"min": 1.40, "max": 1.48}},
+            constraints={"resonance_modes": 1, "rotary_harmonics": [5]},
+            options={"max_iterations": 15, "starts": 2},
+        )
+    )
+    result = optimize(req)
+    assert result.status == "infeasible"
+    assert "closest design" in result.message
+    assert 1.40 <= result.design["vard_frequency_hz"] <= 1.48
+    assert result.optimized["success"] and result.baseline["success"]
+    assert len(result.starts) == 2
+
+
+def test_cli_optimize_prints_json(tmp_path):
+    doc = request(
+        short_case(1.0),
+        {"vard_frequency_hz": {"min": 1.40, "max": 1.48}},
+        constraints={"resonance_modes": 1, "rotary_harmonics": [5]},
+        options={"max_iterations": 5, "starts": 1},
+    )
+    path = tmp_path / "req.json"
+    path.write_text(json.dumps(doc))
+    run = subprocess.run(
+        [sys.executable, "-m", "service.cli", "optimize", str(path)],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    assert run.returncode == 0, run.stderr
+    out = json.loads(run.stdout)
+    assert out["status"] in ("infeasible", "max_iterations") and "closest design" in out["message"]
+    assert "case" in out and "design" in out
