@@ -6,6 +6,8 @@ import json
 import subprocess
 import sys
 
+import pytest
+
 from optimizer.request import OptimizeRequest
 from optimizer.solve import optimize
 from tests.optimizer.requests import request, short_case
@@ -49,3 +51,23 @@ def test_cli_optimize_prints_json(tmp_path):
     out = json.loads(run.stdout)
     assert out["status"] in ("infeasible", "max_iterations") and "closest design" in out["message"]
     assert "case" in out and "design" in out
+
+
+def test_optimized_case_resimulates_to_the_reported_severity():
+    """The optimized case document, simulated anew, gives the optimizer's severity (1 %)."""
+    doc = short_case(2.0, eccentricity_m=0.02)
+    req = OptimizeRequest.model_validate(
+        request(
+            doc,
+            {"shock_sub_stiffness_n_m": {"min": 5e5, "max": 5e7}},
+            constraints={"resonance_modes": 1, "rotary_harmonics": [5]},
+            options={"max_iterations": 3, "starts": 1},
+        )
+    )
+    result = optimize(req)
+    reported = result.starts[0].severity_n
+    assert result.baseline["contact_severity_n"] > 0  # a design with wellbore contact
+    assert result.optimized["contact_severity_n"] == pytest.approx(reported, rel=0.01)
+    assert result.case["string"][2]["axial_stiffness_n_m"] == pytest.approx(
+        result.design["shock_sub_stiffness_n_m"]
+    )
