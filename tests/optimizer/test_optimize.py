@@ -13,18 +13,18 @@ from optimizer.solve import optimize
 from tests.optimizer.requests import request, short_case
 
 
-def test_bounds_that_cannot_meet_the_margins_end_infeasible():
+def vard_band_request(max_iterations: int, starts: int) -> dict:
     """VARD frequency held within 3 % of the first axial mode (1.44 Hz), margin 10 %."""
-    doc = short_case(1.0)
-    req = OptimizeRequest.model_validate(
-        request(
-            doc,
-            {"vard_frequency_hz": {"min": 1.40, "max": 1.48}},
-            constraints={"resonance_modes": 1, "rotary_harmonics": [5]},
-            options={"max_iterations": 15, "starts": 2},
-        )
+    return request(
+        short_case(1.0),
+        {"vard_frequency_hz": {"min": 1.40, "max": 1.48}},
+        constraints={"resonance_modes": 1, "rotary_harmonics": [5]},
+        options={"max_iterations": max_iterations, "starts": starts},
     )
-    result = optimize(req)
+
+
+def test_bounds_that_cannot_meet_the_margins_end_infeasible():
+    result = optimize(OptimizeRequest.model_validate(vard_band_request(15, 2)))
     assert result.status == "infeasible"
     assert "closest design" in result.message
     assert 1.40 <= result.design["vard_frequency_hz"] <= 1.48
@@ -33,14 +33,8 @@ def test_bounds_that_cannot_meet_the_margins_end_infeasible():
 
 
 def test_cli_optimize_prints_json(tmp_path):
-    doc = request(
-        short_case(1.0),
-        {"vard_frequency_hz": {"min": 1.40, "max": 1.48}},
-        constraints={"resonance_modes": 1, "rotary_harmonics": [5]},
-        options={"max_iterations": 5, "starts": 1},
-    )
     path = tmp_path / "req.json"
-    path.write_text(json.dumps(doc))
+    path.write_text(json.dumps(vard_band_request(5, 1)))
     run = subprocess.run(
         [sys.executable, "-m", "service.cli", "optimize", str(path)],
         capture_output=True,
