@@ -25,13 +25,19 @@ def main() -> None:
     doc["options"].update(max_iterations=args.iterations, starts=args.starts)
     result = optimize(OptimizeRequest.model_validate(doc))
     w = result.work
-    print(f"status {result.status} ({result.ipopt_status}), {result.iterations} iterations, "
-          f"wall {result.wall_time_s:.1f} s")
-    print(f"objective evaluations {w['objective']}, gradients {w['gradient']}, "
-          f"constraint evaluations {w['constraints']}, constraint Jacobians "
-          f"{w['constraint_jacobian']}")
-    print(f"severity baseline {result.baseline['contact_severity_n']:.0f} N -> optimized "
-          f"{result.optimized['contact_severity_n']:.0f} N; design {result.design}")
+    print(
+        f"status {result.status} ({result.ipopt_status}), {result.iterations} iterations, "
+        f"wall {result.wall_time_s:.1f} s"
+    )
+    print(
+        f"objective evaluations {w['objective']}, gradients {w['gradient']}, "
+        f"constraint evaluations {w['constraints']}, constraint Jacobians "
+        f"{w['constraint_jacobian']}"
+    )
+    print(
+        f"severity baseline {result.baseline['contact_severity_n']:.0f} N -> optimized "
+        f"{result.optimized['contact_severity_n']:.0f} N; design {result.design}"
+    )
     print(f"binding margin {result.optimized['resonance']['binding']}")
 
 

@@ -89,7 +89,7 @@ def built_model(case) -> BuiltModel:
     """The built model of a case's structure, built on first use and then reused."""
     layout = build_layout(case)
     resolution = resolution_of(case, layout)
-    key = (layout.key(), resolution)
+    key = (layout, resolution)  # the structure: frozen, hashable
     if key not in _BUILT:
         _BUILT[key] = _build(layout, resolution)
     return _BUILT[key]

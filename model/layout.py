@@ -108,7 +108,6 @@ class Layout:
     """Structure of a case; lengths enter the built model as parameters."""
 
     sections: tuple[Section, ...]
-    lengths_m: tuple[float, ...]  # the case's own lengths (the default parameter values)
     hole_diameter_m: float
     stabilizers: tuple[int, ...]
     shock_sub: int | None
@@ -118,23 +117,10 @@ class Layout:
     axial_elements: tuple[AxialElement, ...]
     axial_dofs: int
     shock_sub_dofs: tuple[int, int] | None  # (lower, upper) dof of the series spring
-    vard_dof: int | None
 
     @property
     def span_count(self) -> int:
         return len(self.spans)
-
-    def key(self) -> tuple:
-        """Hashable description of the structure (what a built model depends on)."""
-        return (
-            self.sections,
-            self.hole_diameter_m,
-            self.spans,
-            self.stations,
-            self.axial_elements,
-            self.shock_sub_dofs,
-            self.vard_dof,
-        )
 
 
 def boundaries(lengths):
@@ -263,9 +249,8 @@ def build_layout(case) -> Layout:
     bounds = np.concatenate([[0.0], np.cumsum(lengths)])
     top = float(bounds[stabilizers[-1]] + lengths[stabilizers[-1]] / 2)
     elements, ndof, shock_dofs = _axial_elements(lengths, top, shock_sub)
-    layout = Layout(
+    return Layout(
         sections=sections,
-        lengths_m=lengths,
         hole_diameter_m=hole,
         stabilizers=stabilizers,
         shock_sub=shock_sub,
@@ -275,8 +260,4 @@ def build_layout(case) -> Layout:
         axial_elements=elements,
         axial_dofs=ndof,
         shock_sub_dofs=shock_dofs,
-        vard_dof=None,
     )
-    if vard is not None:
-        layout = Layout(**{**layout.__dict__, "vard_dof": axial_dof_at(layout, vard, 0.5)})
-    return layout

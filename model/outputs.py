@@ -113,7 +113,9 @@ def contact_statistics(eq, time_s, radius, force, supports_m, start_s) -> list[S
                 bottom_m=float(supports_m[j]),
                 top_m=float(supports_m[j + 1]),
                 clearance_m=clearance,
-                max_radial_displacement_m=float(r_span[j, w].max()) if clearance else None,
+                max_radial_displacement_m=float(r_span[j, w].max())
+                if clearance is not None
+                else None,
                 impulse_n_s=impulse,
                 peak_force_n=float(f.max()),
                 mean_force_n=impulse / duration if duration > 0 else 0.0,

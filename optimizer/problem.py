@@ -78,9 +78,9 @@ class DesignProblem:
 
     variables: list[DesignVariable]
     margins: list[Margin]
-    evaluate: ca.Function  # x, sides -> severity, amplitude, frequencies, excitations
+    evaluate: ca.Function  # x -> severity, amplitude, frequencies, gaps, supports
+    margin_gaps: ca.Function  # x -> (natural - excitation) / natural; no simulation
     nlp: dict
-    constraint_count: int
     keep: list  # the callback must outlive the functions that call it
 
 
@@ -171,4 +171,5 @@ def build_problem(model: BuiltModel, request, p0: np.ndarray, variables) -> Desi
     constraints = ca.Function("constraints", [x, params], [g], ad)
     x_z = lower + span * z
     nlp = {"x": z, "p": params, "f": objective(x_z) / scale, "g": constraints(x_z, params)}
-    return DesignProblem(variables, margins, evaluate, nlp, g.shape[0], [guess])
+    margin_gaps = ca.Function("margin_gaps", [x], [gaps], ["x"], ["gaps"])
+    return DesignProblem(variables, margins, evaluate, margin_gaps, nlp, [guess])

@@ -112,7 +112,7 @@ def optimize(request) -> OptimizationResult:
         {"objective": 0, "gradient": 0, "constraints": 0, "constraint_jacobian": 0},
     )
     for z0 in _start_points(len(variables), opts.starts, opts.seed, base_z):
-        gaps = problem.evaluate(x=lower + span * z0)["gaps"].full().ravel()
+        gaps = problem.margin_gaps(x=lower + span * z0)["gaps"].full().ravel()
         sides = np.where(gaps >= 0, 1.0, -1.0)
         sol = solver(x0=z0, p=np.concatenate([sides, [scale]]), lbx=0, ubx=1, lbg=0, ubg=np.inf)
         stats = solver.stats()
