@@ -1,7 +1,7 @@
 """Benchmark of `bha optimize` on the shared case: wall time, simulations, gradients.
 
 Run: .venv/bin/python -m bench.optimize [--iterations N] [--starts N]
-(defaults 10 and 1: the full request of examples/requests takes far longer, see README).
+(default: the example request's own options, 4 starts of up to 100 iterations).
 """
 
 from __future__ import annotations
@@ -18,11 +18,14 @@ REQUEST = CASES_DIR.parent / "requests" / "optimize-vertical-12in-vard.json"
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("--iterations", type=int, default=10)
-    parser.add_argument("--starts", type=int, default=1)
+    parser.add_argument("--iterations", type=int, help="override the request's max_iterations")
+    parser.add_argument("--starts", type=int, help="override the request's starts")
     args = parser.parse_args()
     doc = json.loads(REQUEST.read_text())
-    doc["options"].update(max_iterations=args.iterations, starts=args.starts)
+    if args.iterations:
+        doc["options"]["max_iterations"] = args.iterations
+    if args.starts:
+        doc["options"]["starts"] = args.starts
     result = optimize(OptimizeRequest.model_validate(doc))
     w = result.work
     print(
@@ -32,13 +35,15 @@ def main() -> None:
     print(
         f"objective evaluations {w['objective']}, gradients {w['gradient']}, "
         f"constraint evaluations {w['constraints']}, constraint Jacobians "
-        f"{w['constraint_jacobian']}"
+        f"{w['constraint_jacobian']}, full simulations {w['simulations']}"
     )
     print(
         f"severity baseline {result.baseline['contact_severity_n']:.0f} N -> optimized "
         f"{result.optimized['contact_severity_n']:.0f} N; design {result.design}"
     )
-    print(f"binding margin {result.optimized['resonance']['binding']}")
+    if result.margins:
+        binding = min(result.margins, key=lambda m: m["margin"])
+        print(f"binding margin of the request {binding}")
 
 
 if __name__ == "__main__":

@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 import casadi as ca
 import numpy as np
 
-from model.equations import Equations, build_equations
+from model.equations import WALL_CONTACT, Equations, build_equations
 from model.layout import Layout, build_layout
 from model.parameters import case_values, pack, unpack
 from model.reduction import Reducer, Resolution, build_reducer
@@ -23,14 +23,20 @@ class BuiltModel:
     reducer: Reducer
     equations: Equations
 
-    def data(self, p: np.ndarray) -> tuple[np.ndarray, dict[str, np.ndarray]]:
-        """Packed integrator data and the reduced model at parameters p."""
+    def data(
+        self, p: np.ndarray, wall_contact: bool = True
+    ) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+        """Packed integrator data and the reduced model at parameters p.
+
+        `wall_contact` False integrates the contact-free path (the wall exerts no force).
+        """
         reduced = self.reducer(p)
         values = unpack(self.layout, p)
         operation = {k: np.asarray(values[k]) for k in self.equations.data_names if k in values}
+        operation[WALL_CONTACT] = float(wall_contact)
         return self.equations.pack(reduced, operation), reduced
 
-    def symbolic_data(self, p, guesses: dict[str, np.ndarray]):
+    def symbolic_data(self, p, guesses: dict[str, np.ndarray], wall_contact: bool = True):
         """Integrator data and reduced model as CasADi expressions of parameters p (MX).
 
         `guesses` are the numeric eigensolutions at the point of interest
@@ -39,6 +45,7 @@ class BuiltModel:
         reduced = self.reducer.reduce(p=p, **guesses)
         values = unpack(self.layout, p)
         operation = {k: values[k] for k in self.equations.data_names if k in values}
+        operation[WALL_CONTACT] = ca.DM(float(wall_contact))
         return self.equations.pack_symbolic(reduced, operation), reduced
 
     integrators: dict = field(default_factory=dict, compare=False, repr=False)

@@ -78,6 +78,9 @@ OPERATION_NAMES = (
     "hertz_stiffness_n_m1_5",
     "formation_axial_stiffness_n_m",
 )
+# 1 in the simulation; 0 gives the contact-free path, on which the quadrature still sums
+# the Hertz force the wall would take (the optimizer's smooth objective, optimizer/problem.py)
+WALL_CONTACT = "wall_contact"
 
 
 def build_equations(
@@ -107,7 +110,8 @@ def build_equations(
     shapes = {k: reduced_shapes[k] for k in names}
     shapes.update({k: (1, 1) for k in OPERATION_NAMES})
     shapes["hertz_stiffness_n_m1_5"] = (n_st, 1)
-    names += list(OPERATION_NAMES)
+    names += list(OPERATION_NAMES) + [WALL_CONTACT]
+    shapes[WALL_CONTACT] = (1, 1)
     d = {k: SYM.sym(k, *shapes[k]) for k in names}
     data = ca.vertcat(*[ca.vec(d[k]) for k in names])
 
@@ -151,14 +155,15 @@ def build_equations(
     radius = radial_displacement(v_st, w_st)
     contact = hertz_force(radius, clearance, d["hertz_stiffness_n_m1_5"], ca.if_else, ca.fmax)
     shapes_st = d["lateral_station_shapes"]
+    wall = d[WALL_CONTACT] * contact / radius
     generalized = ca.vertcat(
         d["vard_force_amplitude_n"]
         * ca.sin(2 * np.pi * d["vard_frequency_hz"] * t)
         * d["axial_vard"],
         omega**2 * ca.cos(omega * t) * d["lateral_eccentric_load"]
-        - ca.mtimes(shapes_st, contact * v_st / radius),
+        - ca.mtimes(shapes_st, wall * v_st),
         omega**2 * ca.sin(omega * t) * d["lateral_eccentric_load"]
-        - ca.mtimes(shapes_st, contact * w_st / radius),
+        - ca.mtimes(shapes_st, wall * w_st),
     )
 
     # Lagrange: d/dt(dT/dqd) = (d2T/dqd dqd) qdd + (d2T/dqd dq) qd, with T free of q here

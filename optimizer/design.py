@@ -27,6 +27,19 @@ class DesignVariable:
     upper: float
     baseline: float
     direction: np.ndarray
+    logarithmic: bool = False  # scaled on a log axis (a stiffness spanning decades)
+
+    def physical(self, z):
+        """The value at the unit coordinate z in [0, 1] (numbers or CasADi expressions)."""
+        if self.logarithmic:
+            return self.lower * (self.upper / self.lower) ** z
+        return self.lower + (self.upper - self.lower) * z
+
+    def unit(self, value: float) -> float:
+        """The unit coordinate of a value (inverse of `physical`)."""
+        if self.logarithmic:
+            return float(np.log(value / self.lower) / np.log(self.upper / self.lower))
+        return float((value - self.lower) / (self.upper - self.lower))
 
 
 def design_variables(request, model: BuiltModel, p0: np.ndarray) -> list[DesignVariable]:
@@ -41,7 +54,14 @@ def design_variables(request, model: BuiltModel, p0: np.ndarray) -> list[DesignV
         direction[offsets[key]] = 1.0
         out.append(
             DesignVariable(
-                key, key, None, bounds.min, bounds.max, float(p0[offsets[key]]), direction
+                key,
+                key,
+                None,
+                bounds.min,
+                bounds.max,
+                float(p0[offsets[key]]),
+                direction,
+                logarithmic=key == "shock_sub_stiffness_n_m",
             )
         )
     lengths = np.array([c.length_m for c in case.string])

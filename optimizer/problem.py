@@ -1,11 +1,23 @@
-"""The design problem in CasADi: contact severity through IDAS, resonance and bit-force constraints.
+"""The design problem in CasADi: wellbore penetration through IDAS, resonance and bit-force limits.
 
-Objective: `contact_severity_n` over the analysis window, the window integral of the total
-Hertzian force (an IDAS quadrature) divided by its length. Gradients are CasADi's exact
-derivatives through the modal reduction and IDAS's sensitivities, never finite
-differences. Resonance margins are disjunctive (a frequency may sit below or above an
-excitation): each start fixes every margin's side to where the start point lies, and the
-multi-start covers the combinations (`optimizer.solve`).
+Objective: a smooth formulation of `contact_severity_n`. The true severity (the mean total
+Hertz force of the analysis window) follows impacts, and its pathwise derivative is not the
+derivative of its trend (tests/optimizer: central differences do not converge). We minimise
+instead the *free-path severity* S: the same window mean of the Hertz force, summed over
+the stations, evaluated on the path the string takes when the wall does not push back
+(`wall_contact` 0). That path is smooth in the design, and S = 0 exactly when the true
+severity is 0 (without contact both paths are the same path), so the designs free of
+contact are the same set; among contact designs S measures how far the whirl would go
+through the wall (README: how the two rank on grids). The objective is log(1 + S / S_ref),
+S_ref the Hertz force of a 1 mm penetration, since S spans many decades.
+
+Gradients are CasADi's exact derivatives through the modal reduction and IDAS's forward
+sensitivities, never finite differences. Epigraph form: a variable t >= log(1 + S / S_ref)
+is minimised, so that the objective and the bit-force amplitude come from one integration
+(IPOPT evaluates the objective and constraints separately). Resonance margins are
+disjunctive (a frequency may sit below or above an excitation): each start fixes every
+margin's side to where the start point lies, and the multi-start covers the combinations
+(`optimizer.solve`).
 """
 
 from __future__ import annotations
@@ -78,9 +90,9 @@ class DesignProblem:
 
     variables: list[DesignVariable]
     margins: list[Margin]
-    evaluate: ca.Function  # x -> severity, amplitude, frequencies, gaps, supports
-    margin_gaps: ca.Function  # x -> (natural - excitation) / natural; no simulation
-    nlp: dict
+    response: ca.Function  # x -> free-path severity S (N), bit amplitude (N), objective
+    modal: ca.Function  # x -> frequencies (Hz), margin gaps, support heights (m); no IDAS
+    nlp: dict  # over z = [design scaled to [0, 1]; t], parameters = margin sides
     keep: list  # the callback must outlive the functions that call it
 
 
@@ -105,6 +117,9 @@ def _margins(ax_count: int, lat_count: int, harmonics, has_vard: bool) -> list[M
     return out
 
 
+REFERENCE_PENETRATION_M = 1e-3
+
+
 def build_problem(model: BuiltModel, request, p0: np.ndarray, variables) -> DesignProblem:
     """Build the NLP of a request over a built model (once per request)."""
     case, cons = request.case, request.constraints
@@ -115,7 +130,9 @@ def build_problem(model: BuiltModel, request, p0: np.ndarray, variables) -> Desi
     p = parameters_at(variables, ca.DM(p0), x)
     guess = EigenGuess(model.reducer, p0.size)
     g_l, g_a = guess(p)
-    data, reduced = model.symbolic_data(p, {"lateral_guess": g_l, "axial_guess": g_a})
+    data, reduced = model.symbolic_data(
+        p, {"lateral_guess": g_l, "axial_guess": g_a}, wall_contact=False
+    )
 
     start, end = sim.analysis_start_s, sim.duration_s
     integrator = model.grid_integrator(
@@ -126,7 +143,9 @@ def build_problem(model: BuiltModel, request, p0: np.ndarray, variables) -> Desi
     x0 = ca.vertcat(ca.MX.zeros(na), seed, ca.MX.zeros(nl + eq.coordinate_count))
     qf = integrator(x0=x0, p=data)["qf"]
     window = qf[:, 2] - qf[:, 1]
-    severity = window[0] / (end - start)
+    severity = window[0] / (end - start)  # free-path severity S, N
+    reference = float(np.mean(values["hertz_stiffness_n_m1_5"])) * REFERENCE_PENETRATION_M**1.5
+    objective = ca.log1p(severity / reference)
     amplitude = 2 / (end - start) * ca.sqrt(window[1] ** 2 + window[2] ** 2 + 1e-12)
 
     ax, lat = _frequencies(reduced, cons.resonance_modes, model.resolution.axial_modes)
@@ -143,33 +162,41 @@ def build_problem(model: BuiltModel, request, p0: np.ndarray, variables) -> Desi
         gaps.append((fn - fe) / fn)
     gaps = ca.vertcat(*gaps)
 
-    params = ca.MX.sym("params", len(margins) + 1)  # margin sides (+1 above, -1 below), scale
-    sides, scale = params[: len(margins)], params[-1]
-    g = [sides * gaps - cons.resonance_margin]
+    sides = ca.MX.sym("sides", len(margins))  # +1: natural above its excitation, -1 below
+    g = [objective, sides * gaps - cons.resonance_margin]
     if cons.min_bit_dynamic_amplitude_n:
         g.append(amplitude / cons.min_bit_dynamic_amplitude_n - 1)
     supports = reduced["support_heights_m"]
     g.append((supports[1:] - supports[:-1]) / cons.min_stabilizer_spacing_m - 1)
     g = ca.vertcat(*g)
 
-    lower = np.array([v.lower for v in variables])
-    span = np.array([v.upper for v in variables]) - lower
-    z = ca.MX.sym("z", len(variables))  # scaled design in [0, 1]
-    evaluate = ca.Function(
-        "evaluate",
-        [x],
-        [severity, amplitude, freqs, gaps, supports],
-        ["x"],
-        ["severity", "amplitude", "frequencies", "gaps", "supports"],
-    )
+    z = ca.MX.sym("z", len(variables))  # unit design coordinates in [0, 1]
     # forward mode: a few design directions through IDAS's forward sensitivities, rather
-    # than an adjoint sweep over the thousands of entries of the integrator's data vector;
-    # objective and constraints apart, so that the constraints' Jacobian integrates only
-    # when a constraint needs the simulation (the bit-force amplitude)
+    # than an adjoint sweep over the thousands of entries of the integrator's data vector
     ad = {"ad_weight": 0, "ad_weight_sp": 0}
-    objective = ca.Function("objective", [x], [severity], ad)
-    constraints = ca.Function("constraints", [x, params], [g], ad)
-    x_z = lower + span * z
-    nlp = {"x": z, "p": params, "f": objective(x_z) / scale, "g": constraints(x_z, params)}
-    margin_gaps = ca.Function("margin_gaps", [x], [gaps], ["x"], ["gaps"])
-    return DesignProblem(variables, margins, evaluate, margin_gaps, nlp, [guess])
+    # (t stays outside this function: as its input it would be one more direction)
+    constraints = ca.Function("constraints", [x, sides], [g], ad)
+    bound = ca.MX.sym("t")  # the epigraph variable
+    x_z = ca.vertcat(*[v.physical(z[i]) for i, v in enumerate(variables)])
+    g_z = constraints(x_z, sides)
+    nlp = {
+        "x": ca.vertcat(z, bound),
+        "p": sides,
+        "f": bound,
+        "g": ca.vertcat(bound - g_z[0], g_z[1:]),
+    }
+    response = ca.Function(
+        "response",
+        [x],
+        [severity, amplitude, objective],
+        ["x"],
+        ["severity", "amplitude", "objective"],
+    )
+    modal = ca.Function(
+        "modal",
+        [x],
+        [freqs, gaps, supports],
+        ["x"],
+        ["frequencies", "gaps", "supports"],
+    )
+    return DesignProblem(variables, margins, response, modal, nlp, [guess])

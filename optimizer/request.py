@@ -70,7 +70,13 @@ class Options(_Strict):
     max_iterations: int = Field(
         default=100, ge=1, le=1000, description="IPOPT iterations per start."
     )
-    starts: int = Field(default=4, ge=1, le=32, description="Multi-start count (count).")
+    starts: int = Field(
+        default=4,
+        ge=1,
+        le=32,
+        description="Most IPOPT starts (count); fewer when fewer screened points meet the "
+        "margins (optimizer/solve.py).",
+    )
     seed: int = Field(default=0, description="Seed of the start points after the first.")
 
 

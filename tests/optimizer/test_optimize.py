@@ -47,8 +47,9 @@ def test_cli_optimize_prints_json(tmp_path):
     assert "case" in out and "design" in out
 
 
-def test_optimized_case_resimulates_to_the_reported_severity():
-    """The optimized case document, simulated anew, gives the optimizer's severity (1 %)."""
+def test_optimized_case_resimulates_to_the_reported_severity(tmp_path):
+    """`bha simulate` of the optimized case document gives the reported severity (1 %),
+    and every margin of the request holds there."""
     doc = short_case(2.0, eccentricity_m=0.02)
     req = OptimizeRequest.model_validate(
         request(
@@ -59,9 +60,28 @@ def test_optimized_case_resimulates_to_the_reported_severity():
         )
     )
     result = optimize(req)
-    reported = result.starts[0].severity_n
     assert result.baseline["contact_severity_n"] > 0  # a design with wellbore contact
-    assert result.optimized["contact_severity_n"] == pytest.approx(reported, rel=0.01)
+    path = tmp_path / "optimized.json"
+    path.write_text(json.dumps(result.case))
+    run = subprocess.run(
+        [sys.executable, "-m", "service.cli", "simulate", str(path)],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    assert run.returncode == 0, run.stderr
+    resimulated = json.loads(run.stdout)
+    reported = result.optimized["contact_severity_n"]
+    assert resimulated["contact_severity_n"] == pytest.approx(reported, rel=0.01, abs=1e-6)
     assert result.case["string"][2]["axial_stiffness_n_m"] == pytest.approx(
         result.design["shock_sub_stiffness_n_m"]
     )
+    assert result.message.startswith("best of")  # a design that meets every constraint
+    assert len(result.margins) == 4  # axial 1 and lateral 1, against the VARD and rotary x5
+    assert all(m["satisfied"] for m in result.margins)
+    # the margins' frequencies are the full model's (the optimizer iterates on fewer modes)
+    lateral = resimulated["natural_frequencies_hz"]["lateral"][::2]
+    for m in result.margins:
+        if m["mode"].startswith("lateral"):
+            index = int(m["mode"].split()[1]) - 1
+            assert m["natural_frequency_hz"] == pytest.approx(lateral[index], rel=1e-5)
