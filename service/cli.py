@@ -1,9 +1,10 @@
-"""`bha` command line: modes and simulate a case document, optimize a request (JSON)."""
+"""`bha` command line: modes and simulate a case document, optimize a request (JSON), serve."""
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from pathlib import Path
 
@@ -31,7 +32,19 @@ def _parser() -> argparse.ArgumentParser:
     opt = sub.add_parser("optimize", help="choose shock sub, stabilizers, VARD frequency")
     opt.add_argument("request", type=Path, help="optimize request document (JSON)")
     opt.add_argument("-o", "--output", type=Path, help="write the result here, not stdout")
+    serve = sub.add_parser("serve", help="run the HTTP service (uvicorn)")
+    serve.add_argument("--host", default="127.0.0.1", help="address to listen on")
+    serve.add_argument("--port", type=int, default=8000, help="TCP port to listen on")
+    serve.add_argument(
+        "--workers", type=_count, default=None, help="job worker processes (env BHA_WORKERS)"
+    )
     return parser
+
+
+def _count(text: str) -> int:
+    if not text.isdigit():
+        raise argparse.ArgumentTypeError(f"must be a whole number of 0 or more (got {text!r})")
+    return int(text)
 
 
 def _write(document: dict, path: Path | None) -> None:
@@ -44,6 +57,8 @@ def _write(document: dict, path: Path | None) -> None:
 
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
+    if args.command == "serve":
+        return _serve(args)
     from model.analysis import run_modes, run_simulation  # heavy imports after parsing
 
     if args.command == "optimize":
@@ -77,6 +92,22 @@ def _optimize(args) -> int:
         return EXIT_INPUT
     _write(result.to_dict(), args.output)
     return 0 if result.status in ("optimal", "infeasible", "max_iterations") else 1
+
+
+def _serve(args) -> int:
+    import uvicorn
+
+    from service.settings import Settings, SettingsError
+
+    if args.workers is not None:
+        os.environ["BHA_WORKERS"] = str(args.workers)  # read by the app uvicorn imports
+    try:
+        Settings.from_env()  # refuse a bad BHA_* variable in one line, before uvicorn
+    except SettingsError as exc:
+        sys.stderr.write(f"bha: {exc}\n")
+        return EXIT_INPUT
+    uvicorn.run("service.app:app", host=args.host, port=args.port)
+    return 0
 
 
 if __name__ == "__main__":

@@ -1,0 +1,288 @@
+"""The HTTP service (FastAPI): simulate and modes at once, optimizations as queued jobs.
+
+`uvicorn service.app:app` or `bha serve`. Settings come from `BHA_*` variables
+(service/settings.py); jobs live in the database and run in worker processes
+(service/worker.py), started and stopped with the app.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import hmac
+import logging
+import threading
+from collections.abc import AsyncIterator
+from contextlib import asynccontextmanager
+from typing import Annotated, Any
+
+from fastapi import APIRouter, Depends, FastAPI, Path, Query, Request, Response
+from fastapi.middleware.cors import CORSMiddleware
+from fastapi.openapi.utils import get_openapi
+from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
+from pydantic.json_schema import models_json_schema
+from sqlalchemy import Engine
+
+from model.analysis import run_modes, run_simulation
+from model.schema import Case
+from optimizer.request import OptimizeRequest
+from service import documents, errors, store
+from service.schemas import Health, JobDetail, JobPage, JobStatus, detail, summary
+from service.settings import Settings
+from service.worker import WorkerPool
+
+log = logging.getLogger("uvicorn.error.bha")  # shown with uvicorn's own log lines
+
+_bearer = HTTPBearer(auto_error=False, description="A token of BHA_API_TOKENS, when set.")
+_ERRORS: dict[int | str, dict[str, Any]] = {
+    code: {"model": errors.ErrorBody, "description": text}
+    for code, text in (
+        (401, "Missing or wrong bearer token (only when BHA_API_TOKENS is set)."),
+        (422, "Invalid input; loc names the field."),
+    )
+}
+_JOB_ERRORS = {**_ERRORS, 404: {"model": errors.ErrorBody, "description": "No such job."}}
+_BODY_ERRORS = {
+    **_ERRORS,
+    413: {"model": errors.ErrorBody, "description": "Body over BHA_MAX_BODY_BYTES."},
+}
+
+
+def _settings(request: Request) -> Settings:
+    return request.app.state.settings
+
+
+def _engine(request: Request) -> Engine:
+    return request.app.state.engine
+
+
+SettingsDep = Annotated[Settings, Depends(_settings)]
+EngineDep = Annotated[Engine, Depends(_engine)]
+BodyDep = Annotated[bytes, Depends(documents.read_body)]
+JobId = Annotated[str, Path(description="Job id (32 hex digits).")]
+
+
+def require_token(
+    settings: SettingsDep,
+    credentials: Annotated[HTTPAuthorizationCredentials | None, Depends(_bearer)],
+) -> None:
+    """When BHA_API_TOKENS is set, a /v1 call needs 'Authorization: Bearer <token>'."""
+    if not settings.api_tokens:
+        return
+    token = credentials.credentials if credentials is not None else ""
+    if not any(hmac.compare_digest(token.encode(), t.encode()) for t in settings.api_tokens):
+        msg = "wrong bearer token" if token else "missing 'Authorization: Bearer <token>'"
+        raise errors.ApiError(
+            401, ["header", "Authorization"], msg, "unauthorized", {"WWW-Authenticate": "Bearer"}
+        )
+
+
+def _body_schema(name: str) -> dict[str, Any]:
+    schema = {"$ref": f"#/components/schemas/{name}"}
+    return {"requestBody": {"required": True, "content": {"application/json": {"schema": schema}}}}
+
+
+health = APIRouter()
+v1 = APIRouter(prefix="/v1", dependencies=[Depends(require_token)])
+
+
+@health.get("/healthz", operation_id="healthz", response_model=Health, tags=["service"])
+def healthz() -> Health:
+    """The service answers (no authentication)."""
+    return Health(status="ok")
+
+
+@v1.post(
+    "/simulate",
+    operation_id="simulate",
+    response_model=dict[str, Any],
+    responses=_BODY_ERRORS,
+    openapi_extra=_body_schema("Case"),
+    tags=["analysis"],
+)
+def simulate(raw: BodyDep, settings: SettingsDep, request: Request) -> dict[str, Any]:
+    """Simulate a case document: the result document of MODEL.md (contact, bit force, ...)."""
+    case = documents.read_case(raw, settings)
+    with request.app.state.model_lock:
+        result, _ = run_simulation(case)
+    return result.to_dict()
+
+
+@v1.post(
+    "/modes",
+    operation_id="modes",
+    response_model=dict[str, Any],
+    responses=_BODY_ERRORS,
+    openapi_extra=_body_schema("Case"),
+    tags=["analysis"],
+)
+def modes(raw: BodyDep, settings: SettingsDep, request: Request) -> dict[str, Any]:
+    """Natural frequencies (Hz), critical WOB (N), resonance margins and mode shapes."""
+    case = documents.read_case(raw, settings)
+    with request.app.state.model_lock:
+        return run_modes(case).to_dict()
+
+
+@v1.post(
+    "/optimize",
+    operation_id="optimize",
+    status_code=202,
+    response_model=JobDetail,
+    responses=_BODY_ERRORS,
+    openapi_extra=_body_schema("OptimizeRequest"),
+    tags=["jobs"],
+)
+def submit_optimize(
+    raw: BodyDep, settings: SettingsDep, engine: EngineDep, response: Response
+) -> JobDetail:
+    """Queue an optimization; 202 with the job and its Location (/v1/jobs/{id}).
+
+    A request identical to one already succeeded is answered from it at once
+    (status succeeded, ``cached_from`` its job id).
+    """
+    optimize_request = documents.read_optimize_request(raw, settings)
+    document = documents.canonical_json(optimize_request)
+    digest = documents.request_sha256(document)
+    cached = store.find_succeeded(engine, digest)
+    try:
+        job = store.create(
+            engine,
+            document,
+            digest,
+            starts_total=optimize_request.options.starts,
+            max_queued=settings.max_queued_jobs,
+            cached=cached,
+        )
+    except store.QueueFull as exc:
+        raise errors.ApiError(
+            422,
+            ["queue"],
+            f"the job queue is full ({exc.args[0]} jobs queued, BHA_MAX_QUEUED_JOBS = "
+            f"{settings.max_queued_jobs}); try again when some have run",
+            "queue_full",
+        ) from None
+    response.headers["Location"] = f"/v1/jobs/{job.id}"
+    return detail(job)
+
+
+@v1.get("/jobs", operation_id="list_jobs", response_model=JobPage, responses=_ERRORS, tags=["jobs"])
+def list_jobs(
+    engine: EngineDep,
+    limit: Annotated[int, Query(ge=1, le=500, description="Page size (count).")] = 50,
+    offset: Annotated[int, Query(ge=0, description="Jobs to skip (count).")] = 0,
+    status: Annotated[JobStatus | None, Query(description="Only jobs of this status.")] = None,
+) -> JobPage:
+    """Jobs newest first, one page at a time, with the total count."""
+    items, total = store.list_jobs(engine, limit, offset, status)
+    return JobPage(items=[summary(j) for j in items], total=total, limit=limit, offset=offset)
+
+
+def _found(job: store.Job | None, job_id: str) -> store.Job:
+    if job is None:
+        raise errors.ApiError(404, ["path", "job_id"], f"no job {job_id!r}", "not_found")
+    return job
+
+
+@v1.get(
+    "/jobs/{job_id}",
+    operation_id="get_job",
+    response_model=JobDetail,
+    responses=_JOB_ERRORS,
+    tags=["jobs"],
+)
+def get_job(job_id: JobId, engine: EngineDep) -> JobDetail:
+    """Status, progress, timestamps and, once finished, the result of a job."""
+    return detail(_found(store.get(engine, job_id), job_id))
+
+
+@v1.delete(
+    "/jobs/{job_id}",
+    operation_id="cancel_job",
+    response_model=JobDetail,
+    responses={
+        **_JOB_ERRORS,
+        409: {"model": errors.ErrorBody, "description": "The job already finished."},
+    },
+    tags=["jobs"],
+)
+def cancel_job(job_id: JobId, engine: EngineDep, response: Response) -> JobDetail:
+    """Cancel a job: a queued one at once (200), a running one within a poll (202)."""
+    before = _found(store.get(engine, job_id), job_id)
+    if before.status in store.FINISHED:
+        raise errors.ApiError(
+            409,
+            ["path", "job_id"],
+            f"job {job_id} already {before.status}; a finished job cannot be cancelled",
+            "job_finished",
+        )
+    job = _found(store.cancel(engine, job_id), job_id)
+    if job.status == "running":
+        response.status_code = 202
+    elif job.status != "cancelled":  # it finished between the two reads
+        raise errors.ApiError(
+            409,
+            ["path", "job_id"],
+            f"job {job_id} already {job.status}; a finished job cannot be cancelled",
+            "job_finished",
+        )
+    return detail(job)
+
+
+@asynccontextmanager
+async def _lifespan(app: FastAPI) -> AsyncIterator[None]:
+    settings: Settings = app.state.settings
+    engine = store.connect(settings.database_url)
+    counts = store.requeue_running(engine, settings.max_attempts)
+    if any(counts.values()):
+        log.info("jobs left running at the last stop: %s", counts)
+    pool = WorkerPool(settings)
+    pool.start()
+    app.state.engine = engine
+    try:
+        yield
+    finally:
+        await asyncio.to_thread(pool.stop)
+        engine.dispose()
+
+
+def _openapi(app: FastAPI) -> dict[str, Any]:
+    """The generated document, with the Case and OptimizeRequest body schemas added."""
+    if app.openapi_schema is None:
+        schema = get_openapi(
+            title=app.title, version=app.version, description=app.description, routes=app.routes
+        )
+        _, defs = models_json_schema(
+            [(Case, "validation"), (OptimizeRequest, "validation")],
+            ref_template="#/components/schemas/{model}",
+        )
+        schema.setdefault("components", {}).setdefault("schemas", {}).update(defs["$defs"])
+        app.openapi_schema = schema
+    return app.openapi_schema
+
+
+def create_app(settings: Settings | None = None) -> FastAPI:
+    """The service app; ``settings`` default to the `BHA_*` environment."""
+    settings = Settings.from_env() if settings is None else settings
+    app = FastAPI(
+        title="BHA vibration service",
+        version="1",
+        description="Drillstring BHA vibration model and design optimizer (SI units).",
+        lifespan=_lifespan,
+    )
+    app.state.settings = settings
+    app.state.model_lock = threading.Lock()  # one model evaluation at a time per process
+    errors.install(app)
+    if settings.cors_origins:
+        app.add_middleware(
+            CORSMiddleware,
+            allow_origins=list(settings.cors_origins),
+            allow_methods=["GET", "POST", "DELETE"],
+            allow_headers=["Authorization", "Content-Type"],
+            expose_headers=["Location"],
+        )
+    app.include_router(health)
+    app.include_router(v1)
+    app.openapi = lambda: _openapi(app)  # type: ignore[method-assign]
+    return app
+
+
+app = create_app()

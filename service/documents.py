@@ -1,0 +1,123 @@
+"""Request documents at the edge: the body read under its size limit, decoded, validated.
+
+The case goes through model.schema (the CLI's own validation and messages); the service
+adds its limits on simulated time and mode count.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from typing import Any
+
+from fastapi import Request
+
+from model.schema import Case, parse_case
+from optimizer.request import OptimizeRequest
+from service.errors import ApiError, Loc
+from service.settings import Settings
+
+
+def _too_large(limit: int) -> ApiError:
+    return ApiError(
+        413,
+        ["body"],
+        f"request body larger than {limit} bytes (BHA_MAX_BODY_BYTES)",
+        "body_too_large",
+    )
+
+
+async def read_body(request: Request) -> bytes:
+    """The request body, refused (413) past ``max_body_bytes`` before it is all read."""
+    limit = request.app.state.settings.max_body_bytes
+    declared = request.headers.get("content-length", "")
+    if declared.isdigit() and int(declared) > limit:
+        raise _too_large(limit)
+    chunks, size = [], 0
+    async for chunk in request.stream():
+        size += len(chunk)
+        if size > limit:
+            raise _too_large(limit)
+        chunks.append(chunk)
+    return b"".join(chunks)
+
+
+class _DuplicateKey(ValueError):
+    pass
+
+
+def _no_duplicates(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
+    result: dict[str, Any] = {}
+    for key, value in pairs:
+        if key in result:
+            raise _DuplicateKey(key)
+        result[key] = value
+    return result
+
+
+def decode_json(raw: bytes) -> Any:
+    """JSON text of the body; a 422 at ['body'] saying where the JSON is broken."""
+    try:
+        return json.loads(raw, object_pairs_hook=_no_duplicates)
+    except json.JSONDecodeError as exc:
+        msg = f"invalid JSON at line {exc.lineno}, column {exc.colno}: {exc.msg}"
+    except _DuplicateKey as exc:
+        msg = f"invalid JSON: duplicate key {exc.args[0]!r}"
+    except UnicodeDecodeError as exc:
+        msg = f"not UTF-8 text: {exc.reason}"
+    raise ApiError(422, ["body"], msg, "json_invalid")
+
+
+def read_case(raw: bytes, settings: Settings) -> Case:
+    """The case document of a body, validated (CaseError) and within the service limits."""
+    data = decode_json(raw)
+    if not isinstance(data, dict):
+        raise ApiError(422, ["body"], "must be a JSON object (a case document)", "dict_type")
+    case = parse_case(data)
+    check_limits(case, settings, ["body"])
+    return case
+
+
+def read_optimize_request(raw: bytes, settings: Settings) -> OptimizeRequest:
+    """The optimize request of a body, validated (ValidationError) and within the limits."""
+    data = decode_json(raw)
+    if not isinstance(data, dict):
+        raise ApiError(
+            422, ["body"], "must be a JSON object (an optimize request document)", "dict_type"
+        )
+    request = OptimizeRequest.model_validate(data)
+    check_limits(request.case, settings, ["body", "case"])
+    return request
+
+
+def check_limits(case: Case, settings: Settings, prefix: Loc) -> None:
+    """Refuse (422) a case longer or with more modes than this service runs."""
+    sim = case.simulation
+    if sim.duration_s > settings.max_duration_s:
+        raise ApiError(
+            422,
+            [*prefix, "simulation", "duration_s"],
+            f"at most {settings.max_duration_s:g} s on this service (BHA_MAX_DURATION_S); "
+            f"got {sim.duration_s:g} s",
+            "limit_exceeded",
+        )
+    modes = sim.axial_modes + sim.lateral_modes
+    if modes > settings.max_modes:
+        raise ApiError(
+            422,
+            [*prefix, "simulation", "lateral_modes"],
+            f"axial_modes + lateral_modes must be at most {settings.max_modes} on this "
+            f"service (BHA_MAX_MODES); got {sim.axial_modes} + {sim.lateral_modes} = {modes}",
+            "limit_exceeded",
+        )
+
+
+def canonical_json(request: OptimizeRequest) -> dict:
+    """The validated request as plain JSON data (defaults filled in)."""
+    return request.model_dump(mode="json")
+
+
+def request_sha256(document: dict) -> str:
+    """SHA-256 of the canonical JSON (sorted keys, no spaces) of a request document."""
+    text = json.dumps(document, sort_keys=True, separators=(",", ":"), allow_nan=False)
+    return hashlib.sha256(text.encode()).hexdigest()

@@ -1,0 +1,127 @@
+"""Error bodies of the service: {"detail": [{"loc": [...], "msg": "...", "type": "..."}]}.
+
+Every 4xx names the part of the request that is wrong in ``loc`` (``body`` and the field
+path, ``path``, ``query`` or ``header`` and the parameter, or ``queue``).
+"""
+
+from __future__ import annotations
+
+import re
+from typing import Any
+
+from fastapi import FastAPI, Request
+from fastapi.exceptions import RequestValidationError
+from fastapi.responses import JSONResponse
+from pydantic import BaseModel, Field, ValidationError
+from starlette.exceptions import HTTPException as StarletteHTTPException
+
+from model.schema import CaseError, validation_issues
+
+Loc = list[str | int]
+
+_PATH_PREFIX = re.compile(r"^([A-Za-z_]\w*(?:\[\d+\]|\.[A-Za-z_]\w*)*): ")
+_PATH_PART = re.compile(r"\[(\d+)\]|\.?([A-Za-z_]\w*)")
+
+
+class ErrorItem(BaseModel):
+    loc: Loc = Field(
+        description="Where the problem is: 'body' then the field path (list indices as "
+        "integers), or 'path', 'query', 'header' and the parameter name, or 'queue'."
+    )
+    msg: str = Field(description="What is wrong, in words (units as in the field name).")
+    type: str = Field(description="Error type (pydantic's, or the service's own).")
+
+
+class ErrorBody(BaseModel):
+    detail: list[ErrorItem] = Field(description="Every problem found in the request.")
+
+
+class ApiError(Exception):
+    """An error response: status code, one located message, optional headers."""
+
+    def __init__(
+        self,
+        status_code: int,
+        loc: Loc,
+        msg: str,
+        kind: str,
+        headers: dict[str, str] | None = None,
+    ) -> None:
+        super().__init__(msg)
+        self.status_code = status_code
+        self.items = [{"loc": list(loc), "msg": msg, "type": kind}]
+        self.headers = headers
+
+
+def field_loc(path: str) -> Loc:
+    """A field path as a loc: 'string[3].outer_diameter_m' -> ['string', 3, 'outer_diameter_m']."""
+    return [int(index) if index else name for index, name in _PATH_PART.findall(path)]
+
+
+def validation_items(error: ValidationError, prefix: Loc) -> list[dict[str, Any]]:
+    """A pydantic ValidationError of a document as error items, in the schema's own words."""
+    items = []
+    for raw, issue in zip(error.errors(include_url=False), validation_issues(error), strict=True):
+        loc = field_loc(issue.field) if raw["loc"] else []  # [] : the document itself
+        items.append({"loc": [*prefix, *loc], "msg": issue.message, "type": issue.type})
+    return items
+
+
+def case_error_items(error: CaseError, prefix: Loc) -> list[dict[str, Any]]:
+    """A CaseError ('field.path: reason', or a JSON error of the whole body) as items."""
+    if error.issues:
+        return [
+            {"loc": [*prefix, *field_loc(i.field)], "msg": i.message, "type": i.type}
+            for i in error.issues
+        ]
+    text = str(error)
+    match = _PATH_PREFIX.match(text)
+    if match:
+        return [
+            {
+                "loc": [*prefix, *field_loc(match.group(1))],
+                "msg": text[match.end() :],
+                "type": "value_error",
+            }
+        ]
+    return [{"loc": list(prefix), "msg": text, "type": "value_error"}]
+
+
+def _body(items: list[dict[str, Any]]) -> dict[str, Any]:
+    return {"detail": items}
+
+
+async def _api_error(_request: Request, exc: ApiError) -> JSONResponse:
+    return JSONResponse(_body(exc.items), status_code=exc.status_code, headers=exc.headers)
+
+
+async def _request_validation(_request: Request, exc: RequestValidationError) -> JSONResponse:
+    items = [
+        {"loc": list(e.get("loc", [])), "msg": e.get("msg", ""), "type": e.get("type", "")}
+        for e in exc.errors()
+    ]
+    return JSONResponse(_body(items), status_code=422)
+
+
+async def _validation(_request: Request, exc: ValidationError) -> JSONResponse:
+    return JSONResponse(_body(validation_items(exc, ["body"])), status_code=422)
+
+
+async def _case_error(_request: Request, exc: CaseError) -> JSONResponse:
+    return JSONResponse(_body(case_error_items(exc, ["body"])), status_code=422)
+
+
+async def _http(_request: Request, exc: StarletteHTTPException) -> JSONResponse:
+    detail = exc.detail
+    if not isinstance(detail, list):
+        detail = [{"loc": ["path"], "msg": str(detail), "type": "http_error"}]
+    return JSONResponse(_body(detail), status_code=exc.status_code, headers=exc.headers)
+
+
+def install(app: FastAPI) -> None:
+    """Register the handlers that give every error this body shape."""
+    app.add_exception_handler(ApiError, _api_error)
+    app.add_exception_handler(RequestValidationError, _request_validation)
+    app.add_exception_handler(ValidationError, _validation)
+    app.add_exception_handler(CaseError, _case_error)
+    app.add_exception_handler(StarletteHTTPException, _http)

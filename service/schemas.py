@@ -1,0 +1,90 @@
+"""Response documents of the service (pydantic v2); every field says its unit."""
+
+from __future__ import annotations
+
+from typing import Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field
+
+from service.store import Job
+
+JobStatus = Literal["queued", "running", "succeeded", "failed", "cancelled"]
+
+
+class _Response(BaseModel):
+    model_config = ConfigDict(frozen=True)
+
+
+class Health(_Response):
+    status: Literal["ok"] = Field(description="'ok' when the service answers (text).")
+
+
+class Progress(_Response):
+    starts_total: int = Field(description="Optimizer starts the job runs (count).")
+    starts_done: int = Field(description="Optimizer starts finished (count).")
+    fraction: float = Field(description="starts_done / starts_total (ratio, 0 to 1).")
+
+
+class JobSummary(_Response):
+    id: str = Field(description="Job id (32 hex digits).")
+    kind: Literal["optimize"] = Field(description="What the job runs (text).")
+    status: JobStatus = Field(description="queued, running, succeeded, failed or cancelled (text).")
+    progress: Progress = Field(description="How far the job is (counts and ratio).")
+    attempts: int = Field(
+        description="Times a worker started the job (count); re-queued after a restart."
+    )
+    cancel_requested: bool = Field(
+        description="A cancellation was asked for; a running job stops on the next poll."
+    )
+    created_at: str = Field(description="When the job was accepted, ISO 8601 UTC.")
+    started_at: str | None = Field(description="When the current run started, ISO 8601 UTC.")
+    finished_at: str | None = Field(description="When the job finished, ISO 8601 UTC.")
+    error: str | None = Field(description="Why the job failed (text); null otherwise.")
+    cached_from: str | None = Field(
+        description="Id of the succeeded job with the identical request whose result this "
+        "job carries (no new run); null when the job ran itself."
+    )
+    request_sha256: str = Field(
+        description="SHA-256 of the canonical JSON of the validated request (hex)."
+    )
+
+
+class JobDetail(JobSummary):
+    result: dict[str, Any] | None = Field(
+        description="The optimization result (optimizer/solve.py OptimizationResult, SI "
+        "units as named in its fields) once the job finished with one; null otherwise."
+    )
+
+
+class JobPage(_Response):
+    items: list[JobSummary] = Field(description="The jobs of this page, newest first.")
+    total: int = Field(description="Jobs matching the query, over all pages (count).")
+    limit: int = Field(description="Page size asked for (count).")
+    offset: int = Field(description="Jobs skipped before this page (count).")
+
+
+def summary(job: Job) -> dict[str, Any]:
+    """The JobSummary fields of a stored job."""
+    total = max(job.starts_total, 1)
+    return {
+        "id": job.id,
+        "kind": job.kind,
+        "status": job.status,
+        "progress": {
+            "starts_total": job.starts_total,
+            "starts_done": job.starts_done,
+            "fraction": job.starts_done / total,
+        },
+        "attempts": job.attempts,
+        "cancel_requested": job.cancel_requested,
+        "created_at": job.created_at,
+        "started_at": job.started_at,
+        "finished_at": job.finished_at,
+        "error": job.error,
+        "cached_from": job.cached_from,
+        "request_sha256": job.request_sha256,
+    }
+
+
+def detail(job: Job) -> JobDetail:
+    return JobDetail(**summary(job), result=job.result)

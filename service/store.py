@@ -1,0 +1,331 @@
+"""The job store: one SQLAlchemy Core table and the status transitions of a job.
+
+Statuses: queued -> running -> succeeded | failed | cancelled (queued -> cancelled too).
+Every transition is one UPDATE guarded by the status it leaves, so API and worker
+processes sharing the database never both move a job.
+"""
+
+from __future__ import annotations
+
+import json
+import uuid
+from dataclasses import dataclass
+from datetime import UTC, datetime
+from pathlib import Path
+from typing import Any
+
+from sqlalchemy import (
+    Boolean,
+    Column,
+    Engine,
+    Integer,
+    MetaData,
+    String,
+    Table,
+    Text,
+    create_engine,
+    event,
+    func,
+    select,
+)
+from sqlalchemy.engine import make_url
+
+FINISHED = ("succeeded", "failed", "cancelled")
+
+metadata = MetaData()
+
+jobs = Table(
+    "jobs",
+    metadata,
+    Column("seq", Integer, primary_key=True, autoincrement=True),  # queue order
+    Column("id", String(32), nullable=False, unique=True),
+    Column("kind", String(16), nullable=False),
+    Column("status", String(16), nullable=False, index=True),
+    Column("request", Text, nullable=False),  # canonical JSON of the validated request
+    Column("request_sha256", String(64), nullable=False, index=True),
+    Column("result", Text),  # JSON, when finished with a result
+    Column("error", Text),  # reason of a failure
+    Column("cached_from", String(32)),  # id of the succeeded job whose result this is
+    Column("attempts", Integer, nullable=False, default=0),
+    Column("cancel_requested", Boolean, nullable=False, default=False),
+    Column("starts_total", Integer, nullable=False, default=1),
+    Column("starts_done", Integer, nullable=False, default=0),
+    Column("created_at", String(32), nullable=False),
+    Column("started_at", String(32)),
+    Column("finished_at", String(32)),
+)
+
+
+class QueueFull(Exception):
+    """The number of queued jobs reached the limit."""
+
+
+@dataclass(frozen=True)
+class Job:
+    """One row of the job table, with the JSON columns decoded."""
+
+    id: str
+    kind: str
+    status: str
+    request: dict
+    request_sha256: str
+    result: dict | None
+    error: str | None
+    cached_from: str | None
+    attempts: int
+    cancel_requested: bool
+    starts_total: int
+    starts_done: int
+    created_at: str
+    started_at: str | None
+    finished_at: str | None
+
+
+def now() -> str:
+    """The current time, ISO 8601 UTC with milliseconds ('2025-01-02T03:04:05.678Z')."""
+    return datetime.now(UTC).isoformat(timespec="milliseconds").replace("+00:00", "Z")
+
+
+def connect(url: str) -> Engine:
+    """An engine on ``url`` with the table created; a SQLite file's folder is created too."""
+    parsed = make_url(url)
+    sqlite = parsed.get_backend_name() == "sqlite"
+    if sqlite and parsed.database not in (None, "", ":memory:"):
+        Path(parsed.database).parent.mkdir(parents=True, exist_ok=True)
+    engine = create_engine(url)
+    if sqlite:
+        event.listen(engine, "connect", _sqlite_pragmas)
+    metadata.create_all(engine)
+    return engine
+
+
+def _sqlite_pragmas(dbapi_connection: Any, _record: Any) -> None:
+    # Readers never block the writer (WAL); a writer waits for another instead of failing.
+    cursor = dbapi_connection.cursor()
+    cursor.execute("PRAGMA journal_mode=WAL")
+    cursor.execute("PRAGMA busy_timeout=10000")
+    cursor.close()
+
+
+def _job(row: Any) -> Job:
+    data = dict(row._mapping)
+    data.pop("seq", None)
+    data["request"] = json.loads(data["request"])
+    data["result"] = None if data["result"] is None else json.loads(data["result"])
+    data["cancel_requested"] = bool(data["cancel_requested"])
+    return Job(**data)
+
+
+def create(
+    engine: Engine,
+    request: dict,
+    request_sha256: str,
+    *,
+    kind: str = "optimize",
+    starts_total: int = 1,
+    max_queued: int | None = None,
+    cached: Job | None = None,
+) -> Job:
+    """Insert a queued job, or with ``cached`` a job already succeeded with its result.
+
+    Raises QueueFull when ``max_queued`` jobs are queued already (not for a cached job).
+    """
+    stamp = now()
+    values: dict[str, Any] = {
+        "id": uuid.uuid4().hex,
+        "kind": kind,
+        "status": "queued",
+        "request": json.dumps(request, sort_keys=True, allow_nan=False),
+        "request_sha256": request_sha256,
+        "attempts": 0,
+        "cancel_requested": False,
+        "starts_total": starts_total,
+        "starts_done": 0,
+        "created_at": stamp,
+    }
+    if cached is not None:
+        values.update(
+            status="succeeded",
+            result=json.dumps(cached.result, allow_nan=False),
+            cached_from=cached.cached_from or cached.id,
+            starts_done=starts_total,
+            started_at=stamp,
+            finished_at=stamp,
+        )
+    with engine.begin() as conn:
+        if cached is None and max_queued is not None:
+            queued = conn.execute(
+                select(func.count()).select_from(jobs).where(jobs.c.status == "queued")
+            ).scalar_one()
+            if queued >= max_queued:
+                raise QueueFull(queued)
+        conn.execute(jobs.insert().values(**values))
+        row = conn.execute(select(jobs).where(jobs.c.id == values["id"])).one()
+    return _job(row)
+
+
+def get(engine: Engine, job_id: str) -> Job | None:
+    with engine.connect() as conn:
+        row = conn.execute(select(jobs).where(jobs.c.id == job_id)).first()
+    return None if row is None else _job(row)
+
+
+def list_jobs(
+    engine: Engine, limit: int, offset: int, status: str | None = None
+) -> tuple[list[Job], int]:
+    """Jobs newest first, one page of ``limit`` from ``offset``, and the total count."""
+    where = [] if status is None else [jobs.c.status == status]
+    with engine.connect() as conn:
+        total = conn.execute(select(func.count()).select_from(jobs).where(*where)).scalar_one()
+        rows = conn.execute(
+            select(jobs).where(*where).order_by(jobs.c.seq.desc()).limit(limit).offset(offset)
+        ).all()
+    return [_job(row) for row in rows], total
+
+
+def find_succeeded(engine: Engine, request_sha256: str) -> Job | None:
+    """The oldest succeeded job of this request hash (its result is the cache)."""
+    with engine.connect() as conn:
+        row = conn.execute(
+            select(jobs)
+            .where(jobs.c.request_sha256 == request_sha256, jobs.c.status == "succeeded")
+            .order_by(jobs.c.seq)
+            .limit(1)
+        ).first()
+    return None if row is None else _job(row)
+
+
+def claim_next(engine: Engine) -> Job | None:
+    """Move the oldest queued job to running (one atomic UPDATE); None when none is queued."""
+    oldest = select(func.min(jobs.c.seq)).where(jobs.c.status == "queued").scalar_subquery()
+    statement = (
+        jobs.update()
+        .where(jobs.c.seq == oldest, jobs.c.status == "queued")
+        .values(status="running", attempts=jobs.c.attempts + 1, started_at=now())
+        .returning(*jobs.c)
+    )
+    with engine.begin() as conn:
+        row = conn.execute(statement).first()
+    return None if row is None else _job(row)
+
+
+def _running(job: Job):
+    # Writes of a worker count only for its own attempt: a job re-queued meanwhile is not its.
+    return (jobs.c.id == job.id, jobs.c.status == "running", jobs.c.attempts == job.attempts)
+
+
+def _update(engine: Engine, where: tuple, **values: Any) -> bool:
+    with engine.begin() as conn:
+        return conn.execute(jobs.update().where(*where).values(**values)).rowcount == 1
+
+
+def finish(engine: Engine, job: Job, result: dict) -> bool:
+    """Mark the claimed ``job`` succeeded with ``result``; False if it is no longer ours."""
+    text = json.dumps(result, allow_nan=False)
+    return _update(
+        engine,
+        _running(job),
+        status="succeeded",
+        result=text,
+        starts_done=jobs.c.starts_total,
+        finished_at=now(),
+    )
+
+
+def finish_cached(engine: Engine, job: Job, source: Job) -> bool:
+    """Mark the claimed ``job`` succeeded with the result of ``source`` (same request hash)."""
+    return _update(
+        engine,
+        _running(job),
+        status="succeeded",
+        result=json.dumps(source.result, allow_nan=False),
+        cached_from=source.cached_from or source.id,
+        starts_done=jobs.c.starts_total,
+        finished_at=now(),
+    )
+
+
+def set_progress(engine: Engine, job: Job, starts_done: int) -> bool:
+    """Record how many optimizer starts the claimed ``job`` has finished."""
+    return _update(engine, _running(job), starts_done=starts_done)
+
+
+def fail(engine: Engine, job: Job, reason: str, result: dict | None = None) -> bool:
+    """Mark the claimed ``job`` failed with ``reason`` (and a result, when there is one)."""
+    text = None if result is None else json.dumps(result, allow_nan=False)
+    return _update(
+        engine, _running(job), status="failed", error=reason, result=text, finished_at=now()
+    )
+
+
+def mark_cancelled(engine: Engine, job: Job) -> bool:
+    """Mark the claimed ``job`` cancelled (its run was stopped on request)."""
+    return _update(engine, _running(job), status="cancelled", finished_at=now())
+
+
+def release(engine: Engine, job: Job) -> bool:
+    """Give the claimed ``job`` back to the queue (worker shutdown); the attempt is not counted."""
+    return _update(
+        engine,
+        _running(job),
+        status="queued",
+        attempts=jobs.c.attempts - 1,
+        started_at=None,
+    )
+
+
+def cancel_requested(engine: Engine, job_id: str) -> bool:
+    with engine.connect() as conn:
+        value = conn.execute(
+            select(jobs.c.cancel_requested).where(jobs.c.id == job_id)
+        ).scalar_one_or_none()
+    return bool(value)
+
+
+def cancel(engine: Engine, job_id: str) -> Job | None:
+    """Cancel a job: a queued one at once, a running one on the worker's next poll.
+
+    Returns the job after the request (None if unknown); a finished job is unchanged.
+    """
+    stamp = now()
+    with engine.begin() as conn:
+        conn.execute(
+            jobs.update()
+            .where(jobs.c.id == job_id, jobs.c.status == "queued")
+            .values(status="cancelled", cancel_requested=True, finished_at=stamp)
+        )
+        conn.execute(
+            jobs.update()
+            .where(jobs.c.id == job_id, jobs.c.status == "running")
+            .values(cancel_requested=True)
+        )
+    return get(engine, job_id)
+
+
+def requeue_running(engine: Engine, max_attempts: int) -> dict[str, int]:
+    """At startup: jobs left running go back to the queue, or fail after ``max_attempts``.
+
+    A running job whose cancellation was requested becomes cancelled. Returns the counts.
+    """
+    stamp = now()
+    running = (jobs.c.status == "running",)
+    with engine.begin() as conn:
+        cancelled = conn.execute(
+            jobs.update()
+            .where(*running, jobs.c.cancel_requested.is_(True))
+            .values(status="cancelled", finished_at=stamp)
+        ).rowcount
+        failed = conn.execute(
+            jobs.update()
+            .where(*running, jobs.c.attempts >= max_attempts)
+            .values(
+                status="failed",
+                finished_at=stamp,
+                error=f"interrupted {max_attempts} times (the service stopped while it ran); "
+                "not retried",
+            )
+        ).rowcount
+        requeued = conn.execute(
+            jobs.update().where(*running).values(status="queued", started_at=None)
+        ).rowcount
+    return {"requeued": requeued, "failed": failed, "cancelled": cancelled}

@@ -1,0 +1,189 @@
+"""Job worker processes: claim a queued job, run it in a child process, record the outcome.
+
+Each job runs in its own child (multiprocessing, spawn), so a cancellation terminates it
+and a crash of the optimizer never takes the worker down. The worker polls the child,
+the job's cancel flag, its stop event and its parent every ``poll_interval_s``.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import multiprocessing
+import os
+import signal
+import threading
+import time
+from multiprocessing.connection import Connection
+from typing import Any
+
+from sqlalchemy.exc import SQLAlchemyError
+
+from service import store
+from service.settings import Settings
+
+log = logging.getLogger("bha.worker")
+
+SPAWN = multiprocessing.get_context("spawn")
+ACCEPTED_STATUSES = ("optimal", "max_iterations", "infeasible")
+
+
+class WorkerPool:
+    """``settings.workers`` worker processes on the job queue, started and stopped together."""
+
+    def __init__(self, settings: Settings) -> None:
+        self.settings = settings
+        self.stop_event = SPAWN.Event()
+        self.processes: list[Any] = []
+
+    def start(self) -> None:
+        for n in range(self.settings.workers):
+            process = SPAWN.Process(
+                target=run_worker,
+                args=(self.settings, self.stop_event, os.getpid()),
+                name=f"bha-worker-{n}",
+            )
+            process.start()
+            self.processes.append(process)
+
+    def stop(self, timeout_s: float = 10.0) -> None:
+        """Ask every worker to stop (a running job goes back to the queue) and wait."""
+        self.stop_event.set()
+        deadline = time.monotonic() + timeout_s
+        for process in self.processes:
+            process.join(max(0.1, deadline - time.monotonic()))
+            if process.is_alive():
+                process.terminate()
+                process.join(2.0)
+        self.processes.clear()
+
+
+def run_worker(settings: Settings, stop_event: Any, parent_pid: int) -> None:
+    """The worker loop (its own process): claim, run, record, until stopped or orphaned."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # the service stops us through stop_event
+    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(levelname)s %(name)s %(message)s")
+    engine = store.connect(settings.database_url)
+
+    def stopping() -> bool:
+        return stop_event.is_set() or os.getppid() != parent_pid
+
+    try:
+        while not stopping():
+            try:
+                busy = _next_job(engine, settings, stopping)
+            except SQLAlchemyError:  # e.g. the database busy for too long: try again later
+                log.exception("job store error; retrying")
+                busy = False
+            if not busy:
+                stop_event.wait(settings.poll_interval_s)
+    finally:
+        engine.dispose()
+
+
+def _next_job(engine: Any, settings: Settings, stopping: Any) -> bool:
+    """Claim and run the oldest queued job; False when the queue is empty."""
+    job = store.claim_next(engine)
+    if job is None:
+        return False
+    cached = store.find_succeeded(engine, job.request_sha256)
+    if cached is not None:  # an identical request succeeded since this one was queued
+        store.finish_cached(engine, job, cached)
+        log.info("job %s: succeeded (result of job %s)", job.id, cached.id)
+        return True
+    log.info("job %s: running (attempt %d)", job.id, job.attempts)
+    outcome = run_job(engine, job, settings.poll_interval_s, stopping)
+    log.info("job %s: %s", job.id, outcome)
+    return True
+
+
+def run_job(engine: Any, job: store.Job, poll_s: float, stopping: Any) -> str:
+    """Run one claimed job in a child process and record the outcome; returns it in words."""
+    receiver, sender = SPAWN.Pipe(duplex=False)
+    child = SPAWN.Process(
+        target=_execute,
+        args=(json.dumps(job.request), sender, os.getpid()),
+        name=f"bha-job-{job.id}",
+    )
+    child.start()
+    sender.close()  # the child holds the only sending end: EOF when it exits
+    try:
+        while True:
+            if receiver.poll(poll_s):
+                try:
+                    kind, payload = receiver.recv()
+                except EOFError:
+                    child.join(5.0)
+                    reason = f"the job process ended without a result (exit code {child.exitcode})"
+                    store.fail(engine, job, reason)
+                    return f"failed: {reason}"
+                if kind == "progress":
+                    store.set_progress(engine, job, payload)
+                    continue
+                child.join(5.0)
+                return _record(engine, job, kind, payload)
+            if store.cancel_requested(engine, job.id):
+                _stop(child)
+                store.mark_cancelled(engine, job)
+                return "cancelled"
+            if stopping():
+                _stop(child)
+                store.release(engine, job)  # the next start of the service runs it again
+                return "released to the queue (worker stopping)"
+    finally:
+        receiver.close()
+        if child.is_alive():
+            _stop(child)
+
+
+def _stop(child: Any) -> None:
+    child.terminate()
+    child.join(5.0)
+    if child.is_alive():
+        child.kill()
+        child.join(5.0)
+
+
+def _record(engine: Any, job: store.Job, kind: str, payload: Any) -> str:
+    if kind == "error":
+        store.fail(engine, job, payload)
+        return f"failed: {payload}"
+    result = json.loads(payload)
+    status = result.get("status")
+    if status in ACCEPTED_STATUSES:
+        store.finish(engine, job, result)
+        return f"succeeded ({status})"
+    reason = f"optimization {status}: {result.get('message', '')}".strip()
+    store.fail(engine, job, reason, result)
+    return f"failed: {reason}"
+
+
+def _execute(request_json: str, sender: Connection, worker_pid: int) -> None:
+    """The job process: validate the request, optimize, send ('progress', starts done)
+    after each start, then ('ok', JSON) or ('error', why)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    threading.Thread(target=_exit_when_orphaned, args=(worker_pid,), daemon=True).start()
+    from model.schema import CaseError
+    from optimizer.request import OptimizeRequest
+    from optimizer.solve import optimize
+
+    def progress(starts_done: int) -> None:
+        sender.send(("progress", starts_done))
+
+    try:
+        request = OptimizeRequest.model_validate_json(request_json)
+        result = optimize(request, progress).to_dict()
+        message: tuple[str, str] = ("ok", json.dumps(result, allow_nan=False))
+    except CaseError as exc:
+        message = ("error", str(exc))
+    except ValueError as exc:  # e.g. a result that is not finite JSON
+        message = ("error", f"{type(exc).__name__}: {exc}")
+    except Exception as exc:  # any optimizer crash is the failure of this job
+        message = ("error", f"internal error: {type(exc).__name__}: {exc}")
+    sender.send(message)
+    sender.close()
+
+
+def _exit_when_orphaned(worker_pid: int) -> None:
+    while os.getppid() == worker_pid:
+        time.sleep(1.0)
+    os._exit(1)

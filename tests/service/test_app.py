@@ -1,0 +1,171 @@
+"""The HTTP service in process (TestClient): validation, limits, auth, the job endpoints."""
+
+from __future__ import annotations
+
+import copy
+import json
+
+import pytest
+
+from tests.optimizer.requests import short_case
+from tests.service.conftest import optimize_request
+
+
+def _locs(response) -> list[list]:
+    return [item["loc"] for item in response.json()["detail"]]
+
+
+def test_healthz_and_openapi(client):
+    assert client.get("/healthz").json() == {"status": "ok"}
+    doc = client.get("/openapi.json").json()
+    assert {"/v1/simulate", "/v1/modes", "/v1/optimize", "/v1/jobs", "/v1/jobs/{job_id}"} <= set(
+        doc["paths"]
+    )
+    schemas = doc["components"]["schemas"]
+    assert {"Case", "OptimizeRequest", "JobDetail", "ErrorBody"} <= set(schemas)
+    for name in ("JobSummary", "JobDetail", "JobPage", "Progress", "ErrorItem"):
+        for field, spec in schemas[name]["properties"].items():
+            assert spec.get("description"), f"{name}.{field} has no description"
+
+
+def test_simulate_returns_the_result_document(client):
+    response = client.post("/v1/simulate", json=short_case(1.0))
+    assert response.status_code == 200, response.text
+    doc = response.json()
+    assert doc["success"] and isinstance(doc["contact_severity_n"], float)
+    assert {"natural_frequencies_hz", "contact", "bit_force", "resonance"} <= set(doc)
+
+
+def _edited(edit) -> dict:
+    doc = copy.deepcopy(short_case(1.0))
+    edit(doc)
+    return doc
+
+
+@pytest.mark.parametrize(
+    ("body", "loc", "words"),
+    [
+        (
+            _edited(lambda d: d["wellbore"].update(hole_diameter_m=-0.3)),
+            ["body", "wellbore", "hole_diameter_m"],
+            "greater than 0",
+        ),
+        (
+            _edited(lambda d: d["operation"].update(weight_on_bit=1.0)),
+            ["body", "operation", "weight_on_bit"],
+            "unknown field",
+        ),
+        (
+            _edited(lambda d: d["simulation"].update(duration_s=120.0)),
+            ["body", "simulation", "duration_s"],
+            "BHA_MAX_DURATION_S",
+        ),
+        (
+            _edited(lambda d: d["simulation"].update(axial_modes=20, lateral_modes=40)),
+            ["body", "simulation", "lateral_modes"],
+            "BHA_MAX_MODES",
+        ),
+        (
+            _edited(lambda d: d["operation"].update(weight_on_bit_n=5e6)),
+            ["body", "operation", "weight_on_bit_n"],
+            "buckles",
+        ),
+    ],
+)
+def test_bad_case_is_a_422_naming_the_field(client, body, loc, words):
+    response = client.post("/v1/simulate", json=body)
+    assert response.status_code == 422, response.text
+    assert loc in _locs(response)
+    assert words in json.dumps(response.json())
+
+
+def test_malformed_json_names_the_body(client):
+    for raw in (b'{"name": ', b"", b'{"a": 1, "a": 2}', b"\xff\xfe"):
+        response = client.post("/v1/modes", content=raw)
+        assert response.status_code == 422, (raw, response.text)
+        assert _locs(response) == [["body"]]
+        assert response.json()["detail"][0]["msg"]
+
+
+def test_bad_optimize_request_names_the_nested_field(client):
+    doc = optimize_request()
+    doc["case"]["simulation"]["duration_s"] = 61.0
+    response = client.post("/v1/optimize", json=doc)
+    assert response.status_code == 422
+    assert _locs(response) == [["body", "case", "simulation", "duration_s"]]
+    doc = optimize_request()
+    doc["variables"]["vard_frequency_hz"] = {"min": 30.0, "max": 20.0}
+    response = client.post("/v1/optimize", json=doc)
+    assert response.status_code == 422
+    assert ["body", "variables", "vard_frequency_hz"] in _locs(response)
+
+
+def test_big_body_is_a_413(make_client):
+    client = make_client(max_body_bytes=1000)
+    response = client.post("/v1/simulate", json=short_case(1.0))
+    assert response.status_code == 413
+    assert _locs(response) == [["body"]] and "BHA_MAX_BODY_BYTES" in response.text
+    chunks = (b" " * 600 for _ in range(3))  # no Content-Length: counted while read
+    assert client.post("/v1/simulate", content=chunks).status_code == 413
+
+
+def test_tokens_guard_v1_but_not_healthz(make_client):
+    client = make_client(api_tokens=("s3cret", "other"))
+    response = client.get("/v1/jobs")
+    assert response.status_code == 401
+    assert response.headers["www-authenticate"] == "Bearer"
+    assert _locs(response) == [["header", "Authorization"]]
+    wrong = client.get("/v1/jobs", headers={"Authorization": "Bearer nope"})
+    assert wrong.status_code == 401
+    right = client.get("/v1/jobs", headers={"Authorization": "Bearer other"})
+    assert right.status_code == 200
+    assert client.get("/healthz").status_code == 200
+
+
+def test_no_cors_unless_origins_are_set(make_client):
+    preflight = {"Origin": "https://example.org", "Access-Control-Request-Method": "POST"}
+    closed = make_client().options("/v1/jobs", headers=preflight)
+    assert "access-control-allow-origin" not in closed.headers
+    opened = make_client(cors_origins=("https://example.org",))
+    response = opened.options("/v1/jobs", headers=preflight)
+    assert response.headers["access-control-allow-origin"] == "https://example.org"
+
+
+def test_jobs_are_listed_newest_first_in_pages(client):
+    ids = []
+    for seed in range(3):
+        response = client.post("/v1/optimize", json=optimize_request(seed=seed))
+        assert response.status_code == 202, response.text
+        job = response.json()
+        assert response.headers["location"] == f"/v1/jobs/{job['id']}"
+        assert job["status"] == "queued" and job["created_at"].endswith("Z")
+        ids.append(job["id"])
+    page = client.get("/v1/jobs", params={"limit": 2, "offset": 0}).json()
+    assert page["total"] == 3 and [j["id"] for j in page["items"]] == ids[::-1][:2]
+    rest = client.get("/v1/jobs", params={"limit": 2, "offset": 2}).json()
+    assert [j["id"] for j in rest["items"]] == ids[:1]
+    assert client.get("/v1/jobs", params={"status": "running"}).json()["total"] == 0
+    bad = client.get("/v1/jobs", params={"limit": 0})
+    assert bad.status_code == 422 and _locs(bad) == [["query", "limit"]]
+
+
+def test_queue_limit_is_a_422_naming_the_queue(make_client):
+    client = make_client(max_queued_jobs=1)
+    assert client.post("/v1/optimize", json=optimize_request(seed=1)).status_code == 202
+    response = client.post("/v1/optimize", json=optimize_request(seed=2))
+    assert response.status_code == 422
+    assert _locs(response) == [["queue"]] and "BHA_MAX_QUEUED_JOBS" in response.text
+
+
+def test_cancel_a_queued_job_then_409(client):
+    job = client.post("/v1/optimize", json=optimize_request()).json()
+    response = client.delete(f"/v1/jobs/{job['id']}")
+    assert response.status_code == 200 and response.json()["status"] == "cancelled"
+    assert client.get(f"/v1/jobs/{job['id']}").json()["finished_at"]
+    again = client.delete(f"/v1/jobs/{job['id']}")
+    assert again.status_code == 409 and "cannot be cancelled" in again.text
+
+
+def test_unknown_job_is_a_404(client):
+    for response in (client.get("/v1/jobs/0123abc"), client.delete("/v1/jobs/0123abc")):
+        assert response.status_code == 404 and _locs(response) == [["path", "job_id"]]

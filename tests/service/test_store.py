@@ -1,0 +1,73 @@
+"""The job store: atomic claims, restart re-queueing with an attempt limit, the cache."""
+
+from __future__ import annotations
+
+from service import store
+
+
+def _engine(tmp_path):
+    return store.connect(f"sqlite:///{tmp_path}/sub/jobs.db")  # the folder is created
+
+
+def test_claim_takes_the_oldest_queued_job_once(tmp_path):
+    engine = _engine(tmp_path)
+    first = store.create(engine, {"n": 1}, "a")
+    second = store.create(engine, {"n": 2}, "b")
+    claimed = store.claim_next(engine)
+    assert claimed.id == first.id and claimed.status == "running" and claimed.attempts == 1
+    assert store.claim_next(engine).id == second.id
+    assert store.claim_next(engine) is None
+
+
+def test_jobs_left_running_are_requeued_then_failed_after_three_attempts(tmp_path):
+    engine = _engine(tmp_path)
+    job = store.create(engine, {"n": 1}, "a")
+    for attempt in (1, 2):
+        assert store.claim_next(engine).attempts == attempt  # then the service dies
+        assert store.requeue_running(engine, max_attempts=3)["requeued"] == 1
+        assert store.get(engine, job.id).status == "queued"
+    store.claim_next(engine)
+    assert store.requeue_running(engine, max_attempts=3)["failed"] == 1
+    failed = store.get(engine, job.id)
+    assert failed.status == "failed" and "interrupted 3 times" in failed.error
+
+
+def test_a_stale_worker_cannot_write_over_a_new_attempt(tmp_path):
+    engine = _engine(tmp_path)
+    store.create(engine, {"n": 1}, "a")
+    stale = store.claim_next(engine)
+    store.requeue_running(engine, max_attempts=3)
+    fresh = store.claim_next(engine)
+    assert not store.finish(engine, stale, {"old": True})
+    assert store.finish(engine, fresh, {"new": True})
+    assert store.get(engine, fresh.id).result == {"new": True}
+
+
+def test_cancel_of_a_running_job_is_a_request_the_restart_honours(tmp_path):
+    engine = _engine(tmp_path)
+    job = store.create(engine, {"n": 1}, "a")
+    store.claim_next(engine)
+    assert store.cancel(engine, job.id).status == "running"
+    assert store.cancel_requested(engine, job.id)
+    assert store.requeue_running(engine, max_attempts=3)["cancelled"] == 1
+    assert store.get(engine, job.id).status == "cancelled"
+
+
+def test_cached_job_is_born_succeeded(tmp_path):
+    engine = _engine(tmp_path)
+    job = store.create(engine, {"n": 1}, "h", starts_total=2)
+    store.finish(engine, store.claim_next(engine), {"status": "optimal"})
+    hit = store.find_succeeded(engine, "h")
+    copy = store.create(engine, {"n": 1}, "h", starts_total=2, cached=hit)
+    assert copy.status == "succeeded" and copy.cached_from == job.id
+    assert copy.result == {"status": "optimal"} and copy.starts_done == 2
+
+
+def test_progress_is_recorded_for_the_running_attempt_only(tmp_path):
+    engine = _engine(tmp_path)
+    store.create(engine, {"n": 1}, "a", starts_total=4)
+    job = store.claim_next(engine)
+    assert store.set_progress(engine, job, 2)
+    assert store.get(engine, job.id).starts_done == 2
+    store.requeue_running(engine, max_attempts=3)  # the service restarted: not ours any more
+    assert not store.set_progress(engine, job, 3)
