@@ -626,18 +626,23 @@ def _validate(data: Any, prefix: str, model: type[BaseModel]) -> Any:
         raise CaseError(prefix + format_validation_error(exc), issues) from exc
 
 
+def decode_json(text: str | bytes, prefix: str = "") -> Any:
+    """JSON text decoded, duplicate keys refused; raises CaseError saying where it breaks."""
+    try:
+        return json.loads(text, object_pairs_hook=_no_duplicate_keys)
+    except json.JSONDecodeError as exc:
+        raise CaseError(
+            f"{prefix}invalid JSON at line {exc.lineno}, column {exc.colno}: {exc.msg}"
+        ) from exc
+    except _DuplicateKey as exc:
+        raise CaseError(f"{prefix}invalid JSON: duplicate key {exc.args[0]!r}") from exc
+    except UnicodeDecodeError as exc:
+        raise CaseError(f"{prefix}not UTF-8 text: {exc.reason}") from exc
+
+
 def _parse(data: dict[str, Any] | str | bytes, prefix: str, model: type[BaseModel]) -> Any:
     if isinstance(data, str | bytes | bytearray):
-        try:
-            data = json.loads(data, object_pairs_hook=_no_duplicate_keys)
-        except json.JSONDecodeError as exc:
-            raise CaseError(
-                f"{prefix}invalid JSON at line {exc.lineno}, column {exc.colno}: {exc.msg}"
-            ) from exc
-        except _DuplicateKey as exc:
-            raise CaseError(f"{prefix}invalid JSON: duplicate key {exc.args[0]!r}") from exc
-        except UnicodeDecodeError as exc:
-            raise CaseError(f"{prefix}not UTF-8 text: {exc.reason}") from exc
+        data = decode_json(data, prefix)
     return _validate(data, prefix, model)
 
 

@@ -12,7 +12,8 @@ from typing import Any
 
 from fastapi import Request
 
-from model.schema import Case, parse_case
+from model import schema
+from model.schema import Case, CaseError, parse_case
 from optimizer.request import OptimizeRequest
 from service.errors import ApiError, Loc
 from service.settings import Settings
@@ -42,30 +43,12 @@ async def read_body(request: Request) -> bytes:
     return b"".join(chunks)
 
 
-class _DuplicateKey(ValueError):
-    pass
-
-
-def _no_duplicates(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
-    result: dict[str, Any] = {}
-    for key, value in pairs:
-        if key in result:
-            raise _DuplicateKey(key)
-        result[key] = value
-    return result
-
-
 def decode_json(raw: bytes) -> Any:
     """JSON text of the body; a 422 at ['body'] saying where the JSON is broken."""
     try:
-        return json.loads(raw, object_pairs_hook=_no_duplicates)
-    except json.JSONDecodeError as exc:
-        msg = f"invalid JSON at line {exc.lineno}, column {exc.colno}: {exc.msg}"
-    except _DuplicateKey as exc:
-        msg = f"invalid JSON: duplicate key {exc.args[0]!r}"
-    except UnicodeDecodeError as exc:
-        msg = f"not UTF-8 text: {exc.reason}"
-    raise ApiError(422, ["body"], msg, "json_invalid")
+        return schema.decode_json(raw)
+    except CaseError as exc:
+        raise ApiError(422, ["body"], str(exc), "json_invalid") from None
 
 
 def read_case(raw: bytes, settings: Settings) -> Case:
