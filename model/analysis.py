@@ -16,12 +16,10 @@ from model.simulate import integrate
 from model.stability import critical_weight_on_bit
 
 
-def _prepare(case):
-    """Built model, parameters, data, reduced model; rejects a buckling WOB."""
-    start = time.perf_counter()
-    model = built_model(case)
-    built = time.perf_counter()
-    p = case_parameters(case, model)
+def check_buckling(case, model: BuiltModel | None = None, p=None) -> float:
+    """The critical weight on bit (N) of the case's BHA; CaseError if its WOB reaches it."""
+    model = built_model(case) if model is None else model
+    p = case_parameters(case, model) if p is None else p
     critical = critical_weight_on_bit(model, p)
     wob = case.operation.weight_on_bit_n
     if wob >= critical:
@@ -29,6 +27,16 @@ def _prepare(case):
             f"operation.weight_on_bit_n: {wob / 1e3:.1f} kN buckles the BHA "
             f"(critical weight on bit {critical / 1e3:.1f} kN)"
         )
+    return critical
+
+
+def _prepare(case):
+    """Built model, parameters, data, reduced model; rejects a buckling WOB."""
+    start = time.perf_counter()
+    model = built_model(case)
+    built = time.perf_counter()
+    p = case_parameters(case, model)
+    critical = check_buckling(case, model, p)
     data, reduced = model.data(p)
     stats = {"build_s": built - start, "reduce_s": time.perf_counter() - built}
     return model, p, data, reduced, critical, stats

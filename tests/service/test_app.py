@@ -169,3 +169,13 @@ def test_cancel_a_queued_job_then_409(client):
 def test_unknown_job_is_a_404(client):
     for response in (client.get("/v1/jobs/0123abc"), client.delete("/v1/jobs/0123abc")):
         assert response.status_code == 404 and _locs(response) == [["path", "job_id"]]
+
+
+def test_optimize_request_with_a_buckling_baseline_is_refused_at_submission(client):
+    doc = optimize_request()
+    doc["case"]["operation"]["weight_on_bit_n"] = 5e6
+    response = client.post("/v1/optimize", json=doc)
+    assert response.status_code == 422, response.text
+    assert _locs(response) == [["body", "case", "operation", "weight_on_bit_n"]]
+    assert "buckles the BHA" in response.json()["detail"][0]["msg"]
+    assert client.get("/v1/jobs").json()["total"] == 0  # no job was made of it
