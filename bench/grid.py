@@ -29,7 +29,7 @@ from model.schema import CaseError
 from optimizer.design import design_case, design_variables
 from optimizer.problem import build_problem
 from optimizer.request import OptimizeRequest
-from optimizer.solve import design_model_case, optimize
+from optimizer.solve import constraint_slack, design_model_case, optimize
 
 REQUESTS = sorted((CASES_DIR.parent / "requests").glob("optimize-*.json"))
 TOLERANCE = 0.02  # the optimizer may trail the grid's best by this fraction
@@ -45,12 +45,7 @@ def grid_search(request: OptimizeRequest, points: int) -> dict:
     axes = [[v.physical(z) for z in np.linspace(0, 1, points)] for v in variables]
     best, feasible, start = None, 0, time.perf_counter()
     for x in itertools.product(*axes):
-        modal = problem.modal(x=np.array(x))
-        gaps = modal["gaps"].full().ravel()
-        supports = modal["supports"].full().ravel()
-        if np.abs(gaps).min() < cons.resonance_margin:
-            continue
-        if np.diff(supports).min() < cons.min_stabilizer_spacing_m:
+        if constraint_slack(problem, np.array(x), cons) < 0:  # margins or spacing missed
             continue
         try:
             run, _ = run_simulation(design_case(request.case, model, variables, x))

@@ -77,7 +77,7 @@ def _summary(result) -> dict:
     return {k: doc[k] for k in keys}
 
 
-def _slack(problem, x: np.ndarray, cons) -> float:
+def constraint_slack(problem, x: np.ndarray, cons) -> float:
     """Smallest scaled slack of the margins (either side) and the spacing at x; >= 0: met.
 
     No simulation: the reduced model only. The amplitude floor is left to IPOPT.
@@ -105,7 +105,7 @@ def _start_points(problem, cons, count: int, seed: int) -> list[np.ndarray]:
     base = np.clip([v.unit(v.baseline) for v in variables], 0, 1)
     sample = qmc.Sobol(len(variables), rng=np.random.default_rng(seed)).random(SCREEN_POINTS)
     candidates = [base, *sample]
-    slack = [_slack(problem, _physical(variables, z), cons) for z in candidates]
+    slack = [constraint_slack(problem, _physical(variables, z), cons) for z in candidates]
     met = [i for i, s in enumerate(slack) if s >= 0]
     chosen = met or sorted(range(len(candidates)), key=lambda i: -slack[i])
     return [candidates[i] for i in chosen[:count]]

@@ -3,14 +3,13 @@
 from __future__ import annotations
 
 import json
-import subprocess
-import sys
 
 import pytest
 
 from optimizer.request import OptimizeRequest
 from optimizer.solve import optimize
 from tests.optimizer.requests import request, short_case
+from tests.service.test_cli import bha
 
 
 def vard_band_request(max_iterations: int, starts: int) -> dict:
@@ -35,12 +34,7 @@ def test_bounds_that_cannot_meet_the_margins_end_infeasible():
 def test_cli_optimize_prints_json(tmp_path):
     path = tmp_path / "req.json"
     path.write_text(json.dumps(vard_band_request(5, 1)))
-    run = subprocess.run(
-        [sys.executable, "-m", "service.cli", "optimize", str(path)],
-        capture_output=True,
-        text=True,
-        timeout=600,
-    )
+    run = bha("optimize", str(path))
     assert run.returncode == 0, run.stderr
     out = json.loads(run.stdout)
     assert out["status"] in ("infeasible", "max_iterations") and "closest design" in out["message"]
@@ -63,12 +57,7 @@ def test_optimized_case_resimulates_to_the_reported_severity(tmp_path):
     assert result.baseline["contact_severity_n"] > 0  # a design with wellbore contact
     path = tmp_path / "optimized.json"
     path.write_text(json.dumps(result.case))
-    run = subprocess.run(
-        [sys.executable, "-m", "service.cli", "simulate", str(path)],
-        capture_output=True,
-        text=True,
-        timeout=600,
-    )
+    run = bha("simulate", str(path))
     assert run.returncode == 0, run.stderr
     resimulated = json.loads(run.stdout)
     reported = result.optimized["contact_severity_n"]
@@ -79,7 +68,9 @@ def test_optimized_case_resimulates_to_the_reported_severity(tmp_path):
     assert result.message.startswith("best of")  # a design that meets every constraint
     assert len(result.margins) == 4  # axial 1 and lateral 1, against the VARD and rotary x5
     assert all(m["satisfied"] for m in result.margins)
-    # the margins' frequencies are the full model's (the optimizer iterates on fewer modes)
+    # the margins' frequencies are the full model's (the optimizer iterates on fewer modes);
+    # 1e-5: the optimizer's margins leave out the torque's plane coupling, which the
+    # reported frequencies include (measured 1e-6 here, 5 kN m torque on bit)
     lateral = resimulated["natural_frequencies_hz"]["lateral"][::2]
     for m in result.margins:
         if m["mode"].startswith("lateral"):
