@@ -1,7 +1,8 @@
 """The HTTP service (FastAPI): simulate and modes at once, optimizations as queued jobs.
 
 `uvicorn service.app:app` or `bha serve`. Settings come from `BHA_*` variables
-(service/settings.py); jobs live in the database and run in worker processes
+(service/settings.py); simulate and modes run in analysis processes under a time limit
+(service/analysis.py); jobs live in the database and run in worker processes
 (service/worker.py), started and stopped with the app.
 """
 
@@ -9,8 +10,6 @@ from __future__ import annotations
 
 import asyncio
 import hmac
-import logging
-import threading
 from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
 from typing import Annotated, Any
@@ -22,28 +21,30 @@ from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
 from pydantic.json_schema import models_json_schema
 from sqlalchemy import Engine
 
-from model.analysis import run_modes, run_simulation
-from model.schema import Case
+from model.schema import Case, CaseError
 from optimizer.request import OptimizeRequest
 from service import documents, errors, store
+from service.analysis import AnalysisFailed, AnalysisPool, TimeLimitExceeded
 from service.schemas import Health, JobDetail, JobPage, JobStatus, detail, summary
-from service.settings import Settings
+from service.settings import Settings, get_settings
 from service.worker import WorkerPool
-
-log = logging.getLogger("uvicorn.error.bha")  # shown with uvicorn's own log lines
 
 _bearer = HTTPBearer(auto_error=False, description="A token of BHA_API_TOKENS, when set.")
 _ERRORS: dict[int | str, dict[str, Any]] = {
     code: {"model": errors.ErrorBody, "description": text}
     for code, text in (
         (401, "Missing or wrong bearer token (only when BHA_API_TOKENS is set)."),
-        (422, "Invalid input; loc names the field."),
+        (422, "Invalid input, or a limit of the service exceeded; loc names the field."),
     )
 }
 _JOB_ERRORS = {**_ERRORS, 404: {"model": errors.ErrorBody, "description": "No such job."}}
 _BODY_ERRORS = {
     **_ERRORS,
     413: {"model": errors.ErrorBody, "description": "Body over BHA_MAX_BODY_BYTES."},
+}
+_ANALYSIS_ERRORS = {
+    **_BODY_ERRORS,
+    500: {"model": errors.ErrorBody, "description": "The model failed on this case (a bug)."},
 }
 
 
@@ -55,8 +56,13 @@ def _engine(request: Request) -> Engine:
     return request.app.state.engine
 
 
+def _analysis(request: Request) -> AnalysisPool:
+    return request.app.state.analysis
+
+
 SettingsDep = Annotated[Settings, Depends(_settings)]
 EngineDep = Annotated[Engine, Depends(_engine)]
+AnalysisDep = Annotated[AnalysisPool, Depends(_analysis)]
 BodyDep = Annotated[bytes, Depends(documents.read_body)]
 JobId = Annotated[str, Path(description="Job id (32 hex digits).")]
 
@@ -91,35 +97,49 @@ def healthz() -> Health:
     return Health(status="ok")
 
 
+async def _analyse(pool: AnalysisPool, kind: str, case: Case, settings: Settings) -> dict:
+    """Run ``kind`` in the analysis pool; the time limit and model failures as API errors."""
+    try:
+        return await pool.run(kind, case)
+    except TimeLimitExceeded:
+        raise errors.ApiError(
+            422,
+            ["body", "simulation", "duration_s"],
+            f"the {kind} request ran longer than {settings.simulate_time_limit_s:g} s "
+            "(BHA_SIMULATE_TIME_LIMIT_S) and was stopped; shorten duration_s, use fewer modes "
+            "or looser tolerances",
+            "time_limit_exceeded",
+        ) from None
+    except AnalysisFailed as exc:
+        raise errors.ApiError(500, ["server"], str(exc), "analysis_failed") from None
+
+
 @v1.post(
     "/simulate",
     operation_id="simulate",
     response_model=dict[str, Any],
-    responses=_BODY_ERRORS,
+    responses=_ANALYSIS_ERRORS,
     openapi_extra=_body_schema("Case"),
     tags=["analysis"],
 )
-def simulate(raw: BodyDep, settings: SettingsDep, request: Request) -> dict[str, Any]:
+async def simulate(raw: BodyDep, settings: SettingsDep, pool: AnalysisDep) -> dict[str, Any]:
     """Simulate a case document: the result document of MODEL.md (contact, bit force, ...)."""
     case = documents.read_case(raw, settings)
-    with request.app.state.model_lock:
-        result, _ = run_simulation(case)
-    return result.to_dict()
+    return await _analyse(pool, "simulate", case, settings)
 
 
 @v1.post(
     "/modes",
     operation_id="modes",
     response_model=dict[str, Any],
-    responses=_BODY_ERRORS,
+    responses=_ANALYSIS_ERRORS,
     openapi_extra=_body_schema("Case"),
     tags=["analysis"],
 )
-def modes(raw: BodyDep, settings: SettingsDep, request: Request) -> dict[str, Any]:
+async def modes(raw: BodyDep, settings: SettingsDep, pool: AnalysisDep) -> dict[str, Any]:
     """Natural frequencies (Hz), critical WOB (N), resonance margins and mode shapes."""
     case = documents.read_case(raw, settings)
-    with request.app.state.model_lock:
-        return run_modes(case).to_dict()
+    return await _analyse(pool, "modes", case, settings)
 
 
 @v1.post(
@@ -127,12 +147,12 @@ def modes(raw: BodyDep, settings: SettingsDep, request: Request) -> dict[str, An
     operation_id="optimize",
     status_code=202,
     response_model=JobDetail,
-    responses=_BODY_ERRORS,
+    responses=_ANALYSIS_ERRORS,
     openapi_extra=_body_schema("OptimizeRequest"),
     tags=["jobs"],
 )
-def submit_optimize(
-    raw: BodyDep, settings: SettingsDep, engine: EngineDep, response: Response
+async def submit_optimize(
+    raw: BodyDep, settings: SettingsDep, engine: EngineDep, pool: AnalysisDep, response: Response
 ) -> JobDetail:
     """Queue an optimization; 202 with the job and its Location (/v1/jobs/{id}).
 
@@ -140,6 +160,12 @@ def submit_optimize(
     (status succeeded, ``cached_from`` its job id).
     """
     optimize_request = documents.read_optimize_request(raw, settings)
+    try:  # refused here, not as a failed job: the baseline must be simulable
+        await _analyse(pool, "buckling", optimize_request.case, settings)
+    except CaseError as exc:
+        field, reason = str(exc).split(": ", 1)
+        loc = ["body", "case", *field.split(".")]
+        raise errors.ApiError(422, loc, reason, "buckling") from None
     document = documents.canonical_json(optimize_request)
     digest = documents.request_sha256(document)
     cached = store.find_succeeded(engine, digest)
@@ -230,16 +256,15 @@ def cancel_job(job_id: JobId, engine: EngineDep, response: Response) -> JobDetai
 @asynccontextmanager
 async def _lifespan(app: FastAPI) -> AsyncIterator[None]:
     settings: Settings = app.state.settings
-    engine = store.connect(settings.database_url)
-    counts = store.requeue_running(engine, settings.max_attempts)
-    if any(counts.values()):
-        log.info("jobs left running at the last stop: %s", counts)
+    engine = store.connect(settings.database_url)  # jobs left running: the workers recover them
     pool = WorkerPool(settings)
     pool.start()
     app.state.engine = engine
+    app.state.analysis = AnalysisPool(settings.analysis_processes, settings.simulate_time_limit_s)
     try:
         yield
     finally:
+        await asyncio.to_thread(app.state.analysis.stop)
         await asyncio.to_thread(pool.stop)
         engine.dispose()
 
@@ -260,8 +285,8 @@ def _openapi(app: FastAPI) -> dict[str, Any]:
 
 
 def create_app(settings: Settings | None = None) -> FastAPI:
-    """The service app; ``settings`` default to the `BHA_*` environment."""
-    settings = Settings.from_env() if settings is None else settings
+    """The service app; ``settings`` default to the `BHA_*` environment (get_settings)."""
+    settings = get_settings() if settings is None else settings
     app = FastAPI(
         title="BHA vibration service",
         version="1",
@@ -269,7 +294,6 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         lifespan=_lifespan,
     )
     app.state.settings = settings
-    app.state.model_lock = threading.Lock()  # one model evaluation at a time per process
     errors.install(app)
     if settings.cors_origins:
         app.add_middleware(

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import ipaddress
 import json
 import os
 import sys
@@ -34,6 +35,11 @@ def _parser() -> argparse.ArgumentParser:
     opt.add_argument("-o", "--output", type=Path, help="write the result here, not stdout")
     serve = sub.add_parser("serve", help="run the HTTP service (uvicorn)")
     serve.add_argument("--host", default="127.0.0.1", help="address to listen on")
+    serve.add_argument(
+        "--allow-anonymous",
+        action="store_true",
+        help="listen beyond loopback without BHA_API_TOKENS (anyone who reaches it may use it)",
+    )
     serve.add_argument("--port", type=int, default=8000, help="TCP port to listen on")
     serve.add_argument(
         "--workers", type=_count, default=None, help="job worker processes (env BHA_WORKERS)"
@@ -45,6 +51,13 @@ def _count(text: str) -> int:
     if not text.isdigit():
         raise argparse.ArgumentTypeError(f"must be a whole number of 0 or more (got {text!r})")
     return int(text)
+
+
+def _loopback(host: str) -> bool:
+    try:
+        return ipaddress.ip_address(host).is_loopback
+    except ValueError:
+        return host == "localhost"
 
 
 def _write(document: dict, path: Path | None) -> None:
@@ -97,14 +110,20 @@ def _optimize(args) -> int:
 def _serve(args) -> int:
     import uvicorn
 
-    from service.settings import Settings, SettingsError
+    from service.settings import SettingsError, load_settings
 
     if args.workers is not None:
         os.environ["BHA_WORKERS"] = str(args.workers)  # read by the app uvicorn imports
     try:
-        Settings.from_env()  # refuse a bad BHA_* variable in one line, before uvicorn
+        settings = load_settings()  # refuse a bad BHA_* variable in one line, before uvicorn
     except SettingsError as exc:
         sys.stderr.write(f"bha: {exc}\n")
+        return EXIT_INPUT
+    if not (settings.api_tokens or args.allow_anonymous or _loopback(args.host)):
+        sys.stderr.write(
+            f"bha: --host {args.host}: without BHA_API_TOKENS the service listens on loopback "
+            "only; set tokens, or pass --allow-anonymous\n"
+        )
         return EXIT_INPUT
     uvicorn.run("service.app:app", host=args.host, port=args.port)
     return 0

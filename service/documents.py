@@ -13,7 +13,6 @@ from typing import Any
 from fastapi import Request
 
 from model import schema
-from model.analysis import check_buckling
 from model.schema import Case, CaseError, parse_case
 from optimizer.request import OptimizeRequest
 from service.errors import ApiError, Loc
@@ -71,11 +70,6 @@ def read_optimize_request(raw: bytes, settings: Settings) -> OptimizeRequest:
         )
     request = OptimizeRequest.model_validate(data)
     check_limits(request.case, settings, ["body", "case"])
-    try:  # refused here, not as a failed job: the baseline must be simulable
-        check_buckling(request.case)
-    except CaseError as exc:
-        field, reason = str(exc).split(": ", 1)
-        raise ApiError(422, ["body", "case", *field.split(".")], reason, "buckling") from None
     return request
 
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 import json
 import uuid
 from dataclasses import dataclass
-from datetime import UTC, datetime
+from datetime import UTC, datetime, timedelta
 from pathlib import Path
 from typing import Any
 
@@ -26,7 +26,10 @@ from sqlalchemy import (
     create_engine,
     event,
     func,
+    inspect,
+    or_,
     select,
+    text,
 )
 from sqlalchemy.engine import make_url
 
@@ -53,6 +56,7 @@ jobs = Table(
     Column("created_at", String(32), nullable=False),
     Column("started_at", String(32)),
     Column("finished_at", String(32)),
+    Column("heartbeat_at", String(32)),  # last sign of life of the worker running it
 )
 
 
@@ -79,11 +83,14 @@ class Job:
     created_at: str
     started_at: str | None
     finished_at: str | None
+    heartbeat_at: str | None
 
 
-def now() -> str:
-    """The current time, ISO 8601 UTC with milliseconds ('2025-01-02T03:04:05.678Z')."""
-    return datetime.now(UTC).isoformat(timespec="milliseconds").replace("+00:00", "Z")
+def now(offset_s: float = 0.0) -> str:
+    """The current time (+ offset_s), ISO 8601 UTC with milliseconds ('2025-01-02T03:04:05.678Z');
+    such stamps sort as text in time order."""
+    stamp = datetime.now(UTC) + timedelta(seconds=offset_s)
+    return stamp.isoformat(timespec="milliseconds").replace("+00:00", "Z")
 
 
 def connect(url: str) -> Engine:
@@ -96,7 +103,18 @@ def connect(url: str) -> Engine:
     if sqlite:
         event.listen(engine, "connect", _sqlite_pragmas)
     metadata.create_all(engine)
+    _add_missing_columns(engine)
     return engine
+
+
+def _add_missing_columns(engine: Engine) -> None:
+    # A store made by an earlier version keeps its jobs: new nullable columns are added.
+    present = {c["name"] for c in inspect(engine).get_columns("jobs")}
+    with engine.begin() as conn:
+        for column in jobs.columns:
+            if column.name not in present and column.nullable:
+                kind = column.type.compile(engine.dialect)
+                conn.execute(text(f"ALTER TABLE jobs ADD COLUMN {column.name} {kind}"))
 
 
 def _sqlite_pragmas(dbapi_connection: Any, _record: Any) -> None:
@@ -201,7 +219,9 @@ def claim_next(engine: Engine) -> Job | None:
     statement = (
         jobs.update()
         .where(jobs.c.seq == oldest, jobs.c.status == "queued")
-        .values(status="running", attempts=jobs.c.attempts + 1, started_at=now())
+        .values(
+            status="running", attempts=jobs.c.attempts + 1, started_at=now(), heartbeat_at=now()
+        )
         .returning(*jobs.c)
     )
     with engine.begin() as conn:
@@ -247,7 +267,12 @@ def finish_cached(engine: Engine, job: Job, source: Job) -> bool:
 
 def set_progress(engine: Engine, job: Job, starts_done: int) -> bool:
     """Record how many optimizer starts the claimed ``job`` has finished."""
-    return _update(engine, _running(job), starts_done=starts_done)
+    return _update(engine, _running(job), starts_done=starts_done, heartbeat_at=now())
+
+
+def heartbeat(engine: Engine, job: Job) -> bool:
+    """The worker running ``job`` is alive; False if the job is no longer its own."""
+    return _update(engine, _running(job), heartbeat_at=now())
 
 
 def fail(engine: Engine, job: Job, reason: str, result: dict | None = None) -> bool:
@@ -302,13 +327,15 @@ def cancel(engine: Engine, job_id: str) -> Job | None:
     return get(engine, job_id)
 
 
-def requeue_running(engine: Engine, max_attempts: int) -> dict[str, int]:
-    """At startup: jobs left running go back to the queue, or fail after ``max_attempts``.
+def requeue_running(engine: Engine, max_attempts: int, silent_for_s: float = 0.0) -> dict[str, int]:
+    """Jobs running without a heartbeat for ``silent_for_s`` (their worker died or the
+    service stopped) go back to the queue, or fail after ``max_attempts`` runs.
 
     A running job whose cancellation was requested becomes cancelled. Returns the counts.
     """
     stamp = now()
-    running = (jobs.c.status == "running",)
+    silent = or_(jobs.c.heartbeat_at.is_(None), jobs.c.heartbeat_at <= now(-silent_for_s))
+    running = (jobs.c.status == "running", silent)
     with engine.begin() as conn:
         cancelled = conn.execute(
             jobs.update()
@@ -321,8 +348,8 @@ def requeue_running(engine: Engine, max_attempts: int) -> dict[str, int]:
             .values(
                 status="failed",
                 finished_at=stamp,
-                error=f"interrupted {max_attempts} times (the service stopped while it ran); "
-                "not retried",
+                error=f"interrupted {max_attempts} times (its worker or the service stopped "
+                "while it ran); not retried",
             )
         ).rowcount
         requeued = conn.execute(

@@ -2,14 +2,16 @@
 
 Each job runs in its own child (multiprocessing, spawn), so a cancellation terminates it
 and a crash of the optimizer never takes the worker down. The worker polls the child,
-the job's cancel flag, its stop event and its parent every ``poll_interval_s``.
+the job's cancel flag, its stop event and its parent every ``poll_interval_s``, and
+writes the job's heartbeat; a job whose heartbeat is older than ``heartbeat_timeout_s``
+(its worker died, in this or another service process) is re-queued by any worker.
+The pool restarts a worker process that died.
 """
 
 from __future__ import annotations
 
 import json
 import logging
-import multiprocessing
 import os
 import signal
 import threading
@@ -20,41 +22,57 @@ from typing import Any
 from sqlalchemy.exc import SQLAlchemyError
 
 from service import store
+from service.processes import SPAWN, exit_when_orphaned, stop
 from service.settings import Settings
 
 log = logging.getLogger("bha.worker")
 
-SPAWN = multiprocessing.get_context("spawn")
 ACCEPTED_STATUSES = ("optimal", "max_iterations", "infeasible")
 
 
 class WorkerPool:
-    """``settings.workers`` worker processes on the job queue, started and stopped together."""
+    """``settings.workers`` worker processes on the job queue, started and stopped together;
+    a supervising thread restarts any that dies."""
 
     def __init__(self, settings: Settings) -> None:
         self.settings = settings
         self.stop_event = SPAWN.Event()
         self.processes: list[Any] = []
+        self.restarts = 0
+        self.supervisor = threading.Thread(target=self._supervise, daemon=True)
+
+    def _spawn(self, n: int) -> Any:
+        process = SPAWN.Process(
+            target=run_worker,
+            args=(self.settings, self.stop_event, os.getpid()),
+            name=f"bha-worker-{n}",
+        )
+        process.start()
+        return process
 
     def start(self) -> None:
-        for n in range(self.settings.workers):
-            process = SPAWN.Process(
-                target=run_worker,
-                args=(self.settings, self.stop_event, os.getpid()),
-                name=f"bha-worker-{n}",
-            )
-            process.start()
-            self.processes.append(process)
+        self.processes = [self._spawn(n) for n in range(self.settings.workers)]
+        if self.processes:
+            self.supervisor.start()
+
+    def _supervise(self) -> None:
+        while not self.stop_event.wait(self.settings.poll_interval_s):
+            for n, process in enumerate(self.processes):
+                if process.exitcode is not None and not self.stop_event.is_set():
+                    log.error("worker %d died (exit code %s); restarting", n, process.exitcode)
+                    self.processes[n] = self._spawn(n)
+                    self.restarts += 1
 
     def stop(self, timeout_s: float = 10.0) -> None:
         """Ask every worker to stop (a running job goes back to the queue) and wait."""
         self.stop_event.set()
+        if self.supervisor.is_alive():
+            self.supervisor.join()
         deadline = time.monotonic() + timeout_s
         for process in self.processes:
             process.join(max(0.1, deadline - time.monotonic()))
             if process.is_alive():
-                process.terminate()
-                process.join(2.0)
+                stop(process)
         self.processes.clear()
 
 
@@ -67,9 +85,13 @@ def run_worker(settings: Settings, stop_event: Any, parent_pid: int) -> None:
     def stopping() -> bool:
         return stop_event.is_set() or os.getppid() != parent_pid
 
+    last_recovery = 0.0
     try:
         while not stopping():
             try:
+                if time.monotonic() - last_recovery > settings.heartbeat_timeout_s / 2:
+                    _recover(engine, settings)
+                    last_recovery = time.monotonic()
                 busy = _next_job(engine, settings, stopping)
             except SQLAlchemyError:  # e.g. the database busy for too long: try again later
                 log.exception("job store error; retrying")
@@ -78,6 +100,12 @@ def run_worker(settings: Settings, stop_event: Any, parent_pid: int) -> None:
                 stop_event.wait(settings.poll_interval_s)
     finally:
         engine.dispose()
+
+
+def _recover(engine: Any, settings: Settings) -> None:
+    counts = store.requeue_running(engine, settings.max_attempts, settings.heartbeat_timeout_s)
+    if any(counts.values()):
+        log.warning("jobs whose worker went silent: %s", counts)
 
 
 def _next_job(engine: Any, settings: Settings, stopping: Any) -> bool:
@@ -108,6 +136,7 @@ def run_job(engine: Any, job: store.Job, poll_s: float, stopping: Any) -> str:
     sender.close()  # the child holds the only sending end: EOF when it exits
     try:
         while True:
+            store.heartbeat(engine, job)
             if receiver.poll(poll_s):
                 try:
                     kind, payload = receiver.recv()
@@ -122,25 +151,17 @@ def run_job(engine: Any, job: store.Job, poll_s: float, stopping: Any) -> str:
                 child.join(5.0)
                 return _record(engine, job, kind, payload)
             if store.cancel_requested(engine, job.id):
-                _stop(child)
+                stop(child)
                 store.mark_cancelled(engine, job)
                 return "cancelled"
             if stopping():
-                _stop(child)
+                stop(child)
                 store.release(engine, job)  # the next start of the service runs it again
                 return "released to the queue (worker stopping)"
     finally:
         receiver.close()
         if child.is_alive():
-            _stop(child)
-
-
-def _stop(child: Any) -> None:
-    child.terminate()
-    child.join(5.0)
-    if child.is_alive():
-        child.kill()
-        child.join(5.0)
+            stop(child)
 
 
 def _record(engine: Any, job: store.Job, kind: str, payload: Any) -> str:
@@ -161,7 +182,7 @@ def _execute(request_json: str, sender: Connection, worker_pid: int) -> None:
     """The job process: validate the request, optimize, send ('progress', starts done)
     after each start, then ('ok', JSON) or ('error', why)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    threading.Thread(target=_exit_when_orphaned, args=(worker_pid,), daemon=True).start()
+    exit_when_orphaned(worker_pid)
     from model.schema import CaseError
     from optimizer.request import OptimizeRequest
     from optimizer.solve import optimize
@@ -181,9 +202,3 @@ def _execute(request_json: str, sender: Connection, worker_pid: int) -> None:
         message = ("error", f"internal error: {type(exc).__name__}: {exc}")
     sender.send(message)
     sender.close()
-
-
-def _exit_when_orphaned(worker_pid: int) -> None:
-    while os.getppid() == worker_pid:
-        time.sleep(1.0)
-    os._exit(1)

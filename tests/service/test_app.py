@@ -179,3 +179,21 @@ def test_optimize_request_with_a_buckling_baseline_is_refused_at_submission(clie
     assert _locs(response) == [["body", "case", "operation", "weight_on_bit_n"]]
     assert "buckles the BHA" in response.json()["detail"][0]["msg"]
     assert client.get("/v1/jobs").json()["total"] == 0  # no job was made of it
+
+
+def test_simulate_over_the_time_limit_is_a_422_and_the_next_one_runs(make_client):
+    client = make_client(simulate_time_limit_s=0.5, analysis_processes=1)
+    response = client.post("/v1/simulate", json=short_case(1.0))  # the build alone takes ~2 s
+    assert response.status_code == 422, response.text
+    assert _locs(response) == [["body", "simulation", "duration_s"]]
+    assert "longer than 0.5 s (BHA_SIMULATE_TIME_LIMIT_S)" in response.json()["detail"][0]["msg"]
+    client.app.state.analysis.time_limit_s = 120.0  # the slot has a fresh process
+    assert client.post("/v1/simulate", json=short_case(1.0)).json()["success"]
+
+
+def test_a_case_buckling_in_the_model_is_a_422_from_the_analysis_process(client):
+    doc = short_case(1.0)
+    doc["operation"]["weight_on_bit_n"] = 5e6
+    response = client.post("/v1/modes", json=doc)
+    assert response.status_code == 422, response.text
+    assert _locs(response) == [["body", "operation", "weight_on_bit_n"]]

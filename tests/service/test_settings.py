@@ -3,55 +3,69 @@
 from __future__ import annotations
 
 import os
+import re
 import subprocess
 import sys
 
 import pytest
 
-from service.settings import Settings, SettingsError
+from service.settings import Settings, SettingsError, load_settings
 
 
-def test_defaults_and_environment():
-    assert Settings.from_env({}) == Settings()
+def test_defaults_and_environment(monkeypatch):
+    for name in list(os.environ):
+        if name.startswith("BHA_"):
+            monkeypatch.delenv(name)
+    assert load_settings() == Settings()
     assert Settings().database_url == "sqlite:///data/bha.db" and Settings().workers == 1
-    settings = Settings.from_env(
-        {
-            "BHA_WORKERS": "3",
-            "BHA_MAX_DURATION_S": "12.5",
-            "BHA_API_TOKENS": " a, b ,,",
-            "BHA_DATABASE_URL": "sqlite:///x.db",
-        }
-    )
+    for name, value in {
+        "BHA_WORKERS": "3",
+        "BHA_MAX_DURATION_S": "12.5",
+        "BHA_API_TOKENS": " a, b ,,",
+        "BHA_DATABASE_URL": "sqlite:///x.db",
+    }.items():
+        monkeypatch.setenv(name, value)
+    settings = load_settings()
     assert settings.workers == 3 and settings.max_duration_s == 12.5
     assert settings.api_tokens == ("a", "b") and settings.database_url == "sqlite:///x.db"
 
 
 @pytest.mark.parametrize(
-    ("env", "words"),
+    ("name", "value", "words"),
     [
-        ({"BHA_WORKERS": "two"}, "BHA_WORKERS: must be an integer"),
-        ({"BHA_MAX_MODES": "0"}, "BHA_MAX_MODES: must be greater than 0"),
+        ("BHA_WORKERS", "two", "BHA_WORKERS: input should be a valid integer"),
+        ("BHA_MAX_MODES", "0", "BHA_MAX_MODES: input should be greater than 0 (got '0')"),
+        ("BHA_SIMULATE_TIME_LIMIT_S", "-1", "BHA_SIMULATE_TIME_LIMIT_S: input should be greater"),
     ],
 )
-def test_bad_variable_names_itself(env, words):
-    with pytest.raises(SettingsError, match=words):
-        Settings.from_env(env)
+def test_bad_variable_names_itself(monkeypatch, name, value, words):
+    monkeypatch.setenv(name, value)
+    with pytest.raises(SettingsError, match=re.escape(words)):
+        load_settings()
+
+
+def _serve(*args: str, **env: str) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, "-m", "service.cli", "serve", *args],
+        capture_output=True,
+        text=True,
+        timeout=60,
+        env={**os.environ, **env},
+    )
 
 
 def test_serve_refuses_bad_settings_in_one_line():
-    run = subprocess.run(
-        [sys.executable, "-m", "service.cli", "serve", "--port", "1"],
-        capture_output=True,
-        text=True,
-        timeout=60,
-        env={**os.environ, "BHA_MAX_BODY_BYTES": "big"},
-    )
+    run = _serve("--port", "1", BHA_MAX_BODY_BYTES="big")
     assert run.returncode == 2
-    assert run.stderr == "bha: BHA_MAX_BODY_BYTES: must be an integer (got 'big')\n"
-    run = subprocess.run(
-        [sys.executable, "-m", "service.cli", "serve", "--workers", "-1"],
-        capture_output=True,
-        text=True,
-        timeout=60,
+    assert run.stderr == (
+        "bha: BHA_MAX_BODY_BYTES: input should be a valid integer, unable to parse string as an "
+        "integer (got 'big')\n"
     )
+    run = _serve("--workers", "-1")
     assert run.returncode == 2 and run.stderr.startswith("bha: argument --workers")
+
+
+def test_serve_stays_on_loopback_without_tokens():
+    run = _serve("--host", "0.0.0.0", "--port", "1")
+    assert run.returncode == 2
+    assert run.stderr.startswith("bha: --host 0.0.0.0: without BHA_API_TOKENS")

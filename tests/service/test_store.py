@@ -71,3 +71,32 @@ def test_progress_is_recorded_for_the_running_attempt_only(tmp_path):
     assert store.get(engine, job.id).starts_done == 2
     store.requeue_running(engine, max_attempts=3)  # the service restarted: not ours any more
     assert not store.set_progress(engine, job, 3)
+
+
+def test_only_a_job_whose_worker_went_silent_is_requeued(tmp_path):
+    engine = _engine(tmp_path)
+    job = store.create(engine, {"n": 1}, "a")
+    claimed = store.claim_next(engine)
+    assert store.requeue_running(engine, 3, silent_for_s=30.0)["requeued"] == 0  # alive
+    assert store.heartbeat(engine, claimed)
+    assert store.requeue_running(engine, 3, silent_for_s=0.0)["requeued"] == 1
+    assert store.get(engine, job.id).status == "queued"
+    assert not store.heartbeat(engine, claimed)  # no longer its job
+
+
+def test_a_store_of_an_earlier_version_gains_the_new_columns(tmp_path):
+    import sqlite3
+
+    path = tmp_path / "old.db"
+    with sqlite3.connect(path) as db:  # the jobs table before heartbeat_at existed
+        columns = [c for c in store.jobs.columns if c.name != "heartbeat_at"]
+        spec = ", ".join(f"{c.name} {c.type.compile()}" for c in columns)
+        db.execute(f"CREATE TABLE jobs ({spec})")
+        db.execute(
+            "INSERT INTO jobs (seq, id, kind, status, request, request_sha256, attempts, "
+            "cancel_requested, starts_total, starts_done, created_at) "
+            "VALUES (1, 'j1', 'optimize', 'running', '{}', 'h', 1, 0, 1, 0, 'x')"
+        )
+    engine = store.connect(f"sqlite:///{path}")
+    assert store.get(engine, "j1").heartbeat_at is None
+    assert store.requeue_running(engine, 3, silent_for_s=30.0)["requeued"] == 1  # never beat

@@ -1,0 +1,134 @@
+"""Simulate and modes requests in a pool of analysis processes, each under a time limit.
+
+The API process validates the case; one of ``size`` spawned processes runs it, keeping
+its built models cached between requests (model/build.py), so the event loop never waits
+on CasADi and ``size`` requests run side by side. IDAS has no wall-clock stop, so a
+request over the time limit ends its integration by ending that process; the slot is
+refilled by a fresh process and the caller gets TimeLimitExceeded.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import json
+import os
+import signal
+from dataclasses import dataclass, field
+from multiprocessing.connection import Connection
+from typing import Any
+
+from model.schema import Case, CaseError
+from service.processes import SPAWN, exit_when_orphaned, stop
+
+
+class TimeLimitExceeded(Exception):
+    """The request ran longer than the limit (args[0], s) and was stopped."""
+
+
+class AnalysisFailed(Exception):
+    """The analysis process ended or failed without a result; str says why."""
+
+
+@dataclass
+class _Slot:
+    """One analysis process and the parent's end of its pipe (started on first use)."""
+
+    process: Any = None
+    connection: Connection | None = None
+    ready: bool = False
+
+    def start(self) -> None:
+        parent_end, child_end = SPAWN.Pipe()
+        self.process = SPAWN.Process(
+            target=_serve, args=(child_end, os.getpid()), name="bha-analysis", daemon=True
+        )
+        self.process.start()
+        child_end.close()
+        self.connection, self.ready = parent_end, False
+
+    def close(self) -> None:
+        if self.connection is not None:
+            self.connection.close()
+        if self.process is not None and self.process.is_alive():
+            stop(self.process)
+        self.process, self.connection, self.ready = None, None, False
+
+
+@dataclass
+class AnalysisPool:
+    """``size`` analysis processes; ``run`` waits for a free one."""
+
+    size: int
+    time_limit_s: float
+    slots: asyncio.Queue = field(init=False)
+
+    def __post_init__(self) -> None:
+        self.slots = asyncio.Queue()
+        for _ in range(self.size):
+            self.slots.put_nowait(_Slot())
+
+    async def run(self, kind: str, case: Case) -> dict:
+        """The result document of ``kind`` ('simulate', 'modes', or 'buckling': {} when
+        the case does not buckle) for a validated case; CaseError when the model refuses it."""
+        slot = await self.slots.get()
+        try:
+            return await asyncio.to_thread(self._call, slot, kind, case.model_dump_json())
+        finally:
+            self.slots.put_nowait(slot)
+
+    def _call(self, slot: _Slot, kind: str, case_json: str) -> dict:
+        if slot.process is None or not slot.process.is_alive():
+            slot.close()
+            slot.start()
+        try:
+            if not slot.ready:  # imports, not the request: outside the time limit
+                slot.connection.recv()
+                slot.ready = True
+            slot.connection.send((kind, case_json))
+            if not slot.connection.poll(self.time_limit_s):
+                slot.close()
+                raise TimeLimitExceeded(self.time_limit_s)
+            outcome, payload = slot.connection.recv()
+        except (EOFError, OSError):
+            code = slot.process.exitcode if slot.process is not None else None
+            slot.close()
+            raise AnalysisFailed(f"the analysis process ended (exit code {code})") from None
+        if outcome == "case_error":
+            raise CaseError(payload)
+        if outcome == "error":
+            raise AnalysisFailed(payload)
+        return payload
+
+    def stop(self) -> None:
+        while not self.slots.empty():
+            self.slots.get_nowait().close()
+
+
+def _serve(connection: Connection, parent_pid: int) -> None:
+    """The analysis process: answer (kind, case JSON) with ('ok', result document),
+    ('case_error', 'field: reason') or ('error', why), until the pipe closes."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # the service stops us
+    exit_when_orphaned(parent_pid)
+    from model.analysis import check_buckling, run_modes, run_simulation
+    from model.schema import parse_case
+
+    connection.send(("ready", None))
+    while True:
+        try:
+            kind, case_json = connection.recv()
+        except EOFError:
+            return
+        try:
+            case = parse_case(json.loads(case_json))
+            if kind == "modes":
+                reply = ("ok", run_modes(case).to_dict())
+            elif kind == "buckling":
+                check_buckling(case)
+                reply = ("ok", {})
+            else:
+                reply = ("ok", run_simulation(case)[0].to_dict())
+        except CaseError as exc:
+            reply = ("case_error", str(exc))
+        except Exception as exc:  # a model failure is this request's, not the process's
+            reply = ("error", f"internal error: {type(exc).__name__}: {exc}")
+        connection.send(reply)

@@ -1,0 +1,29 @@
+"""The analysis pool: requests side by side in long-lived processes that keep their models."""
+
+from __future__ import annotations
+
+import asyncio
+
+from model.analysis import run_simulation
+from model.schema import parse_case
+from service.analysis import AnalysisPool
+from tests.optimizer.requests import short_case
+
+
+def test_pool_results_equal_the_in_process_model_and_reuse_the_built_model():
+    case = parse_case(short_case(1.0))
+
+    async def run_three() -> list[dict]:
+        pool = AnalysisPool(size=2, time_limit_s=120.0)
+        try:
+            return await asyncio.gather(*(pool.run("simulate", case) for _ in range(3)))
+        finally:
+            pool.stop()
+
+    results = asyncio.run(run_three())
+    direct = run_simulation(case)[0].to_dict()
+    for result in results:
+        assert result["contact_severity_n"] == direct["contact_severity_n"]
+        assert result["natural_frequencies_hz"] == direct["natural_frequencies_hz"]
+    # two processes built the model (~2 s) once each; the third request found it built
+    assert sorted(r["stats"]["build_s"] > 0.5 for r in results) == [False, True, True]
