@@ -6,7 +6,7 @@ import time
 
 import numpy as np
 
-from model import outputs
+from model import outputs, series
 from model.build import BuiltModel, built_model, case_parameters
 from model.layout import boundaries
 from model.parameters import unpack
@@ -58,8 +58,18 @@ def _mode_counts(model: BuiltModel) -> dict:
 
 
 def _normalised(columns: np.ndarray) -> list[list[float]]:
+    """Each column scaled to a largest magnitude of 1, to 6 decimals (a drawing's precision)."""
     scale = np.abs(columns).max(axis=0)
-    return (columns / np.where(scale > 0, scale, 1)).T.tolist()
+    return np.round(columns / np.where(scale > 0, scale, 1), 6).T.tolist()
+
+
+def station_heights(model: BuiltModel, p: np.ndarray) -> np.ndarray:
+    """Height above the bit (m) of every contact station."""
+    lengths = np.asarray(unpack(model.layout, p)["lengths_m"], dtype=float)
+    bounds = boundaries(lengths)
+    return np.array(
+        [bounds[s.component] + s.fraction * lengths[s.component] for s in model.layout.stations]
+    )
 
 
 def mode_shapes(model: BuiltModel, p: np.ndarray, reduced: dict) -> ModeShapes:
@@ -68,9 +78,7 @@ def mode_shapes(model: BuiltModel, p: np.ndarray, reduced: dict) -> ModeShapes:
     lengths = np.asarray(unpack(lay, p)["lengths_m"], dtype=float)
     bounds = boundaries(lengths)
     supports = reduced["support_heights_m"].ravel()
-    st_heights = np.array(
-        [bounds[s.component] + s.fraction * lengths[s.component] for s in lay.stations]
-    )
+    st_heights = station_heights(model, p)
     shapes = reduced["lateral_station_shapes"].T  # stations x modes
     heights = np.concatenate([supports, st_heights])
     values = np.vstack([np.zeros((len(supports), shapes.shape[1])), shapes])
@@ -106,7 +114,7 @@ def run_modes(case) -> ModesResult:
 
 
 def run_simulation(case, with_series: bool = False):
-    """Simulate a case; returns (SimulationResult, series dict or None)."""
+    """Simulate a case; returns (SimulationResult, full-rate series dict or None)."""
     model, p, data, reduced, critical, stats = _prepare(case)
     sim, eq = case.simulation, model.equations
     traj, _, _ = integrate(
@@ -128,6 +136,7 @@ def run_simulation(case, with_series: bool = False):
         "contact": [],
         "contact_severity_n": None,
         "bit_force": None,
+        "series": None,
     }  # no response figures from a failed integration
     obs = None
     if traj.success:
@@ -143,14 +152,26 @@ def run_simulation(case, with_series: bool = False):
             "bit_force": outputs.bit_force(
                 traj.time_s, obs["bit"], k_rock, case.operation.weight_on_bit_n, vard_hz, start
             ),
+            "series": series.report_series(
+                eq,
+                traj,
+                obs,
+                k_rock,
+                reduced["lateral_station_shapes"],
+                station_heights(model, p),
+                len(supports) - 1,
+                start,
+            ),
         }
     result = SimulationResult(
         success=traj.success,
         status="ok" if traj.success else "integration_failed",
         message=traj.message,
         case=case.name,
+        input=case.model_dump(mode="json"),
         natural_frequencies_hz=freqs,
         critical_weight_on_bit_n=critical,
+        mode_shapes=mode_shapes(model, p, reduced),
         **response,
         resonance=outputs.resonance(
             freqs, case.resonance, case.operation.rotary_speed_rpm, vard_hz
@@ -164,41 +185,9 @@ def run_simulation(case, with_series: bool = False):
             **_mode_counts(model),
         },
     )
-    series = None
+    full = None
     if with_series and obs is not None:
-        series = _series(
+        full = series.full_series(
             eq, traj, obs, k_rock, reduced["lateral_station_shapes"], len(supports) - 1
         )
-    return result, series
-
-
-def _series(eq, traj, obs, k_rock, station_shapes, spans) -> dict:
-    """Time histories (documented in the README, 'Series file')."""
-    r_span, f_span = outputs.span_series(eq, obs["radius"], obs["force"], spans)
-    na, nl = eq.axial_count, eq.lateral_count
-    worst = []  # the station of largest radial displacement in each span (None: no station)
-    for j in range(spans):
-        in_span = np.flatnonzero(eq.station_span == j)
-        worst.append(
-            int(in_span[obs["radius"][in_span].max(axis=1).argmax()]) if in_span.size else None
-        )
-    orbit_v, orbit_w = [], []
-    for k in worst:
-        shape = station_shapes[:, k] if k is not None else np.zeros(nl)
-        orbit_v.append((traj.q[:, na : na + nl] @ shape).tolist())
-        orbit_w.append((traj.q[:, na + nl :] @ shape).tolist())
-    names = (
-        [f"a{i}" for i in range(na)] + [f"b{i}" for i in range(nl)] + [f"c{i}" for i in range(nl)]
-    )
-    return {
-        "time_s": traj.time_s.tolist(),
-        "bit_force_n": (k_rock * obs["bit"].ravel()).tolist(),
-        "span_max_radial_displacement_m": r_span.tolist(),
-        "span_contact_force_n": f_span.tolist(),
-        "span_clearance_m": [
-            float(eq.clearance_m[eq.station_span == j].min()) for j in range(spans)
-        ],
-        "worst_station_orbit_v_m": orbit_v,
-        "worst_station_orbit_w_m": orbit_w,
-        "generalized_coordinates": {"names": names, "values": traj.q.T.tolist()},
-    }
+    return result, full

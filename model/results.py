@@ -98,11 +98,14 @@ class SimulationResult(_Document):
     status: str
     message: str
     case: str
+    input: dict  # the case document as validated (defaults filled in)
     natural_frequencies_hz: NaturalFrequencies
     critical_weight_on_bit_n: float
-    spectral_peaks_hz: dict  # empty, and the next three null/empty, if the integration failed
+    mode_shapes: ModeShapes
+    spectral_peaks_hz: dict  # empty, and the next four null/empty, if the integration failed
     contact: list[SpanContact]
     contact_severity_n: float | None
     bit_force: BitForce | None
+    series: dict | None  # what a report draws (model/series.py)
     resonance: Resonance
     stats: dict

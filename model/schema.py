@@ -19,13 +19,14 @@ from pydantic import (
     BaseModel,
     ConfigDict,
     Field,
-    PositiveInt,
     ValidationError,
     ValidationInfo,
     field_validator,
     model_validator,
 )
 from pydantic_core import InitErrorDetails, PydanticCustomError
+
+MAX_HARMONIC = 50  # highest rotary harmonic order a resonance check takes
 
 __all__ = [
     "Bit",
@@ -37,6 +38,7 @@ __all__ = [
     "DrillPipe",
     "Hwdp",
     "Issue",
+    "MAX_HARMONIC",
     "Operation",
     "Resonance",
     "ShockSub",
@@ -335,10 +337,11 @@ class Resonance(_SchemaModel):
         le=20,
         description="Number of axial and of lateral natural frequencies checked (count).",
     )
-    rotary_harmonics: list[PositiveInt] = Field(
+    rotary_harmonics: list[Annotated[int, Field(ge=1, le=MAX_HARMONIC)]] = Field(
         default_factory=lambda: [1, 2, 3],
         min_length=1,
-        description="Harmonic orders k of the rotary speed, excitation k * rpm / 60 Hz.",
+        max_length=MAX_HARMONIC,
+        description="Harmonic orders k of the rotary speed (1 to 50), excitation k * rpm / 60 Hz.",
     )
 
 

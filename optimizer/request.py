@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+from typing import Annotated
+
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
-from model.schema import Case, field_error
+from model.schema import MAX_HARMONIC, Case, field_error
 
 
 class _Strict(BaseModel):
@@ -53,10 +55,11 @@ class Constraints(_Strict):
     resonance_modes: int = Field(
         default=4, ge=1, le=20, description="Axial and lateral modes held clear (count)."
     )
-    rotary_harmonics: list[int] = Field(
+    rotary_harmonics: list[Annotated[int, Field(ge=1, le=MAX_HARMONIC)]] = Field(
         default_factory=lambda: [1, 2, 3],
         min_length=1,
-        description="Multiples k of the rotary speed that excite (count).",
+        max_length=MAX_HARMONIC,
+        description="Multiples k of the rotary speed that excite (1 to 50, count).",
     )
     min_bit_dynamic_amplitude_n: float | None = Field(
         default=None, ge=0, description="Smallest VARD harmonic amplitude of the bit force, N."
@@ -77,7 +80,9 @@ class Options(_Strict):
         description="Most IPOPT starts (count); fewer when fewer screened points meet the "
         "margins (optimizer/solve.py).",
     )
-    seed: int = Field(default=0, description="Seed of the start points after the first.")
+    seed: int = Field(
+        default=0, ge=0, lt=2**63, description="Seed of the start points after the first (>= 0)."
+    )
 
 
 class OptimizeRequest(_Strict):

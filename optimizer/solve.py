@@ -51,8 +51,9 @@ class OptimizationResult:
     iterations: int
     wall_time_s: float
     design: dict
-    baseline: dict
-    optimized: dict | None  # None only when the closest infeasible design buckles
+    baseline_design: dict  # the request case's values of the same variables
+    baseline: dict  # the full simulation result of the request's case (model.results)
+    optimized: dict | None  # that of the design; None only when the closest infeasible buckles
     margins: list[dict]  # every margin of the request at the design chosen
     case: dict
     starts: list[StartRecord]
@@ -60,21 +61,6 @@ class OptimizationResult:
 
     def to_dict(self) -> dict:
         return dataclasses.asdict(self)
-
-
-def _summary(result) -> dict:
-    """The simulation outputs of MODEL.md that a design is judged by."""
-    doc = result.to_dict()
-    keys = (
-        "success",
-        "status",
-        "contact_severity_n",
-        "contact",
-        "bit_force",
-        "natural_frequencies_hz",
-        "resonance",
-    )
-    return {k: doc[k] for k in keys}
 
 
 def constraint_slack(problem, x: np.ndarray, cons) -> float:
@@ -254,8 +240,9 @@ def optimize(request, progress: Callable[[int], None] | None = None) -> Optimiza
         iterations=sum(r.iterations for r in records),
         wall_time_s=time.perf_counter() - t0,
         design=records[best].design,
-        baseline=_summary(baseline_run),
-        optimized=None if isinstance(optimized_run, CaseError) else _summary(optimized_run),
+        baseline_design=design_document(variables, [v.baseline for v in variables]),
+        baseline=baseline_run.to_dict(),
+        optimized=None if isinstance(optimized_run, CaseError) else optimized_run.to_dict(),
         margins=_margins(problem, runs[best][0], request.constraints.resonance_margin),
         case=chosen.model_dump(),
         starts=records,

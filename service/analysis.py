@@ -18,7 +18,7 @@ from multiprocessing.connection import Connection
 from typing import Any
 
 from model.schema import Case, CaseError
-from service.processes import SPAWN, exit_when_orphaned, stop
+from service.processes import SPAWN, exit_when_orphaned, one_blas_thread_per_child, stop
 
 
 class TimeLimitExceeded(Exception):
@@ -38,6 +38,7 @@ class _Slot:
     ready: bool = False
 
     def start(self) -> None:
+        one_blas_thread_per_child()
         parent_end, child_end = SPAWN.Pipe()
         self.process = SPAWN.Process(
             target=_serve, args=(child_end, os.getpid()), name="bha-analysis", daemon=True

@@ -12,7 +12,7 @@ import asyncio
 import hmac
 from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
-from typing import Annotated, Any
+from typing import Annotated, Any, Literal
 
 from fastapi import APIRouter, Depends, FastAPI, Path, Query, Request, Response
 from fastapi.middleware.cors import CORSMiddleware
@@ -23,9 +23,10 @@ from sqlalchemy import Engine
 
 from model.schema import Case, CaseError
 from optimizer.request import OptimizeRequest
+from reports import render_html, render_pdf
 from service import documents, errors, store
 from service.analysis import AnalysisFailed, AnalysisPool, TimeLimitExceeded
-from service.schemas import Health, JobDetail, JobPage, JobStatus, detail, summary
+from service.schemas import Health, JobDetail, JobKind, JobPage, JobStatus, detail, summary
 from service.settings import Settings, get_settings
 from service.worker import WorkerPool
 
@@ -64,7 +65,7 @@ SettingsDep = Annotated[Settings, Depends(_settings)]
 EngineDep = Annotated[Engine, Depends(_engine)]
 AnalysisDep = Annotated[AnalysisPool, Depends(_analysis)]
 BodyDep = Annotated[bytes, Depends(documents.read_body)]
-JobId = Annotated[str, Path(description="Job id (32 hex digits).")]
+JobId = Annotated[str, Path(pattern="^[0-9a-f]{32}$", description="Job id (32 hex digits).")]
 
 
 def require_token(
@@ -122,10 +123,23 @@ async def _analyse(pool: AnalysisPool, kind: str, case: Case, settings: Settings
     openapi_extra=_body_schema("Case"),
     tags=["analysis"],
 )
-async def simulate(raw: BodyDep, settings: SettingsDep, pool: AnalysisDep) -> dict[str, Any]:
-    """Simulate a case document: the result document of MODEL.md (contact, bit force, ...)."""
+async def simulate(
+    raw: BodyDep, settings: SettingsDep, pool: AnalysisDep, engine: EngineDep, response: Response
+) -> dict[str, Any]:
+    """Simulate a case document: the result document of MODEL.md (contact, bit force, ...).
+
+    The result is kept as a job of kind simulate: its id is in Content-Location
+    (/v1/jobs/{id}) and its report's address in Link (rel="report").
+    """
     case = documents.read_case(raw, settings)
-    return await _analyse(pool, "simulate", case, settings)
+    result = await _analyse(pool, "simulate", case, settings)
+    document = case.model_dump(mode="json")
+    job = await asyncio.to_thread(
+        store.record, engine, "simulate", document, documents.request_sha256(document), result
+    )
+    response.headers["Content-Location"] = f"/v1/jobs/{job.id}"
+    response.headers["Link"] = f'</v1/jobs/{job.id}/report>; rel="report"'
+    return result
 
 
 @v1.post(
@@ -194,11 +208,12 @@ async def submit_optimize(
 def list_jobs(
     engine: EngineDep,
     limit: Annotated[int, Query(ge=1, le=500, description="Page size (count).")] = 50,
-    offset: Annotated[int, Query(ge=0, description="Jobs to skip (count).")] = 0,
+    offset: Annotated[int, Query(ge=0, le=2**63 - 1, description="Jobs to skip (count).")] = 0,
     status: Annotated[JobStatus | None, Query(description="Only jobs of this status.")] = None,
+    kind: Annotated[JobKind | None, Query(description="Only jobs of this kind.")] = None,
 ) -> JobPage:
     """Jobs newest first, one page at a time, with the total count."""
-    items, total = store.list_jobs(engine, limit, offset, status)
+    items, total = store.list_jobs(engine, limit, offset, status, kind)
     return JobPage(items=[summary(j) for j in items], total=total, limit=limit, offset=offset)
 
 
@@ -220,11 +235,59 @@ def get_job(job_id: JobId, engine: EngineDep) -> JobDetail:
     return detail(_found(store.get(engine, job_id), job_id))
 
 
+_REPORT_TYPES = {"html": "text/html; charset=utf-8", "pdf": "application/pdf"}
+
+
+@v1.get(
+    "/jobs/{job_id}/report",
+    operation_id="get_job_report",
+    response_class=Response,
+    responses={
+        200: {
+            "description": "The design report: one self-contained HTML file or its PDF.",
+            "content": {
+                "text/html": {"schema": {"type": "string"}},
+                "application/pdf": {"schema": {"type": "string", "format": "binary"}},
+            },
+        },
+        **_JOB_ERRORS,
+        409: {"model": errors.ErrorBody, "description": "The job has no result (yet)."},
+    },
+    tags=["jobs"],
+)
+async def get_job_report(
+    job_id: JobId,
+    engine: EngineDep,
+    request: Request,
+    format: Annotated[
+        Literal["html", "pdf"] | None,
+        Query(description="html or pdf; without it, the Accept header decides (html default)."),
+    ] = None,
+) -> Response:
+    """The design report of a finished simulation or optimization (figures and tables)."""
+    job = _found(await asyncio.to_thread(store.get, engine, job_id), job_id)
+    if job.result is None:
+        raise errors.ApiError(
+            409,
+            ["path", "job_id"],
+            f"job {job_id} is {job.status} and has no result to report",
+            "no_result",
+        )
+    if format is None:
+        format = "pdf" if "application/pdf" in request.headers.get("accept", "") else "html"
+    if format == "pdf":
+        content = await asyncio.to_thread(render_pdf, job.result)
+    else:
+        content = (await asyncio.to_thread(render_html, job.result)).encode()
+    return Response(content, media_type=_REPORT_TYPES[format])
+
+
 @v1.delete(
     "/jobs/{job_id}",
     operation_id="cancel_job",
     response_model=JobDetail,
     responses={
+        202: {"model": JobDetail, "description": "Running: it stops within a poll."},
         **_JOB_ERRORS,
         409: {"model": errors.ErrorBody, "description": "The job already finished."},
     },
@@ -270,7 +333,8 @@ async def _lifespan(app: FastAPI) -> AsyncIterator[None]:
 
 
 def _openapi(app: FastAPI) -> dict[str, Any]:
-    """The generated document, with the Case and OptimizeRequest body schemas added."""
+    """The generated document, with the Case and OptimizeRequest body schemas added; the
+    bearer token is optional in it when this service runs without BHA_API_TOKENS."""
     if app.openapi_schema is None:
         schema = get_openapi(
             title=app.title, version=app.version, description=app.description, routes=app.routes
@@ -280,6 +344,11 @@ def _openapi(app: FastAPI) -> dict[str, Any]:
             ref_template="#/components/schemas/{model}",
         )
         schema.setdefault("components", {}).setdefault("schemas", {}).update(defs["$defs"])
+        if not app.state.settings.api_tokens:
+            for operations in schema["paths"].values():
+                for operation in operations.values():
+                    if "security" in operation:
+                        operation["security"].append({})
         app.openapi_schema = schema
     return app.openapi_schema
 

@@ -9,7 +9,7 @@ import os
 import sys
 from pathlib import Path
 
-from model.schema import CaseError, load_case, load_document
+from model.schema import CaseError, decode_json, load_case, load_document
 
 EXIT_INPUT = 2
 
@@ -33,6 +33,11 @@ def _parser() -> argparse.ArgumentParser:
     opt = sub.add_parser("optimize", help="choose shock sub, stabilizers, VARD frequency")
     opt.add_argument("request", type=Path, help="optimize request document (JSON)")
     opt.add_argument("-o", "--output", type=Path, help="write the result here, not stdout")
+    report = sub.add_parser("report", help="design report of a simulate or optimize result")
+    report.add_argument("result", type=Path, help="result document (JSON) of simulate/optimize")
+    report.add_argument(
+        "-o", "--output", type=Path, required=True, help="report file: .html or .pdf"
+    )
     serve = sub.add_parser("serve", help="run the HTTP service (uvicorn)")
     serve.add_argument("--host", default="127.0.0.1", help="address to listen on")
     serve.add_argument(
@@ -72,6 +77,8 @@ def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     if args.command == "serve":
         return _serve(args)
+    if args.command == "report":
+        return _report(args)
     from model.analysis import run_modes, run_simulation  # heavy imports after parsing
 
     if args.command == "optimize":
@@ -105,6 +112,26 @@ def _optimize(args) -> int:
         return EXIT_INPUT
     _write(result.to_dict(), args.output)
     return 0 if result.status in ("optimal", "infeasible", "max_iterations") else 1
+
+
+def _report(args) -> int:
+    from reports import ReportError, render_html, render_pdf
+
+    suffix = args.output.suffix.lower()
+    if suffix not in (".html", ".pdf"):
+        sys.stderr.write(f"bha: -o {args.output}: the report file must end in .html or .pdf\n")
+        return EXIT_INPUT
+    try:
+        result = decode_json(args.result.read_bytes(), f"{args.result}: ")
+        content = render_pdf(result) if suffix == ".pdf" else render_html(result).encode()
+        args.output.write_bytes(content)
+    except (CaseError, ReportError) as exc:
+        sys.stderr.write(f"bha: {exc}\n")
+        return EXIT_INPUT
+    except OSError as exc:
+        sys.stderr.write(f"bha: {exc.filename or args.result}: {exc.strerror}\n")
+        return EXIT_INPUT
+    return 0
 
 
 def _serve(args) -> int:

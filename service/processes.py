@@ -9,6 +9,15 @@ import time
 from typing import Any
 
 SPAWN = multiprocessing.get_context("spawn")
+BLAS_THREAD_VARIABLES = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
+
+
+def one_blas_thread_per_child() -> None:
+    """Children spawned from now on use one BLAS thread each (unless the environment says
+    otherwise): the service runs one request per process, and BLAS threads of several
+    processes competing for the cores made the model's eigensolves 5-50x slower."""
+    for name in BLAS_THREAD_VARIABLES:
+        os.environ.setdefault(name, "1")
 
 
 def stop(child: Any) -> None:

@@ -9,6 +9,7 @@ from pydantic import BaseModel, ConfigDict, Field
 from service.store import Job
 
 JobStatus = Literal["queued", "running", "succeeded", "failed", "cancelled"]
+JobKind = Literal["optimize", "simulate"]
 
 
 class _Response(BaseModel):
@@ -27,7 +28,10 @@ class Progress(_Response):
 
 class JobSummary(_Response):
     id: str = Field(description="Job id (32 hex digits).")
-    kind: Literal["optimize"] = Field(description="What the job runs (text).")
+    kind: JobKind = Field(
+        description="optimize (a queued optimization) or simulate (a POST /v1/simulate, "
+        "kept with its result for its report) (text)."
+    )
     status: JobStatus = Field(description="queued, running, succeeded, failed or cancelled (text).")
     progress: Progress = Field(description="How far the job is (counts and ratio).")
     attempts: int = Field(
@@ -51,8 +55,9 @@ class JobSummary(_Response):
 
 class JobDetail(JobSummary):
     result: dict[str, Any] | None = Field(
-        description="The optimization result (optimizer/solve.py OptimizationResult, SI "
-        "units as named in its fields) once the job finished with one; null otherwise."
+        description="The optimization result (optimizer/solve.py OptimizationResult) or the "
+        "simulation result (model/results.py SimulationResult), SI units as named in their "
+        "fields, once the job finished with one; null otherwise."
     )
 
 

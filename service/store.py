@@ -182,6 +182,30 @@ def create(
     return _job(row)
 
 
+def record(engine: Engine, kind: str, request: dict, request_sha256: str, result: dict) -> Job:
+    """Insert a job that ran in the request itself (a simulation), succeeded with ``result``."""
+    stamp = now()
+    values = {
+        "id": uuid.uuid4().hex,
+        "kind": kind,
+        "status": "succeeded",
+        "request": json.dumps(request, sort_keys=True, allow_nan=False),
+        "request_sha256": request_sha256,
+        "result": json.dumps(result, allow_nan=False),
+        "attempts": 1,
+        "cancel_requested": False,
+        "starts_total": 1,
+        "starts_done": 1,
+        "created_at": stamp,
+        "started_at": stamp,
+        "finished_at": stamp,
+    }
+    with engine.begin() as conn:
+        conn.execute(jobs.insert().values(**values))
+        row = conn.execute(select(jobs).where(jobs.c.id == values["id"])).one()
+    return _job(row)
+
+
 def get(engine: Engine, job_id: str) -> Job | None:
     with engine.connect() as conn:
         row = conn.execute(select(jobs).where(jobs.c.id == job_id)).first()
@@ -189,10 +213,11 @@ def get(engine: Engine, job_id: str) -> Job | None:
 
 
 def list_jobs(
-    engine: Engine, limit: int, offset: int, status: str | None = None
+    engine: Engine, limit: int, offset: int, status: str | None = None, kind: str | None = None
 ) -> tuple[list[Job], int]:
     """Jobs newest first, one page of ``limit`` from ``offset``, and the total count."""
     where = [] if status is None else [jobs.c.status == status]
+    where += [] if kind is None else [jobs.c.kind == kind]
     with engine.connect() as conn:
         total = conn.execute(select(func.count()).select_from(jobs).where(*where)).scalar_one()
         rows = conn.execute(
@@ -201,12 +226,16 @@ def list_jobs(
     return [_job(row) for row in rows], total
 
 
-def find_succeeded(engine: Engine, request_sha256: str) -> Job | None:
-    """The oldest succeeded job of this request hash (its result is the cache)."""
+def find_succeeded(engine: Engine, request_sha256: str, kind: str = "optimize") -> Job | None:
+    """The oldest succeeded job of this kind and request hash (its result is the cache)."""
     with engine.connect() as conn:
         row = conn.execute(
             select(jobs)
-            .where(jobs.c.request_sha256 == request_sha256, jobs.c.status == "succeeded")
+            .where(
+                jobs.c.request_sha256 == request_sha256,
+                jobs.c.status == "succeeded",
+                jobs.c.kind == kind,
+            )
             .order_by(jobs.c.seq)
             .limit(1)
         ).first()

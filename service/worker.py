@@ -22,7 +22,7 @@ from typing import Any
 from sqlalchemy.exc import SQLAlchemyError
 
 from service import store
-from service.processes import SPAWN, exit_when_orphaned, stop
+from service.processes import SPAWN, exit_when_orphaned, one_blas_thread_per_child, stop
 from service.settings import Settings
 
 log = logging.getLogger("bha.worker")
@@ -51,6 +51,7 @@ class WorkerPool:
         return process
 
     def start(self) -> None:
+        one_blas_thread_per_child()
         self.processes = [self._spawn(n) for n in range(self.settings.workers)]
         if self.processes:
             self.supervisor.start()

@@ -62,3 +62,44 @@ def test_spectral_peaks_show_the_excitations(reference_run):
     assert min(abs(f - 25.0) for f in axial) < 0.05
     lateral = [f for peaks in result.spectral_peaks_hz["lateral_v"] for f in peaks]
     assert min(abs(f - 53 / 60) for f in lateral) < 0.05
+
+
+def test_report_series_keeps_every_peak_of_the_full_series(reference_run):
+    result, series = reference_run
+    report = result.series
+    t = np.array(series["time_s"])
+    window = t >= example_case().simulation.analysis_start_s
+    assert report["sample_rate_hz"] == pytest.approx(200.0)
+    assert report["time_s"][0] == pytest.approx(t[window][0])
+    for span in report["spans"]:
+        j = span["span"]
+        for name, full in (
+            ("contact_force_n", "span_contact_force_n"),
+            ("max_radial_displacement_m", "span_max_radial_displacement_m"),
+        ):
+            peak = np.array(series[full][j])[window].max()
+            assert max(span[name]) == pytest.approx(peak, rel=1e-4, abs=1e-12)
+        stride = int(round(1000.0 / report["sample_rate_hz"]))
+        v = np.array(series["worst_station_orbit_v_m"][j])[window][::stride]
+        assert span["orbit_v_m"] == pytest.approx(v[: len(span["orbit_v_m"])], rel=1e-4, abs=1e-9)
+
+
+def test_bit_force_spectrum_peaks_at_the_vard_frequency_with_the_harmonic_amplitude(
+    reference_run,
+):
+    result, _ = reference_run
+    report, bit = result.series, result.bit_force
+    frequency = np.array(report["spectrum_frequency_hz"])
+    amplitude = np.array(report["bit_force_spectrum_n"])
+    assert frequency[amplitude.argmax()] == pytest.approx(bit.amplitude_frequency_hz, abs=0.2)
+    assert amplitude.max() == pytest.approx(bit.dynamic_amplitude_n, rel=0.02)
+
+
+def test_amplitude_spectrum_of_a_sinusoid_is_its_amplitude():
+    from model.series import _amplitude
+
+    dt, n = 1e-3, 5000
+    t = np.arange(n) * dt
+    frequency, amplitude = _amplitude(3.0 + 2.5 * np.sin(2 * np.pi * 12.4 * t), dt)
+    assert frequency[amplitude.argmax()] == pytest.approx(12.4)
+    assert amplitude.max() == pytest.approx(2.5, rel=1e-9)

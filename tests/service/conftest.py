@@ -1,8 +1,18 @@
-"""Shared pieces of the service tests: a short optimize request, an in-process client."""
+"""Shared pieces of the service tests: a short optimize request, in-process and live servers."""
 
 from __future__ import annotations
 
+import json
+import os
+import signal
+import socket
+import subprocess
+import sys
+import time
+import urllib.error
+import urllib.request
 import warnings
+from pathlib import Path
 
 import pytest
 
@@ -13,6 +23,9 @@ from tests.optimizer.requests import request, short_case
 with warnings.catch_warnings():  # starlette's note about its httpx client, not ours
     warnings.filterwarnings("ignore", message="Using `httpx` with `starlette.testclient`")
     from fastapi.testclient import TestClient
+
+ROOT = Path(__file__).resolve().parents[2]
+JOB_TIMEOUT_S = 240.0
 
 
 def optimize_request(max_iterations: int = 2, seed: int = 0) -> dict:
@@ -47,3 +60,97 @@ def make_client(tmp_path):
 @pytest.fixture
 def client(make_client) -> TestClient:
     return make_client()
+
+
+def _free_port() -> int:
+    with socket.socket() as sock:
+        sock.bind(("127.0.0.1", 0))
+        return sock.getsockname()[1]
+
+
+class Server:
+    """`python -m uvicorn service.app:app` on a free port, on the given database."""
+
+    def __init__(self, database: Path, log: Path, **env: str) -> None:
+        self.port = _free_port()
+        self.base = f"http://127.0.0.1:{self.port}"
+        env = {
+            **os.environ,
+            "BHA_DATABASE_URL": f"sqlite:///{database}",
+            "BHA_WORKERS": "1",
+            **env,
+        }
+        self.log = log.open("ab")
+        self.process = subprocess.Popen(
+            [sys.executable, "-m", "uvicorn", "service.app:app", "--port", str(self.port)],
+            cwd=ROOT,
+            env=env,
+            stdout=self.log,
+            stderr=subprocess.STDOUT,
+            start_new_session=True,  # its own process group: kill_all reaches every child
+        )
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline:
+            if self.process.poll() is not None:
+                raise RuntimeError(f"server exited: {log.read_text()[-3000:]}")
+            try:
+                if self.call("GET", "/healthz")[0] == 200:
+                    return
+            except OSError:
+                time.sleep(0.2)
+        raise RuntimeError("server did not answer /healthz within 60 s")
+
+    def call(self, method: str, path: str, body: dict | None = None) -> tuple[int, dict, dict]:
+        data = None if body is None else json.dumps(body).encode()
+        request = urllib.request.Request(self.base + path, data=data, method=method)
+        request.add_header("Content-Type", "application/json")
+        try:
+            with urllib.request.urlopen(request, timeout=120) as response:
+                return response.status, dict(response.headers), json.loads(response.read())
+        except urllib.error.HTTPError as exc:
+            return exc.code, dict(exc.headers), json.loads(exc.read())
+
+    def job(self, job_id: str) -> dict:
+        status, _, doc = self.call("GET", f"/v1/jobs/{job_id}")
+        assert status == 200, doc
+        return doc
+
+    def wait(self, job_id: str, statuses: set[str], timeout_s: float = JOB_TIMEOUT_S) -> dict:
+        deadline = time.monotonic() + timeout_s
+        while time.monotonic() < deadline:
+            doc = self.job(job_id)
+            if doc["status"] in statuses:
+                return doc
+            time.sleep(0.2)
+        raise AssertionError(f"job {job_id} still {doc['status']} after {timeout_s} s")
+
+    def kill_all(self) -> None:
+        """SIGKILL the server and every process it started (a crash of the whole machine)."""
+        os.killpg(self.process.pid, signal.SIGKILL)
+        self.process.wait(10)
+
+    def stop(self) -> int:
+        """SIGTERM (graceful: running jobs go back to the queue), SIGKILL if it hangs."""
+        if self.process.poll() is None:
+            self.process.send_signal(signal.SIGTERM)
+            try:
+                self.process.wait(30)
+            except subprocess.TimeoutExpired:
+                self.process.kill()
+                self.process.wait(10)
+        self.log.close()
+        return self.process.returncode
+
+
+@pytest.fixture
+def server_factory(tmp_path):
+    """Starts servers on one database in tmp_path (extra BHA_* variables as keywords)."""
+    servers: list[Server] = []
+
+    def start(**env: str) -> Server:
+        servers.append(Server(tmp_path / "bha.db", tmp_path / "server.log", **env))
+        return servers[-1]
+
+    yield start
+    for server in servers:
+        server.stop()

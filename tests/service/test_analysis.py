@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import asyncio
 
+import pytest
+
 from model.analysis import run_simulation
 from model.schema import parse_case
 from service.analysis import AnalysisPool
@@ -22,8 +24,10 @@ def test_pool_results_equal_the_in_process_model_and_reuse_the_built_model():
 
     results = asyncio.run(run_three())
     direct = run_simulation(case)[0].to_dict()
-    for result in results:
-        assert result["contact_severity_n"] == direct["contact_severity_n"]
-        assert result["natural_frequencies_hz"] == direct["natural_frequencies_hz"]
+    for result in results:  # to rounding: the pool's processes run one BLAS thread each
+        assert result["contact_severity_n"] == pytest.approx(direct["contact_severity_n"], 1e-9)
+        for plane in ("axial", "lateral"):
+            got, want = (r["natural_frequencies_hz"][plane] for r in (result, direct))
+            assert got == pytest.approx(want, rel=1e-10)
     # two processes built the model (~2 s) once each; the third request found it built
     assert sorted(r["stats"]["build_s"] > 0.5 for r in results) == [False, True, True]

@@ -33,7 +33,24 @@ def test_simulate_returns_the_result_document(client):
     assert response.status_code == 200, response.text
     doc = response.json()
     assert doc["success"] and isinstance(doc["contact_severity_n"], float)
-    assert {"natural_frequencies_hz", "contact", "bit_force", "resonance"} <= set(doc)
+    assert {"natural_frequencies_hz", "contact", "bit_force", "resonance", "series"} <= set(doc)
+    kept = client.get(response.headers["content-location"]).json()  # the result is kept
+    assert kept["kind"] == "simulate" and kept["status"] == "succeeded"
+    assert kept["result"] == doc
+    assert response.headers["link"] == f'</v1/jobs/{kept["id"]}/report>; rel="report"'
+    page = client.get("/v1/jobs?kind=simulate").json()
+    assert page["total"] == 1 and page["items"][0]["id"] == kept["id"]
+    assert client.get("/v1/jobs?kind=optimize").json()["total"] == 0
+
+    report = client.get(f"/v1/jobs/{kept['id']}/report")
+    assert report.status_code == 200 and report.headers["content-type"].startswith("text/html")
+    assert doc["case"] in report.text and "<svg" in report.text
+    for pdf in (
+        client.get(f"/v1/jobs/{kept['id']}/report?format=pdf"),
+        client.get(f"/v1/jobs/{kept['id']}/report", headers={"Accept": "application/pdf"}),
+    ):
+        assert pdf.headers["content-type"] == "application/pdf"
+        assert pdf.content.startswith(b"%PDF")
 
 
 def _edited(edit) -> dict:
@@ -166,9 +183,19 @@ def test_cancel_a_queued_job_then_409(client):
     assert again.status_code == 409 and "cannot be cancelled" in again.text
 
 
+def test_report_of_a_job_without_result_is_a_409(client):
+    job = client.post("/v1/optimize", json=optimize_request()).json()  # stays queued
+    response = client.get(f"/v1/jobs/{job['id']}/report")
+    assert response.status_code == 409 and _locs(response) == [["path", "job_id"]]
+    assert "queued and has no result" in response.json()["detail"][0]["msg"]
+
+
 def test_unknown_job_is_a_404(client):
-    for response in (client.get("/v1/jobs/0123abc"), client.delete("/v1/jobs/0123abc")):
+    unknown = "0123456789abcdef" * 2
+    for response in (client.get(f"/v1/jobs/{unknown}"), client.delete(f"/v1/jobs/{unknown}")):
         assert response.status_code == 404 and _locs(response) == [["path", "job_id"]]
+    malformed = client.get("/v1/jobs/0123abc")
+    assert malformed.status_code == 422 and _locs(malformed) == [["path", "job_id"]]
 
 
 def test_optimize_request_with_a_buckling_baseline_is_refused_at_submission(client):

@@ -57,6 +57,22 @@ def test_simulate_writes_result_and_series(tmp_path):
     assert len(hist["time_s"]) == 1001 and len(hist["bit_force_n"]) == 1001
     assert len(hist["span_contact_force_n"]) == len(result["contact"])
 
+    # the result alone is enough for its report, HTML or PDF
+    html, pdf = tmp_path / "report.html", tmp_path / "report.pdf"
+    assert bha("report", str(out), "-o", str(html)).returncode == 0
+    assert html.read_text().startswith("<!DOCTYPE html>") and "<svg" in html.read_text()
+    assert bha("report", str(out), "-o", str(pdf)).returncode == 0
+    assert pdf.read_bytes().startswith(b"%PDF")
+
+
+def test_report_refuses_in_one_line(tmp_path):
+    run = bha("report", str(REFERENCE), "-o", str(tmp_path / "r.html"))  # a case, not a result
+    assert run.returncode == 2 and run.stderr.startswith("bha: ") and run.stderr.count("\n") == 1
+    run = bha("report", str(REFERENCE), "-o", str(tmp_path / "r.txt"))
+    assert run.returncode == 2 and "must end in .html or .pdf" in run.stderr
+    run = bha("report", str(tmp_path / "missing.json"), "-o", str(tmp_path / "r.html"))
+    assert run.returncode == 2 and "missing.json" in run.stderr and run.stderr.count("\n") == 1
+
 
 @pytest.mark.parametrize(
     ("edit", "field"),

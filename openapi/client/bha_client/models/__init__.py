@@ -1,0 +1,75 @@
+"""Contains all the data models used in inputs/outputs"""
+
+from .bit import Bit
+from .case import Case
+from .collar import Collar
+from .constraints import Constraints
+from .drill_pipe import DrillPipe
+from .error_body import ErrorBody
+from .error_item import ErrorItem
+from .get_job_report_format_type_0 import GetJobReportFormatType0
+from .health import Health
+from .hwdp import Hwdp
+from .job_detail import JobDetail
+from .job_detail_kind import JobDetailKind
+from .job_detail_result_type_0 import JobDetailResultType0
+from .job_detail_status import JobDetailStatus
+from .job_page import JobPage
+from .job_summary import JobSummary
+from .job_summary_kind import JobSummaryKind
+from .job_summary_status import JobSummaryStatus
+from .list_jobs_kind_type_0 import ListJobsKindType0
+from .list_jobs_status_type_0 import ListJobsStatusType0
+from .modes_response_modes import ModesResponseModes
+from .operation import Operation
+from .optimize_request import OptimizeRequest
+from .options import Options
+from .positive_bounds import PositiveBounds
+from .progress import Progress
+from .resonance import Resonance
+from .shock_sub import ShockSub
+from .simulate_response_simulate import SimulateResponseSimulate
+from .simulation import Simulation
+from .stabilizer import Stabilizer
+from .stabilizer_bounds import StabilizerBounds
+from .vard_tool import VardTool
+from .variables import Variables
+from .wellbore import Wellbore
+
+__all__ = (
+    "Bit",
+    "Case",
+    "Collar",
+    "Constraints",
+    "DrillPipe",
+    "ErrorBody",
+    "ErrorItem",
+    "GetJobReportFormatType0",
+    "Health",
+    "Hwdp",
+    "JobDetail",
+    "JobDetailKind",
+    "JobDetailResultType0",
+    "JobDetailStatus",
+    "JobPage",
+    "JobSummary",
+    "JobSummaryKind",
+    "JobSummaryStatus",
+    "ListJobsKindType0",
+    "ListJobsStatusType0",
+    "ModesResponseModes",
+    "Operation",
+    "OptimizeRequest",
+    "Options",
+    "PositiveBounds",
+    "Progress",
+    "Resonance",
+    "ShockSub",
+    "SimulateResponseSimulate",
+    "Simulation",
+    "Stabilizer",
+    "StabilizerBounds",
+    "VardTool",
+    "Variables",
+    "Wellbore",
+)

@@ -1,0 +1,14 @@
+from typing import Literal
+
+JobDetailKind = Literal["optimize", "simulate"]
+
+JOB_DETAIL_KIND_VALUES: set[JobDetailKind] = {
+    "optimize",
+    "simulate",
+}
+
+
+def check_job_detail_kind(value: str) -> JobDetailKind:
+    if value in JOB_DETAIL_KIND_VALUES:
+        return value
+    raise TypeError(f"Unexpected value {value!r}. Expected one of {JOB_DETAIL_KIND_VALUES!r}")

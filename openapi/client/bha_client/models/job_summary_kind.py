@@ -1,0 +1,14 @@
+from typing import Literal
+
+JobSummaryKind = Literal["optimize", "simulate"]
+
+JOB_SUMMARY_KIND_VALUES: set[JobSummaryKind] = {
+    "optimize",
+    "simulate",
+}
+
+
+def check_job_summary_kind(value: str) -> JobSummaryKind:
+    if value in JOB_SUMMARY_KIND_VALUES:
+        return value
+    raise TypeError(f"Unexpected value {value!r}. Expected one of {JOB_SUMMARY_KIND_VALUES!r}")

@@ -1,0 +1,31 @@
+"""Design reports of result documents: one self-contained HTML file, and a PDF of it.
+
+    render_html(result) -> str     # inline SVG figures, no external reference
+    render_pdf(result) -> bytes    # the same HTML through WeasyPrint (A4)
+
+`result` is a `bha simulate` or `bha optimize` result document (a dict loaded from JSON);
+anything else raises `ReportError` with a one-line message. Failed or partial results
+(success false, no series, no optimized simulation) give a report that says so.
+"""
+
+from __future__ import annotations
+
+from reports.document import MALFORMED, render_document
+from reports.pdf import html_to_pdf
+from reports.source import ReportError, read_result
+
+__all__ = ["ReportError", "render_html", "render_pdf"]
+
+
+def render_html(result: dict) -> str:
+    """The report of a result document as one HTML document (text)."""
+    source = read_result(result)
+    try:
+        return render_document(source)
+    except MALFORMED as exc:  # a part the checks let through, of the wrong shape
+        raise ReportError(f"malformed result document: {type(exc).__name__}: {exc}") from exc
+
+
+def render_pdf(result: dict) -> bytes:
+    """The report of a result document as PDF bytes (A4, a page per section)."""
+    return html_to_pdf(render_html(result))

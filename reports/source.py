@@ -1,0 +1,274 @@
+"""The result document a report is made from: which kind it is, and a checked view of it.
+
+Two kinds: a simulation result (`bha simulate`, model/results.py SimulationResult) and an
+optimization result (`bha optimize`, optimizer/solve.py OptimizationResult), both as plain
+dicts loaded from JSON. Only the parts a report reads are checked, each with a one-line
+`ReportError` naming the field.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from numbers import Real
+
+from reports.units import label
+
+SIMULATION_KEYS = ("success", "status", "case", "input", "natural_frequencies_hz", "resonance")
+OPTIMIZATION_KEYS = ("success", "status", "design", "baseline_design", "baseline", "optimized")
+
+
+class ReportError(ValueError):
+    """A document no report can be made from; str is one line."""
+
+    def __init__(self, message: str) -> None:
+        super().__init__(" ".join(str(message).split()))
+
+
+@dataclass(frozen=True)
+class Component:
+    """One string component with its place: bottom and top height above the bit (m)."""
+
+    index: int
+    kind: str
+    bottom_m: float
+    top_m: float
+    doc: dict
+
+    @property
+    def centre_m(self) -> float:
+        return 0.5 * (self.bottom_m + self.top_m)
+
+
+def rotary_orders(margins: list[dict]) -> set[int]:
+    """The rotary harmonic orders k named by margins ('rotary x3' -> 3)."""
+    return {int(k) for m in margins for k in re.findall(r"rotary x(\d+)", str(m.get("excitation")))}
+
+
+def design_values(design: dict) -> dict[str, tuple[str, float, str]]:
+    """A design document flattened: key -> (variable in words, SI value, field of its unit)."""
+    out: dict[str, tuple[str, float, str]] = {}
+    for key, value in design.items():
+        if key == "stabilizer_positions_m":
+            for item in value:
+                name = f"stabilizer {item['stabilizer']} centre height"
+                out[f"stabilizer {item['stabilizer']}"] = (
+                    name,
+                    float(item["position_m"]),
+                    "position_m",
+                )
+        else:
+            out[key] = (label(key), float(value), key)
+    return out
+
+
+def components(case: dict) -> list[Component]:
+    """The case's string with each component's bottom and top height above the bit (m)."""
+    out, bottom = [], 0.0
+    for i, comp in enumerate(case["string"]):
+        top = bottom + float(comp["length_m"])
+        out.append(Component(i, comp["kind"], bottom, top, comp))
+        bottom = top
+    return out
+
+
+@dataclass(frozen=True)
+class Run:
+    """One simulation result (a whole `bha simulate` document) and what is derived from it."""
+
+    label: str  # "simulation", "baseline" or "optimized"
+    doc: dict
+
+    @property
+    def name(self) -> str:
+        """'simulation', 'baseline simulation' or 'optimized simulation'."""
+        return "simulation" if self.label == "simulation" else f"{self.label} simulation"
+
+    @property
+    def case(self) -> dict:
+        return self.doc["input"]
+
+    @property
+    def success(self) -> bool:
+        return bool(self.doc["success"])
+
+    @property
+    def series(self) -> dict | None:
+        return self.doc.get("series") or None
+
+    @property
+    def contact(self) -> list[dict]:
+        return self.doc.get("contact") or []
+
+    @property
+    def components(self) -> list[Component]:
+        return components(self.case)
+
+    @property
+    def supports_m(self) -> list[float]:
+        """Lateral supports: the bit face and every stabilizer centre, m."""
+        return [0.0] + [c.centre_m for c in self.components if c.kind == "stabilizer"]
+
+    @property
+    def rpm(self) -> float:
+        return float(self.case["operation"]["rotary_speed_rpm"])
+
+    @property
+    def vard_hz(self) -> float | None:
+        """The VARD force frequency (Hz), None without a VARD tool that pushes."""
+        for comp in self.case["string"]:
+            if comp["kind"] == "vard_tool" and comp.get("force_amplitude_n", 0) > 0:
+                return float(comp["frequency_hz"])
+        return None
+
+    @property
+    def axial_hz(self) -> list[float]:
+        return list(self.doc["natural_frequencies_hz"]["axial"])
+
+    @property
+    def lateral_hz(self) -> list[float]:
+        """One lateral frequency per mode (the document lists each once per plane)."""
+        return list(self.doc["natural_frequencies_hz"]["lateral"][0::2])
+
+    @property
+    def margins(self) -> list[dict]:
+        return list(self.doc["resonance"].get("margins") or [])
+
+    @property
+    def required_margin(self) -> float:
+        return float(self.doc["resonance"].get("required_margin", 0.0))
+
+    def checked_modes(self, more: list[dict] | None = None) -> dict[str, list[tuple[int, float]]]:
+        """The modes the resonance check held clear, per family: [(number, f_n in Hz)].
+
+        The modes named by this run's margins and by `more` (e.g. an optimize request's),
+        or without any margin the case's count of modes; f_n from this run's frequencies.
+        """
+        freqs = {"axial": self.axial_hz, "lateral": self.lateral_hz}
+        numbers: dict[str, set[int]] = {"axial": set(), "lateral": set()}
+        for m in self.margins + list(more or []):
+            family, _, number = str(m["mode"]).partition(" ")
+            if family in numbers and number.isdigit():
+                numbers[family].add(int(number))
+        if not any(numbers.values()):
+            count = int(self.case.get("resonance", {}).get("modes", 4))
+            numbers = {k: set(range(1, count + 1)) for k in numbers}
+        return {
+            k: [(n, freqs[k][n - 1]) for n in sorted(numbers[k]) if 0 < n <= len(freqs[k])]
+            for k in numbers
+        }
+
+    def harmonics(self) -> list[int]:
+        """Rotary harmonic orders k of the case's resonance settings and of its margins."""
+        orders = set(self.case.get("resonance", {}).get("rotary_harmonics") or [])
+        return sorted(orders | rotary_orders(self.margins))
+
+
+@dataclass(frozen=True)
+class Source:
+    """What a report is made of: the runs (one, or baseline and optimized) and the optimization."""
+
+    kind: str  # "simulation" or "optimization"
+    runs: tuple[Run, ...]  # simulation: (run,); optimization: (baseline, optimized?)
+    optimization: dict | None
+    optimized_case: dict | None  # the optimized case document (even if not simulated)
+
+    @property
+    def name(self) -> str:
+        return str(self.runs[0].doc["case"])
+
+    @property
+    def baseline(self) -> Run:
+        return self.runs[0]
+
+    @property
+    def optimized(self) -> Run | None:
+        return self.runs[1] if len(self.runs) > 1 else None
+
+    @property
+    def latest(self) -> Run:
+        """The design the report recommends: the optimized one when there is one."""
+        return self.runs[-1]
+
+
+def _at(where: str, path: str) -> str:
+    return f"{where}.{path}" if where else path
+
+
+def _need(doc, path: str, kind, where: str = ""):
+    """The value at dotted `path` of `doc`, checked to be of `kind` (ReportError if not)."""
+    value = doc
+    for part in path.split("."):
+        if not isinstance(value, dict) or part not in value:
+            raise ReportError(f"{_at(where, path)}: missing")
+        value = value[part]
+    if not isinstance(value, kind) or (isinstance(value, bool) and kind is Real):
+        name = {Real: "a number", list: "a list", dict: "an object", str: "text"}[kind]
+        raise ReportError(f"{_at(where, path)}: must be {name}")
+    return value
+
+
+def _check_case(case: dict, where: str) -> None:
+    _need(case, "wellbore.hole_diameter_m", Real, where)
+    _need(case, "operation.rotary_speed_rpm", Real, where)
+    _need(case, "operation.weight_on_bit_n", Real, where)
+    string = _need(case, "string", list, where)
+    if not string:
+        raise ReportError(f"{_at(where, 'string')}: empty")
+    for i, comp in enumerate(string):
+        at = _at(where, f"string[{i}]")
+        if not isinstance(comp, dict):
+            raise ReportError(f"{at}: must be an object")
+        _need(comp, "kind", str, at)
+        for key in ("length_m", "outer_diameter_m", "inner_diameter_m"):
+            _need(comp, key, Real, at)
+
+
+def _check_simulation(doc: dict, where: str = "") -> None:
+    for key in SIMULATION_KEYS:
+        if key not in doc:
+            raise ReportError(f"{_at(where, key)}: missing")
+    _check_case(_need(doc, "input", dict, where), _at(where, "input"))
+    _need(doc, "natural_frequencies_hz.axial", list, where)
+    _need(doc, "natural_frequencies_hz.lateral", list, where)
+    _need(doc, "resonance.margins", list, where)
+    if doc.get("mode_shapes") is not None:
+        for key in ("lateral_heights_m", "lateral", "axial_heights_m", "axial"):
+            _need(doc, f"mode_shapes.{key}", list, where)
+    if doc.get("series") is not None:
+        for key in ("time_s", "bit_force_n", "spans", "spectrum_frequency_hz"):
+            _need(doc, f"series.{key}", list, where)
+    if not isinstance(doc.get("contact") or [], list):
+        raise ReportError(f"{_at(where, 'contact')}: must be a list")
+
+
+def read_result(doc) -> Source:
+    """The checked view of a result document; ReportError for anything else."""
+    if not isinstance(doc, dict):
+        raise ReportError(f"a result document is a JSON object, not {type(doc).__name__}")
+    if all(k in doc for k in OPTIMIZATION_KEYS):
+        baseline = _need(doc, "baseline", dict)
+        _check_simulation(baseline, "baseline")
+        runs = [Run("baseline", baseline)]
+        if doc["optimized"] is not None:
+            _check_simulation(_need(doc, "optimized", dict), "optimized")
+            runs.append(Run("optimized", doc["optimized"]))
+        case = doc.get("case") if isinstance(doc.get("case"), dict) else None
+        if case is not None:
+            _check_case(case, "case")
+        elif len(runs) > 1:
+            case = runs[1].case
+        return Source("optimization", tuple(runs), doc, case)
+    if "natural_frequencies_hz" in doc and "input" not in doc and "series" not in doc:
+        raise ReportError(
+            "this is a modes result (bha modes): a report needs a simulation or an "
+            "optimization result (bha simulate / bha optimize)"
+        )
+    if all(k in doc for k in SIMULATION_KEYS):
+        _check_simulation(doc)
+        return Source("simulation", (Run("simulation", doc),), None, None)
+    raise ReportError(
+        "not a simulation or optimization result document: expected the keys of "
+        f"bha simulate ({', '.join(SIMULATION_KEYS)}) or of bha optimize "
+        f"({', '.join(OPTIMIZATION_KEYS)})"
+    )

@@ -1,0 +1,148 @@
+"""The report's opening summary in plain words: outcome, contact, margins, bit force, change."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from reports.source import Run, Source, design_values
+from reports.units import number, percent, shown
+
+
+@dataclass(frozen=True)
+class Point:
+    """One summary sentence; `tone` is 'good', 'bad' or 'note' (how it is highlighted)."""
+
+    text: str
+    tone: str = "note"
+
+
+def _who(run: Run) -> str:
+    """The sentence opener naming the run ('' for the only run of a simulation report)."""
+    return "" if run.label == "simulation" else f"{run.label.capitalize()}: "
+
+
+def _outcome(run: Run) -> Point:
+    if run.success:
+        return Point(f"The {run.name} finished ({run.doc['status']}).", "good")
+    return Point(
+        f"The {run.name} failed ({run.doc['status']}: {run.doc.get('message', '')}). "
+        "Its natural frequencies, mode shapes and resonance margins are reported; its response "
+        "(contact, bit force, time histories, spectra) is not available.",
+        "bad",
+    )
+
+
+def _contact(run: Run) -> Point | None:
+    severity = run.doc.get("contact_severity_n")
+    if severity is None:
+        return None
+    if severity == 0:
+        return Point(
+            f"{_who(run)}no wellbore contact in the analysis window (contact severity 0 N).",
+            "good",
+        )
+    worst = max(run.contact, key=lambda c: c["mean_force_n"])
+    share = worst["mean_force_n"] / severity
+    return Point(
+        f"{_who(run)}contact severity {number(severity)} N. The worst span is "
+        f"span {worst['span']} ({worst['bottom_m']:.1f}–{worst['top_m']:.1f} m above the bit, "
+        f"{percent(share)} of the severity): in contact {percent(worst['contact_time_fraction'])} "
+        f"of the window, {worst['impact_count']} impacts, peak force "
+        f"{number(worst['peak_force_n'] / 1e3)} kN.",
+        "bad",
+    )
+
+
+def _margins(run: Run) -> Point | None:
+    margins = run.margins
+    if not margins:
+        return None
+    unmet = [m for m in margins if not m["satisfied"]]
+    required = percent(run.required_margin)
+    if not unmet:
+        binding = min(margins, key=lambda m: m["margin"])
+        return Point(
+            f"{_who(run)}all {len(margins)} resonance margins are met (required "
+            f"{required}); the closest is {binding['mode']} against {binding['excitation']} at "
+            f"{percent(binding['margin'])}.",
+            "good",
+        )
+    named = ", ".join(
+        f"{m['mode']} against {m['excitation']} ({percent(m['margin'])})" for m in unmet
+    )
+    return Point(
+        f"{_who(run)}{len(unmet)} of {len(margins)} resonance margins are not met "
+        f"(required {required}): {named}.",
+        "bad",
+    )
+
+
+def _bit_force(run: Run) -> Point | None:
+    bit = run.doc.get("bit_force")
+    if not bit:
+        return None
+    at = bit.get("amplitude_frequency_hz")
+    return Point(
+        f"{_who(run)}dynamic bit force amplitude "
+        f"{number(bit['dynamic_amplitude_n'] / 1e3)} kN"
+        + (f" at {number(at)} Hz" if at else "")
+        + f" (largest {number(bit['dynamic_peak_n'] / 1e3)} kN) on a static weight on bit of "
+        f"{number(bit['weight_on_bit_n'] / 1e3)} kN."
+    )
+
+
+def _optimization(source: Source) -> list[Point]:
+    opt = source.optimization or {}
+    status = str(opt.get("status"))
+    points = [
+        Point(
+            f"Optimization status: {status} ({opt.get('message', '')}); "
+            f"{number(opt.get('iterations'))} IPOPT iterations over "
+            f"{len(opt.get('starts') or [])} start(s), {number(opt.get('wall_time_s'))} s.",
+            "good" if opt.get("success") else "bad",
+        )
+    ]
+    before = source.baseline.doc.get("contact_severity_n")
+    after = source.optimized.doc.get("contact_severity_n") if source.optimized else None
+    if source.optimized is None:
+        points.append(Point("The optimized design could not be simulated.", "bad"))
+    elif before is not None and after is not None:
+        change = f", a change of {percent((after - before) / before)}" if before else ""
+        points.append(
+            Point(
+                f"Contact severity {number(before)} N (baseline) → {number(after)} N "
+                f"(optimized){change}.",
+                "good" if after <= before else "bad",
+            )
+        )
+    base = design_values(opt.get("baseline_design") or {})
+    changes = []
+    for key, (name, value, unit_key) in design_values(opt.get("design") or {}).items():
+        was = shown(unit_key, base[key][1]) if key in base else "–"
+        changes.append(f"{name} {was} → {shown(unit_key, value)}")
+    if changes:
+        points.append(Point("Design: " + "; ".join(changes) + "."))
+    request = opt.get("margins") or []
+    unmet = [m for m in request if not m["satisfied"]]
+    if request:
+        text = (
+            f"All {len(request)} resonance margins of the request are met at the optimized design"
+            if not unmet
+            else f"{len(unmet)} of {len(request)} resonance margins of the request are NOT met"
+        )
+        binding = min(request, key=lambda m: m["margin"])
+        text += f" (closest: {binding['mode']} against {binding['excitation']}, "
+        text += f"{percent(binding['margin'])}, required {percent(binding['required'])})."
+        points.append(Point(text, "bad" if unmet else "good"))
+    return points
+
+
+def summary(source: Source) -> list[Point]:
+    """The opening sentences of the report."""
+    points = _optimization(source) if source.kind == "optimization" else []
+    for run in source.runs:
+        points.append(_outcome(run))
+        for part in (_contact(run), _margins(run), _bit_force(run)):
+            if part is not None:
+                points.append(part)
+    return [Point(p.text[:1].upper() + p.text[1:], p.tone) for p in points]

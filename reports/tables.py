@@ -1,0 +1,261 @@
+"""The report's tables as plain data: caption, column heads, rows of text, flagged rows."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from reports.source import Run, Source, components, design_values
+from reports.units import kind_name, label, number, percent, shown
+
+COMPONENT_FIELDS = ("length_m", "outer_diameter_m", "inner_diameter_m", "mass_eccentricity_m")
+KIND_FIELDS = {
+    "stabilizer": ("blade_diameter_m",),
+    "vard_tool": ("force_amplitude_n", "frequency_hz"),
+    "shock_sub": ("axial_stiffness_n_m", "axial_damping_n_s_m"),
+}
+
+
+@dataclass(frozen=True)
+class Table:
+    """One table; `flagged` holds the indices of rows to highlight (an unmet margin)."""
+
+    id: str
+    caption: str
+    head: tuple[str, ...]
+    rows: list[tuple[str, ...]]
+    flagged: frozenset[int] = field(default_factory=frozenset)
+
+
+def settings_table(table_id: str, caption: str, section: dict) -> Table:
+    """A section of the case (wellbore, operation, ...) as quantity / value rows."""
+    rows = [(label(k), shown(k, v)) for k, v in section.items()]
+    return Table(table_id, caption, ("quantity", "value"), rows)
+
+
+def components_table(table_id: str, caption: str, case: dict) -> Table:
+    """The string from the bit up: kind, heights, sizes and the kind's own fields."""
+    rows = []
+    for comp in components(case):
+        doc = comp.doc
+        extra = [
+            f"{label(k)} {shown(k, doc[k])}" for k in KIND_FIELDS.get(comp.kind, ()) if k in doc
+        ]
+        rows.append(
+            (
+                str(comp.index),
+                kind_name(comp.kind),
+                f"{comp.bottom_m:.2f}–{comp.top_m:.2f}",
+                *(shown(k, doc.get(k)) if k in doc else "–" for k in COMPONENT_FIELDS),
+                "; ".join(extra),
+            )
+        )
+    head = ("#", "kind", "from–to (m above bit)", "length", "outer diameter", "inner diameter")
+    return Table(table_id, caption, (*head, "mass eccentricity", "details"), rows)
+
+
+def design_table(opt: dict) -> Table:
+    """Each design variable: baseline, optimized and the change."""
+    base = design_values(opt.get("baseline_design") or {})
+    rows = []
+    for key, (name, value, unit_key) in design_values(opt["design"]).items():
+        before = base[key][1] if key in base else None
+        change = "–"
+        if before is not None:
+            sign = "+" if value >= before else ""
+            change = sign + shown(unit_key, value - before)
+            if before != 0:
+                change += f" ({sign}{percent((value - before) / before)})"
+        was = "–" if before is None else shown(unit_key, before)
+        rows.append((name, was, shown(unit_key, value), change))
+    return Table(
+        "tab-design",
+        "Design changes: the optimizer's variables at the baseline and at the optimized design",
+        ("variable", "baseline", "optimized", "change"),
+        rows,
+    )
+
+
+def frequencies_table(source: Source) -> Table:
+    """Natural frequencies (Hz) of the modes the resonance check holds clear, per run."""
+    runs = source.runs
+    rows, keys = [], []
+    for family in ("axial", "lateral"):
+        count = max(len(r.checked_modes()[family]) for r in runs)
+        keys += [(family, i) for i in range(count)]
+    for family, i in keys:
+        values = [(r.axial_hz if family == "axial" else r.lateral_hz) for r in runs]
+        rows.append((f"{family} {i + 1}", *(number(v[i]) if i < len(v) else "–" for v in values)))
+    head = ("mode", *(f"{r.label} f_n (Hz)" for r in runs))
+    return Table(
+        "tab-frequencies",
+        "Natural frequencies of the checked modes (lateral: one per mode; both planes alike)",
+        head,
+        rows,
+    )
+
+
+def margins_table(source: Source) -> Table:
+    """Every resonance margin of the simulation(s), unmet ones flagged."""
+    runs = source.runs
+    keyed = [{(m["mode"], m["excitation"]): m for m in r.margins} for r in runs]
+    order = list(dict.fromkeys(k for d in keyed for k in d))
+    rows, flagged = [], set()
+    for i, key in enumerate(order):
+        cells: list[str] = [key[0], key[1]]
+        for d in keyed:
+            m = d.get(key)
+            if m is None:
+                cells += ["–"] * 4
+                continue
+            cells += [
+                number(m["natural_frequency_hz"]),
+                number(m.get("excitation_frequency_hz")),
+                percent(m["margin"]),
+                "met" if m["satisfied"] else "NOT MET",
+            ]
+        if any(d.get(key) and not d[key]["satisfied"] for d in keyed[-1:]):
+            flagged.add(i)
+        rows.append(tuple(cells))
+    head = ["mode", "excitation"]
+    for r in runs:
+        prefix = f"{r.label} " if len(runs) > 1 else ""
+        head += [f"{prefix}f_n (Hz)", f"{prefix}f_e (Hz)", f"{prefix}margin", prefix + "status"]
+    required = runs[-1].required_margin
+    return Table(
+        "tab-margins",
+        f"Resonance margins |f_n − f_e| / f_n (2 f_n for VARD against twice a lateral "
+        f"frequency) of the case's settings, required {percent(required)}; unmet ones marked",
+        tuple(head),
+        rows,
+        frozenset(flagged),
+    )
+
+
+def request_margins_table(opt: dict) -> Table:
+    """The optimizer's margins (its request's constraints) at the chosen design."""
+    rows, flagged = [], set()
+    for i, m in enumerate(opt.get("margins") or []):
+        rows.append(
+            (
+                str(m["mode"]),
+                str(m["excitation"]),
+                number(m["natural_frequency_hz"]),
+                percent(m["margin"]),
+                percent(m["required"]),
+                "met" if m["satisfied"] else "NOT MET",
+            )
+        )
+        if not m["satisfied"]:
+            flagged.add(i)
+    return Table(
+        "tab-request-margins",
+        "Resonance margins of the optimize request (its constraints) at the optimized design",
+        ("mode", "excitation", "f_n (Hz)", "margin", "required", "status"),
+        rows,
+        frozenset(flagged),
+    )
+
+
+def contact_table(run: Run, table_id: str) -> Table:
+    """Wellbore contact of each span over the analysis window."""
+    rows = []
+    for c in run.contact:
+        clearance = c.get("clearance_m")
+        rows.append(
+            (
+                str(c["span"]),
+                f"{c['bottom_m']:.2f}–{c['top_m']:.2f}",
+                "–" if clearance is None else number(1e3 * clearance),
+                number(
+                    None
+                    if c["max_radial_displacement_m"] is None
+                    else 1e3 * c["max_radial_displacement_m"]
+                ),
+                percent(c["contact_time_fraction"]),
+                str(c["impact_count"]),
+                number(c["mean_force_n"]),
+                number(c["peak_force_n"]),
+                number(c["impulse_n_s"]),
+            )
+        )
+    return Table(
+        table_id,
+        f"{run.label.capitalize()}: wellbore contact of each span over the analysis window",
+        (
+            "span",
+            "from–to (m)",
+            "clearance (mm)",
+            "largest radial displacement (mm)",
+            "time in contact",
+            "impacts",
+            "mean force (N)",
+            "peak force (N)",
+            "impulse (N s)",
+        ),
+        rows,
+    )
+
+
+def stats_table(source: Source) -> Table:
+    """Solver statistics of each simulation."""
+    keys = list(dict.fromkeys(k for r in source.runs for k in (r.doc.get("stats") or {})))
+    rows = []
+    for key in keys:
+        values = [(r.doc.get("stats") or {}).get(key) for r in source.runs]
+        rows.append((label(key), *(shown(key, v) if v is not None else "–" for v in values)))
+    for key, words in (("status", "status"), ("message", "message")):
+        rows.append((words, *(str(r.doc.get(key, "–")) for r in source.runs)))
+    return Table(
+        "tab-stats",
+        "Simulation solver statistics (model build, reduction, IDAS integration)",
+        ("quantity", *(r.label for r in source.runs)),
+        rows,
+    )
+
+
+def optimizer_table(opt: dict) -> Table:
+    """The optimizer's outcome: status, IPOPT, iterations, wall time, work counters."""
+    rows = [
+        ("status", str(opt.get("status"))),
+        ("message", str(opt.get("message", ""))),
+        ("IPOPT status (chosen start)", str(opt.get("ipopt_status", "–"))),
+        ("IPOPT iterations (all starts)", number(opt.get("iterations"))),
+        ("starts run", str(len(opt.get("starts") or []))),
+        ("wall time", shown("wall_time_s", opt.get("wall_time_s"))),
+    ]
+    work = opt.get("work") or {}
+    rows += [(f"evaluations: {k.replace('_', ' ')}", number(v)) for k, v in work.items()]
+    return Table("tab-optimizer", "Optimizer statistics", ("quantity", "value"), rows)
+
+
+def starts_table(opt: dict) -> Table:
+    """Every IPOPT start: where it began and ended, and the full simulation's severity."""
+    rows = []
+    for i, s in enumerate(opt.get("starts") or []):
+        values = design_values(s.get("design") or {}).values()
+        ended = "; ".join(f"{name} {shown(unit_key, v)}" for name, v, unit_key in values)
+        rows.append(
+            (
+                str(i),
+                ended,
+                number(s.get("severity_n")),
+                number(s.get("objective")),
+                number(s.get("violation")),
+                str(s.get("ipopt_status", "–")),
+                number(s.get("iterations")),
+            )
+        )
+    return Table(
+        "tab-starts",
+        "Optimizer starts: the design each ended at and its fully simulated contact severity",
+        (
+            "start",
+            "design reached",
+            "severity (N)",
+            "objective",
+            "violation",
+            "IPOPT",
+            "iterations",
+        ),
+        rows,
+    )

@@ -1,0 +1,146 @@
+"""How numbers are shown: an explicit per-field unit map and a few number formats.
+
+The result documents are in SI (the field name carries the unit); a report shows some of
+them in the unit an engineer reads (kN, mm, MN/m). Every field is listed here by name, so
+no unit is guessed from a name fragment; an unknown field is shown as it is.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+IN_M = 0.0254  # one inch, m
+
+
+@dataclass(frozen=True)
+class Quantity:
+    """How one document field is shown: label, display unit and factor from the SI value."""
+
+    label: str
+    unit: str = ""
+    scale: float = 1.0
+    inches: bool = False  # a diameter: also given in inches
+    none: str = "default"  # what a null value means
+
+
+FIELDS: dict[str, Quantity] = {
+    # wellbore
+    "hole_diameter_m": Quantity("hole diameter", "mm", 1e3, inches=True),
+    "mud_density_kg_m3": Quantity("mud density", "kg/m³"),
+    "added_mass_coefficient": Quantity("added-mass coefficient"),
+    "viscous_damping_n_s_m2": Quantity("viscous damping", "N s/m²"),
+    "formation_youngs_modulus_pa": Quantity("formation Young's modulus", "GPa", 1e-9),
+    "formation_poisson_ratio": Quantity("formation Poisson ratio"),
+    "formation_axial_stiffness_n_m": Quantity("formation axial stiffness", "MN/m", 1e-6),
+    "hertz_stiffness_n_m1_5": Quantity(
+        "Hertz contact constant", "N/m^1.5", none="from the formation's elastic constants"
+    ),
+    # operation
+    "weight_on_bit_n": Quantity("weight on bit", "kN", 1e-3),
+    "rotary_speed_rpm": Quantity("rotary speed", "rpm"),
+    "torque_on_bit_n_m": Quantity("torque on bit", "kN m", 1e-3),
+    # simulation settings
+    "duration_s": Quantity("simulated time", "s"),
+    "output_sample_rate_hz": Quantity("output sample rate", "Hz"),
+    "steady_state_start_s": Quantity("analysis window start", "s", none="half the duration"),
+    "initial_lateral_displacement_m": Quantity("initial lateral displacement", "mm", 1e3),
+    "axial_modes": Quantity("axial modes"),
+    "lateral_modes": Quantity("lateral modes per plane"),
+    "contact_stations_per_span": Quantity("contact stations per span"),
+    "relative_tolerance": Quantity("integrator relative tolerance"),
+    "absolute_tolerance": Quantity("integrator absolute tolerance"),
+    "max_steps_per_sample": Quantity("integrator steps allowed per sample"),
+    # resonance settings
+    "margin": Quantity("required resonance margin", "%", 100.0),
+    "modes": Quantity("modes checked (axial and lateral)"),
+    "rotary_harmonics": Quantity("rotary harmonics k (f = k rpm / 60)"),
+    # components
+    "length_m": Quantity("length", "m"),
+    "outer_diameter_m": Quantity("outer diameter", "mm", 1e3, inches=True),
+    "inner_diameter_m": Quantity("inner diameter", "mm", 1e3, inches=True),
+    "blade_diameter_m": Quantity("blade diameter", "mm", 1e3, inches=True),
+    "youngs_modulus_pa": Quantity("Young's modulus", "GPa", 1e-9),
+    "density_kg_m3": Quantity("density", "kg/m³"),
+    "mass_eccentricity_m": Quantity("mass eccentricity", "mm", 1e3),
+    "force_amplitude_n": Quantity("VARD force amplitude", "kN", 1e-3),
+    "frequency_hz": Quantity("VARD frequency", "Hz"),
+    "axial_stiffness_n_m": Quantity("shock-sub stiffness", "MN/m", 1e-6),
+    "axial_damping_n_s_m": Quantity("shock-sub damping", "kN s/m", 1e-3),
+    # design variables
+    "shock_sub_stiffness_n_m": Quantity("shock-sub stiffness", "MN/m", 1e-6),
+    "vard_frequency_hz": Quantity("VARD frequency", "Hz"),
+    "position_m": Quantity("stabilizer centre height", "m"),
+    # solver statistics
+    "build_s": Quantity("model build", "s"),
+    "reduce_s": Quantity("modal reduction", "s"),
+    "integrate_s": Quantity("time integration", "s"),
+    "steps": Quantity("integrator steps"),
+    "residual_evaluations": Quantity("residual evaluations"),
+    "samples": Quantity("output samples"),
+    "axial_correction_modes": Quantity("axial correction modes"),
+    "lateral_modes_per_plane": Quantity("lateral modes per plane"),
+    "generalized_coordinates": Quantity("generalized coordinates"),
+    "wall_time_s": Quantity("wall time", "s"),
+}
+
+KIND_NAMES = {
+    "bit": "bit",
+    "vard_tool": "VARD tool",
+    "shock_sub": "shock sub",
+    "stabilizer": "stabilizer",
+    "collar": "drill collar",
+    "hwdp": "heavy-weight drill pipe",
+    "drill_pipe": "drill pipe",
+}
+
+
+def number(value: float | int | None, digits: int = 4) -> str:
+    """A number to `digits` significant figures, without a spurious exponent: 1504, 0.0541."""
+    if value is None:
+        return "–"
+    if isinstance(value, bool):
+        return "yes" if value else "no"
+    if isinstance(value, int):
+        return str(value)
+    if value == 0:
+        return "0"
+    if abs(value) >= 1e6 or abs(value) < 1e-3:
+        return f"{value:.{digits - 1}e}"
+    if abs(value) >= 10**digits:
+        return f"{value:.0f}"
+    return f"{value:.{digits}g}"
+
+
+def percent(ratio: float | None, digits: int = 3) -> str:
+    """A ratio as a percentage: 0.121 -> '12.1 %'."""
+    return "–" if ratio is None else f"{number(100 * ratio, digits)} %"
+
+
+def label(key: str) -> str:
+    """The words for a field name; the name itself when unknown."""
+    return FIELDS[key].label if key in FIELDS else key.replace("_", " ")
+
+
+def unit(key: str) -> str:
+    return FIELDS[key].unit if key in FIELDS else ""
+
+
+def shown(key: str, value) -> str:
+    """A field's value in its display unit, with the unit: '311.2 mm (12.25 in)'."""
+    if isinstance(value, list):
+        return ", ".join(v if isinstance(v, str) else number(v) for v in value)
+    if value is None:
+        return FIELDS[key].none if key in FIELDS else "–"
+    if isinstance(value, str):
+        return value
+    q = FIELDS.get(key)
+    if q is None or isinstance(value, bool):
+        return number(value)
+    text = number(value * q.scale) + (f" {q.unit}" if q.unit else "")
+    if q.inches:
+        text += f" ({number(value / IN_M, 4)} in)"
+    return text
+
+
+def kind_name(kind: str) -> str:
+    return KIND_NAMES.get(kind, kind.replace("_", " "))

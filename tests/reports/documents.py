@@ -1,0 +1,117 @@
+"""Result documents for the report tests, from real short simulations of the shared case.
+
+A simulation result, a design of it simulated the same way, an optimization-shaped
+document assembled from the two, and a failed simulation (IDAS stopped by its step limit).
+Each is the JSON round trip of the result, as `bha simulate` / `bha optimize` write it.
+"""
+
+from __future__ import annotations
+
+import json
+
+from model.analysis import run_simulation
+from model.examples import example_case
+from model.schema import parse_case
+
+SHORT = {"duration_s": 1.0, "axial_modes": 6, "lateral_modes": 6}
+MOVE_M = 3.0  # the optimized design moves stabilizer 1 up by this much
+STIFFNESS_N_M, VARD_HZ = 3.0e6, 18.0
+
+
+def _json(doc: dict) -> dict:
+    return json.loads(json.dumps(doc))
+
+
+def short_case_doc(**simulation) -> dict:
+    """The shared case as a document, simulated briefly (1 s, 6 + 6 modes)."""
+    doc = example_case().model_dump(mode="json")
+    doc["simulation"].update(SHORT, **simulation)
+    return doc
+
+
+def simulate(doc: dict) -> dict:
+    result, _ = run_simulation(parse_case(doc))
+    return _json(result.to_dict())
+
+
+def design_case_doc(doc: dict) -> dict:
+    """The case with the test's design: softer shock sub, slower VARD, stabilizer 1 moved up."""
+    doc = json.loads(json.dumps(doc))
+    string = doc["string"]
+    stabilizers = [i for i, c in enumerate(string) if c["kind"] == "stabilizer"]
+    i = stabilizers[1]
+    string[i - 1]["length_m"] += MOVE_M  # the collar below lengthens, the one above shortens
+    string[i + 1]["length_m"] -= MOVE_M
+    for comp in string:
+        if comp["kind"] == "shock_sub":
+            comp["axial_stiffness_n_m"] = STIFFNESS_N_M
+        if comp["kind"] == "vard_tool":
+            comp["frequency_hz"] = VARD_HZ
+    return doc
+
+
+def stabilizer_centre_m(doc: dict, index: int) -> float:
+    bottom, found = 0.0, -1
+    for comp in doc["string"]:
+        found += comp["kind"] == "stabilizer"
+        if comp["kind"] == "stabilizer" and found == index:
+            return bottom + comp["length_m"] / 2
+        bottom += comp["length_m"]
+    raise ValueError(index)
+
+
+def _design(case: dict) -> dict:
+    shock = next(c for c in case["string"] if c["kind"] == "shock_sub")
+    vard = next(c for c in case["string"] if c["kind"] == "vard_tool")
+    return {
+        "shock_sub_stiffness_n_m": shock["axial_stiffness_n_m"],
+        "vard_frequency_hz": vard["frequency_hz"],
+        "stabilizer_positions_m": [{"stabilizer": 1, "position_m": stabilizer_centre_m(case, 1)}],
+    }
+
+
+def optimization_doc(baseline: dict, optimized: dict | None) -> dict:
+    """An optimization result (optimizer/solve.py OptimizationResult) around two simulations."""
+    base_case = baseline["input"]
+    case = optimized["input"] if optimized else design_case_doc(base_case)
+    margins = [
+        {k: m[k] for k in ("mode", "natural_frequency_hz", "excitation", "margin", "required")}
+        | {"satisfied": m["satisfied"]}
+        for m in (optimized or baseline)["resonance"]["margins"]
+    ]
+    severity = optimized["contact_severity_n"] if optimized else None
+    return {
+        "success": optimized is not None,
+        "status": "optimal" if optimized else "infeasible",
+        "message": "best of 2 starts" if optimized else "no start met the constraints",
+        "ipopt_status": "Solve_Succeeded",
+        "iterations": 7,
+        "wall_time_s": 12.5,
+        "design": _design(case),
+        "baseline_design": _design(base_case),
+        "baseline": baseline,
+        "optimized": optimized,
+        "margins": margins,
+        "case": case,
+        "starts": [
+            {
+                "start": [5e6, 25.0, 17.6],
+                "design": _design(case),
+                "objective": 0.25,
+                "severity_n": severity,
+                "violation": 0.0,
+                "ipopt_status": "Solve_Succeeded",
+                "iterations": 4,
+            },
+            {
+                "start": [1e6, 40.0, 20.0],
+                "design": _design(base_case),
+                "objective": 0.5,
+                "severity_n": baseline["contact_severity_n"],
+                "violation": 0.0,
+                "ipopt_status": "Maximum_Iterations_Exceeded",
+                "iterations": 3,
+            },
+        ],
+        "work": {"objective": 8, "gradient": 8, "constraints": 8, "constraint_jacobian": 8},
+    }

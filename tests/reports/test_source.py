@@ -1,0 +1,67 @@
+"""Which documents make a report: the two result kinds, and a one-line ReportError else."""
+
+from __future__ import annotations
+
+import copy
+
+import pytest
+
+from reports import ReportError, render_html
+from reports.source import read_result
+
+
+def test_the_two_kinds_are_told_apart(simulation, optimization):
+    assert read_result(simulation).kind == "simulation"
+    source = read_result(optimization)
+    assert source.kind == "optimization"
+    assert [r.label for r in source.runs] == ["baseline", "optimized"]
+
+
+def _without(doc: dict, *path) -> dict:
+    doc = copy.deepcopy(doc)
+    inner = doc
+    for key in path[:-1]:
+        inner = inner[key]
+    del inner[path[-1]]
+    return doc
+
+
+def _modes_result(simulation: dict) -> dict:
+    keys = ("success", "status", "message", "case", "natural_frequencies_hz", "resonance")
+    return {k: simulation[k] for k in keys} | {"critical_weight_on_bit_n": 1e5}
+
+
+@pytest.mark.parametrize(
+    "make, words",
+    [
+        (lambda s: [s], "JSON object, not list"),
+        (lambda s: {}, "not a simulation or optimization result"),
+        (lambda s: {"name": "x", "string": []}, "not a simulation or optimization result"),
+        (_modes_result, "modes result"),
+        (lambda s: _without(s, "input", "string"), "input.string: missing"),
+        (lambda s: _without(s, "resonance"), "not a simulation or optimization result"),
+        (lambda s: _without(s, "input", "wellbore", "hole_diameter_m"), "hole_diameter_m"),
+        (lambda s: {**s, "natural_frequencies_hz": {"axial": 3}}, "axial: must be a list"),
+    ],
+)
+def test_anything_else_is_a_one_line_report_error(simulation, make, words):
+    with pytest.raises(ReportError) as caught:
+        render_html(make(simulation))
+    message = str(caught.value)
+    assert words in message and "\n" not in message
+
+
+def test_a_broken_optimized_part_is_named(optimization):
+    doc = copy.deepcopy(optimization)
+    del doc["optimized"]["input"]["string"][2]["length_m"]
+    with pytest.raises(ReportError, match=r"^optimized\.input\.string\[2\]\.length_m: missing$"):
+        render_html(doc)
+
+
+def test_a_string_component_that_is_not_a_number(simulation):
+    doc = copy.deepcopy(simulation)
+    doc["input"]["string"][0]["outer_diameter_m"] = "12 in"
+    with pytest.raises(
+        ReportError, match=r"input\.string\[0\]\.outer_diameter_m: must be a number"
+    ):
+        render_html(doc)
