@@ -29,6 +29,8 @@ from service.analysis import AnalysisFailed, AnalysisPool, TimeLimitExceeded
 from service.schemas import Health, JobDetail, JobKind, JobPage, JobStatus, detail, summary
 from service.settings import Settings, get_settings
 from service.worker import WorkerPool
+from sweeps.points import points
+from sweeps.request import SweepRequest
 
 _bearer = HTTPBearer(auto_error=False, description="A token of BHA_API_TOKENS, when set.")
 _ERRORS: dict[int | str, dict[str, Any]] = {
@@ -180,15 +182,31 @@ async def submit_optimize(
         field, reason = str(exc).split(": ", 1)
         loc = ["body", "case", *field.split(".")]
         raise errors.ApiError(422, loc, reason, "buckling") from None
-    document = documents.canonical_json(optimize_request)
+    return await asyncio.to_thread(
+        _queue,
+        engine,
+        settings,
+        response,
+        "optimize",
+        optimize_request,
+        optimize_request.options.starts,
+    )
+
+
+def _queue(
+    engine: Engine, settings: Settings, response: Response, kind: str, request, steps: int
+) -> JobDetail:
+    """A queued job of ``kind`` (or one answered from an identical succeeded request)."""
+    document = documents.canonical_json(request)
     digest = documents.request_sha256(document)
-    cached = store.find_succeeded(engine, digest)
+    cached = store.find_succeeded(engine, digest, kind)
     try:
         job = store.create(
             engine,
             document,
             digest,
-            starts_total=optimize_request.options.starts,
+            kind=kind,
+            starts_total=steps,
             max_queued=settings.max_queued_jobs,
             cached=cached,
         )
@@ -202,6 +220,24 @@ async def submit_optimize(
         ) from None
     response.headers["Location"] = f"/v1/jobs/{job.id}"
     return detail(job)
+
+
+@v1.post(
+    "/sweeps",
+    operation_id="sweep",
+    status_code=202,
+    response_model=JobDetail,
+    responses=_BODY_ERRORS,
+    openapi_extra=_body_schema("SweepRequest"),
+    tags=["jobs"],
+)
+def submit_sweep(
+    raw: BodyDep, settings: SettingsDep, engine: EngineDep, response: Response
+) -> JobDetail:
+    """Queue a sweep (a vibration map over a grid and/or a Monte Carlo sample); 202 with
+    the job and its Location. Progress counts points; an identical sweep shares a result."""
+    sweep_request = documents.read_sweep_request(raw, settings)
+    return _queue(engine, settings, response, "sweep", sweep_request, len(points(sweep_request)))
 
 
 @v1.get("/jobs", operation_id="list_jobs", response_model=JobPage, responses=_ERRORS, tags=["jobs"])
@@ -333,14 +369,14 @@ async def _lifespan(app: FastAPI) -> AsyncIterator[None]:
 
 
 def _openapi(app: FastAPI) -> dict[str, Any]:
-    """The generated document, with the Case and OptimizeRequest body schemas added; the
+    """The generated document, with the Case, OptimizeRequest and SweepRequest body schemas; the
     bearer token is optional in it when this service runs without BHA_API_TOKENS."""
     if app.openapi_schema is None:
         schema = get_openapi(
             title=app.title, version=app.version, description=app.description, routes=app.routes
         )
         _, defs = models_json_schema(
-            [(Case, "validation"), (OptimizeRequest, "validation")],
+            [(Case, "validation"), (OptimizeRequest, "validation"), (SweepRequest, "validation")],
             ref_template="#/components/schemas/{model}",
         )
         schema.setdefault("components", {}).setdefault("schemas", {}).update(defs["$defs"])

@@ -33,6 +33,9 @@ def _parser() -> argparse.ArgumentParser:
     opt = sub.add_parser("optimize", help="choose shock sub, stabilizers, VARD frequency")
     opt.add_argument("request", type=Path, help="optimize request document (JSON)")
     opt.add_argument("-o", "--output", type=Path, help="write the result here, not stdout")
+    sweep = sub.add_parser("sweep", help="vibration map / Monte Carlo sample of a case")
+    sweep.add_argument("request", type=Path, help="sweep request document (JSON)")
+    sweep.add_argument("-o", "--output", type=Path, help="write the result here, not stdout")
     report = sub.add_parser("report", help="design report of a simulate or optimize result")
     report.add_argument("result", type=Path, help="result document (JSON) of simulate/optimize")
     report.add_argument(
@@ -83,6 +86,8 @@ def main(argv: list[str] | None = None) -> int:
 
     if args.command == "optimize":
         return _optimize(args)
+    if args.command == "sweep":
+        return _sweep(args)
     try:
         case = load_case(args.case)
         if args.command == "modes":
@@ -112,6 +117,28 @@ def _optimize(args) -> int:
         return EXIT_INPUT
     _write(result.to_dict(), args.output)
     return 0 if result.status in ("optimal", "infeasible", "max_iterations") else 1
+
+
+def _sweep(args) -> int:
+    from tqdm import tqdm
+
+    from sweeps.request import SweepRequest
+    from sweeps.run import run_sweep
+
+    try:
+        request = load_document(args.request, SweepRequest)
+    except CaseError as exc:
+        sys.stderr.write(f"bha: {exc}\n")
+        return EXIT_INPUT
+    with tqdm(desc="points", unit="pt", file=sys.stderr) as bar:
+
+        def progress(done: int, total: int) -> None:
+            bar.total = total
+            bar.update(done - bar.n)
+
+        result = run_sweep(request, progress=progress)
+    _write(result, args.output)
+    return 0
 
 
 def _report(args) -> int:

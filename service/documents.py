@@ -17,6 +17,8 @@ from model.schema import Case, CaseError, parse_case
 from optimizer.request import OptimizeRequest
 from service.errors import ApiError, Loc
 from service.settings import Settings
+from sweeps.points import points
+from sweeps.request import SweepRequest
 
 
 def _too_large(limit: int) -> ApiError:
@@ -51,25 +53,41 @@ def decode_json(raw: bytes) -> Any:
         raise ApiError(422, ["body"], str(exc), "json_invalid") from None
 
 
-def read_case(raw: bytes, settings: Settings) -> Case:
-    """The case document of a body, validated (CaseError) and within the service limits."""
+def _json_object(raw: bytes, what: str) -> dict:
     data = decode_json(raw)
     if not isinstance(data, dict):
-        raise ApiError(422, ["body"], "must be a JSON object (a case document)", "dict_type")
-    case = parse_case(data)
+        raise ApiError(422, ["body"], f"must be a JSON object ({what})", "dict_type")
+    return data
+
+
+def read_case(raw: bytes, settings: Settings) -> Case:
+    """The case document of a body, validated (CaseError) and within the service limits."""
+    case = parse_case(_json_object(raw, "a case document"))
     check_limits(case, settings, ["body"])
     return case
 
 
 def read_optimize_request(raw: bytes, settings: Settings) -> OptimizeRequest:
     """The optimize request of a body, validated (ValidationError) and within the limits."""
-    data = decode_json(raw)
-    if not isinstance(data, dict):
-        raise ApiError(
-            422, ["body"], "must be a JSON object (an optimize request document)", "dict_type"
-        )
+    data = _json_object(raw, "an optimize request document")
     request = OptimizeRequest.model_validate(data)
     check_limits(request.case, settings, ["body", "case"])
+    return request
+
+
+def read_sweep_request(raw: bytes, settings: Settings) -> SweepRequest:
+    """The sweep request of a body, validated and within the limits (points, case)."""
+    request = SweepRequest.model_validate(_json_object(raw, "a sweep request document"))
+    check_limits(request.case, settings, ["body", "case"])
+    count = len(points(request))
+    if count > settings.max_sweep_points:
+        raise ApiError(
+            422,
+            ["body", "grid" if request.grid is not None else "samples"],
+            f"{count} points; at most {settings.max_sweep_points} on this service "
+            "(BHA_MAX_SWEEP_POINTS)",
+            "limit_exceeded",
+        )
     return request
 
 
@@ -95,7 +113,7 @@ def check_limits(case: Case, settings: Settings, prefix: Loc) -> None:
         )
 
 
-def canonical_json(request: OptimizeRequest) -> dict:
+def canonical_json(request: OptimizeRequest | SweepRequest) -> dict:
     """The validated request as plain JSON data (defaults filled in)."""
     return request.model_dump(mode="json")
 

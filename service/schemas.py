@@ -9,7 +9,8 @@ from pydantic import BaseModel, ConfigDict, Field
 from service.store import Job
 
 JobStatus = Literal["queued", "running", "succeeded", "failed", "cancelled"]
-JobKind = Literal["optimize", "simulate"]
+JobKind = Literal["optimize", "sweep", "simulate"]
+PROGRESS_UNIT = {"optimize": "starts", "sweep": "points", "simulate": "runs"}
 
 
 class _Response(BaseModel):
@@ -21,15 +22,19 @@ class Health(_Response):
 
 
 class Progress(_Response):
-    starts_total: int = Field(description="Optimizer starts the job runs (count).")
-    starts_done: int = Field(description="Optimizer starts finished (count).")
-    fraction: float = Field(description="starts_done / starts_total (ratio, 0 to 1).")
+    unit: Literal["starts", "points", "runs"] = Field(
+        description="What is counted: optimizer starts (optimize), sweep points (sweep) or "
+        "the one run of a simulate (text)."
+    )
+    done: int = Field(description="Steps finished (count, in unit).")
+    total: int = Field(description="Steps the job runs (count, in unit).")
+    fraction: float = Field(description="done / total (ratio, 0 to 1).")
 
 
 class JobSummary(_Response):
     id: str = Field(description="Job id (32 hex digits).")
     kind: JobKind = Field(
-        description="optimize (a queued optimization) or simulate (a POST /v1/simulate, "
+        description="optimize or sweep (queued jobs), or simulate (a POST /v1/simulate, "
         "kept with its result for its report) (text)."
     )
     status: JobStatus = Field(description="queued, running, succeeded, failed or cancelled (text).")
@@ -55,9 +60,10 @@ class JobSummary(_Response):
 
 class JobDetail(JobSummary):
     result: dict[str, Any] | None = Field(
-        description="The optimization result (optimizer/solve.py OptimizationResult) or the "
-        "simulation result (model/results.py SimulationResult), SI units as named in their "
-        "fields, once the job finished with one; null otherwise."
+        description="The optimization result (optimizer/solve.py OptimizationResult), the "
+        "sweep result (sweeps/run.py) or the simulation result (model/results.py "
+        "SimulationResult), SI units as named in their fields, once the job finished with "
+        "one; null otherwise."
     )
 
 
@@ -76,8 +82,9 @@ def summary(job: Job) -> dict[str, Any]:
         "kind": job.kind,
         "status": job.status,
         "progress": {
-            "starts_total": job.starts_total,
-            "starts_done": job.starts_done,
+            "unit": PROGRESS_UNIT[job.kind],
+            "done": job.starts_done,
+            "total": job.starts_total,
             "fraction": job.starts_done / total,
         },
         "attempts": job.attempts,

@@ -114,7 +114,7 @@ def _next_job(engine: Any, settings: Settings, stopping: Any) -> bool:
     job = store.claim_next(engine)
     if job is None:
         return False
-    cached = store.find_succeeded(engine, job.request_sha256)
+    cached = store.find_succeeded(engine, job.request_sha256, job.kind)
     if cached is not None:  # an identical request succeeded since this one was queued
         store.finish_cached(engine, job, cached)
         log.info("job %s: succeeded (result of job %s)", job.id, cached.id)
@@ -130,7 +130,7 @@ def run_job(engine: Any, job: store.Job, poll_s: float, stopping: Any) -> str:
     receiver, sender = SPAWN.Pipe(duplex=False)
     child = SPAWN.Process(
         target=_execute,
-        args=(json.dumps(job.request), sender, os.getpid()),
+        args=(job.kind, json.dumps(job.request), sender, os.getpid()),
         name=f"bha-job-{job.id}",
     )
     child.start()
@@ -171,7 +171,7 @@ def _record(engine: Any, job: store.Job, kind: str, payload: Any) -> str:
         return f"failed: {payload}"
     result = json.loads(payload)
     status = result.get("status")
-    if status in ACCEPTED_STATUSES:
+    if job.kind == "sweep" or status in ACCEPTED_STATUSES:  # a sweep's points carry theirs
         store.finish(engine, job, result)
         return f"succeeded ({status})"
     reason = f"optimization {status}: {result.get('message', '')}".strip()
@@ -179,27 +179,34 @@ def _record(engine: Any, job: store.Job, kind: str, payload: Any) -> str:
     return f"failed: {reason}"
 
 
-def _execute(request_json: str, sender: Connection, worker_pid: int) -> None:
-    """The job process: validate the request, optimize, send ('progress', starts done)
-    after each start, then ('ok', JSON) or ('error', why)."""
+def _execute(kind: str, request_json: str, sender: Connection, worker_pid: int) -> None:
+    """The job process: validate the request, run it (optimize or sweep), send
+    ('progress', steps done) as it goes, then ('ok', JSON) or ('error', why)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     exit_when_orphaned(worker_pid)
     from model.schema import CaseError
-    from optimizer.request import OptimizeRequest
-    from optimizer.solve import optimize
 
-    def progress(starts_done: int) -> None:
-        sender.send(("progress", starts_done))
+    def progress(done: int, *_total: int) -> None:
+        sender.send(("progress", done))
 
     try:
-        request = OptimizeRequest.model_validate_json(request_json)
-        result = optimize(request, progress).to_dict()
+        if kind == "sweep":
+            from sweeps.request import SweepRequest
+            from sweeps.run import run_sweep
+
+            result = run_sweep(SweepRequest.model_validate_json(request_json), progress=progress)
+        else:
+            from optimizer.request import OptimizeRequest
+            from optimizer.solve import optimize
+
+            request = OptimizeRequest.model_validate_json(request_json)
+            result = optimize(request, progress).to_dict()
         message: tuple[str, str] = ("ok", json.dumps(result, allow_nan=False))
     except CaseError as exc:
         message = ("error", str(exc))
     except ValueError as exc:  # e.g. a result that is not finite JSON
         message = ("error", f"{type(exc).__name__}: {exc}")
-    except Exception as exc:  # any optimizer crash is the failure of this job
+    except Exception as exc:  # any crash is the failure of this job
         message = ("error", f"internal error: {type(exc).__name__}: {exc}")
     sender.send(message)
     sender.close()

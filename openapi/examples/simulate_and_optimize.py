@@ -64,7 +64,7 @@ def _parsed(what: str, response: Response, *ok: int) -> Any:
 
 def _progress(job: JobDetail) -> str:
     p = job.progress
-    return f"job {job.id}: {job.status}, starts {p.starts_done}/{p.starts_total} ({p.fraction:.0%})"
+    return f"job {job.id}: {job.status}, {p.unit} {p.done}/{p.total} ({p.fraction:.0%})"
 
 
 def _severity(summary: dict | None) -> str:

@@ -224,3 +224,22 @@ def test_a_case_buckling_in_the_model_is_a_422_from_the_analysis_process(client)
     response = client.post("/v1/modes", json=doc)
     assert response.status_code == 422, response.text
     assert _locs(response) == [["body", "operation", "weight_on_bit_n"]]
+
+
+def test_sweep_is_queued_with_points_as_progress_and_its_limits_name_the_field(make_client):
+    client = make_client(max_sweep_points=10)
+    grid = {"rotary_speed_rpm": [40.0, 50.0, 60.0], "weight_on_bit_n": [5e4, 1e5]}
+    response = client.post("/v1/sweeps", json={"case": short_case(1.0), "grid": grid})
+    assert response.status_code == 202, response.text
+    job = client.get(response.headers["location"]).json()
+    assert job["kind"] == "sweep" and job["status"] == "queued"
+    assert job["progress"] == {"unit": "points", "done": 0, "total": 6, "fraction": 0.0}
+    big = {**grid, "weight_on_bit_n": [5e4, 1e5, 1.5e5, 2e5]}
+    response = client.post("/v1/sweeps", json={"case": short_case(1.0), "grid": big})
+    assert response.status_code == 422 and _locs(response) == [["body", "grid"]]
+    assert "at most 10 on this service (BHA_MAX_SWEEP_POINTS)" in response.text
+    response = client.post(
+        "/v1/sweeps", json={"case": short_case(1.0), "grid": {"rotary_speed_rpm": []}}
+    )
+    assert response.status_code == 422
+    assert _locs(response) == [["body", "grid", "rotary_speed_rpm"]]

@@ -119,7 +119,8 @@ def test_example_script_simulates_optimizes_and_waits(server_factory, tmp_path):
 @pytest.mark.parametrize(
     ("model", "path"),
     [("Case", p) for p in sorted((ROOT / "examples" / "cases").glob("*.json"))]
-    + [("OptimizeRequest", p) for p in sorted((ROOT / "examples" / "requests").glob("*.json"))],
+    + [("OptimizeRequest", p) for p in sorted((ROOT / "examples" / "requests").glob("opt*.json"))]
+    + [("SweepRequest", p) for p in sorted((ROOT / "examples" / "requests").glob("sweep*.json"))],
     ids=lambda v: v if isinstance(v, str) else v.stem,
 )
 def test_generated_models_round_trip_the_examples(model, path):

@@ -61,3 +61,17 @@ def test_a_job_survives_the_service_being_killed(server_factory):
     server = server_factory(BHA_HEARTBEAT_TIMEOUT_S="2")
     done = server.wait(job["id"], {"succeeded", "failed", "cancelled"})
     assert done["status"] == "succeeded" and done["attempts"] == 2, done
+
+
+def test_a_sweep_job_runs_to_completion_with_its_points(server_factory):
+    server = server_factory()
+    sweep = {"case": short_case(0.5), "grid": {"rotary_speed_rpm": [45.0, 55.0]}}
+    status, _, job = server.call("POST", "/v1/sweeps", sweep)
+    assert status == 202, job
+    done = server.wait(job["id"], {"succeeded", "failed", "cancelled"})
+    assert done["status"] == "succeeded", done
+    assert done["progress"] == {"unit": "points", "done": 2, "total": 2, "fraction": 1.0}
+    assert [p["inputs"] for p in done["result"]["points"]] == [
+        {"rotary_speed_rpm": 45.0},
+        {"rotary_speed_rpm": 55.0},
+    ]

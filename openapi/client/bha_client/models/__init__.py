@@ -4,10 +4,14 @@ from .bit import Bit
 from .case import Case
 from .collar import Collar
 from .constraints import Constraints
+from .distribution import Distribution
+from .distribution_kind import DistributionKind
+from .distributions import Distributions
 from .drill_pipe import DrillPipe
 from .error_body import ErrorBody
 from .error_item import ErrorItem
 from .get_job_report_format_type_0 import GetJobReportFormatType0
+from .grid import Grid
 from .health import Health
 from .hwdp import Hwdp
 from .job_detail import JobDetail
@@ -26,12 +30,15 @@ from .optimize_request import OptimizeRequest
 from .options import Options
 from .positive_bounds import PositiveBounds
 from .progress import Progress
+from .progress_unit import ProgressUnit
 from .resonance import Resonance
+from .samples import Samples
 from .shock_sub import ShockSub
 from .simulate_response_simulate import SimulateResponseSimulate
 from .simulation import Simulation
 from .stabilizer import Stabilizer
 from .stabilizer_bounds import StabilizerBounds
+from .sweep_request import SweepRequest
 from .vard_tool import VardTool
 from .variables import Variables
 from .wellbore import Wellbore
@@ -41,10 +48,14 @@ __all__ = (
     "Case",
     "Collar",
     "Constraints",
+    "Distribution",
+    "DistributionKind",
+    "Distributions",
     "DrillPipe",
     "ErrorBody",
     "ErrorItem",
     "GetJobReportFormatType0",
+    "Grid",
     "Health",
     "Hwdp",
     "JobDetail",
@@ -63,12 +74,15 @@ __all__ = (
     "Options",
     "PositiveBounds",
     "Progress",
+    "ProgressUnit",
     "Resonance",
+    "Samples",
     "ShockSub",
     "SimulateResponseSimulate",
     "Simulation",
     "Stabilizer",
     "StabilizerBounds",
+    "SweepRequest",
     "VardTool",
     "Variables",
     "Wellbore",

@@ -29,13 +29,13 @@ class JobDetail:
         error (None | str): Why the job failed (text); null otherwise.
         finished_at (None | str): When the job finished, ISO 8601 UTC.
         id (str): Job id (32 hex digits).
-        kind (JobDetailKind): optimize (a queued optimization) or simulate (a POST /v1/simulate, kept with its result
+        kind (JobDetailKind): optimize or sweep (queued jobs), or simulate (a POST /v1/simulate, kept with its result
             for its report) (text).
         progress (Progress):
         request_sha256 (str): SHA-256 of the canonical JSON of the validated request (hex).
-        result (JobDetailResultType0 | None): The optimization result (optimizer/solve.py OptimizationResult) or the
-            simulation result (model/results.py SimulationResult), SI units as named in their fields, once the job finished
-            with one; null otherwise.
+        result (JobDetailResultType0 | None): The optimization result (optimizer/solve.py OptimizationResult), the sweep
+            result (sweeps/run.py) or the simulation result (model/results.py SimulationResult), SI units as named in their
+            fields, once the job finished with one; null otherwise.
         started_at (None | str): When the current run started, ISO 8601 UTC.
         status (JobDetailStatus): queued, running, succeeded, failed or cancelled (text).
     """

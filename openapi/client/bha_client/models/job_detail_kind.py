@@ -1,10 +1,11 @@
 from typing import Literal
 
-JobDetailKind = Literal["optimize", "simulate"]
+JobDetailKind = Literal["optimize", "simulate", "sweep"]
 
 JOB_DETAIL_KIND_VALUES: set[JobDetailKind] = {
     "optimize",
     "simulate",
+    "sweep",
 }
 
 

@@ -28,7 +28,7 @@ class JobSummary:
         error (None | str): Why the job failed (text); null otherwise.
         finished_at (None | str): When the job finished, ISO 8601 UTC.
         id (str): Job id (32 hex digits).
-        kind (JobSummaryKind): optimize (a queued optimization) or simulate (a POST /v1/simulate, kept with its result
+        kind (JobSummaryKind): optimize or sweep (queued jobs), or simulate (a POST /v1/simulate, kept with its result
             for its report) (text).
         progress (Progress):
         request_sha256 (str): SHA-256 of the canonical JSON of the validated request (hex).

@@ -1,10 +1,11 @@
 from typing import Literal
 
-JobSummaryKind = Literal["optimize", "simulate"]
+JobSummaryKind = Literal["optimize", "simulate", "sweep"]
 
 JOB_SUMMARY_KIND_VALUES: set[JobSummaryKind] = {
     "optimize",
     "simulate",
+    "sweep",
 }
 
 

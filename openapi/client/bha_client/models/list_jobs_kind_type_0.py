@@ -1,10 +1,11 @@
 from typing import Literal
 
-ListJobsKindType0 = Literal["optimize", "simulate"]
+ListJobsKindType0 = Literal["optimize", "simulate", "sweep"]
 
 LIST_JOBS_KIND_TYPE_0_VALUES: set[ListJobsKindType0] = {
     "optimize",
     "simulate",
+    "sweep",
 }
 
 

@@ -6,6 +6,8 @@ from typing import Any, TypeVar
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..models.progress_unit import ProgressUnit, check_progress_unit
+
 T = TypeVar("T", bound="Progress")
 
 
@@ -13,30 +15,36 @@ T = TypeVar("T", bound="Progress")
 class Progress:
     """
     Attributes:
-        fraction (float): starts_done / starts_total (ratio, 0 to 1).
-        starts_done (int): Optimizer starts finished (count).
-        starts_total (int): Optimizer starts the job runs (count).
+        done (int): Steps finished (count, in unit).
+        fraction (float): done / total (ratio, 0 to 1).
+        total (int): Steps the job runs (count, in unit).
+        unit (ProgressUnit): What is counted: optimizer starts (optimize), sweep points (sweep) or the one run of a
+            simulate (text).
     """
 
+    done: int
     fraction: float
-    starts_done: int
-    starts_total: int
+    total: int
+    unit: ProgressUnit
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
+        done = self.done
+
         fraction = self.fraction
 
-        starts_done = self.starts_done
+        total = self.total
 
-        starts_total = self.starts_total
+        unit: str = self.unit
 
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
             {
+                "done": done,
                 "fraction": fraction,
-                "starts_done": starts_done,
-                "starts_total": starts_total,
+                "total": total,
+                "unit": unit,
             }
         )
 
@@ -45,16 +53,19 @@ class Progress:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         d = dict(src_dict)
+        done = d.pop("done")
+
         fraction = d.pop("fraction")
 
-        starts_done = d.pop("starts_done")
+        total = d.pop("total")
 
-        starts_total = d.pop("starts_total")
+        unit = check_progress_unit(d.pop("unit"))
 
         progress = cls(
+            done=done,
             fraction=fraction,
-            starts_done=starts_done,
-            starts_total=starts_total,
+            total=total,
+            unit=unit,
         )
 
         progress.additional_properties = d

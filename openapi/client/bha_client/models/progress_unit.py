@@ -1,0 +1,15 @@
+from typing import Literal
+
+ProgressUnit = Literal["points", "runs", "starts"]
+
+PROGRESS_UNIT_VALUES: set[ProgressUnit] = {
+    "points",
+    "runs",
+    "starts",
+}
+
+
+def check_progress_unit(value: str) -> ProgressUnit:
+    if value in PROGRESS_UNIT_VALUES:
+        return value
+    raise TypeError(f"Unexpected value {value!r}. Expected one of {PROGRESS_UNIT_VALUES!r}")

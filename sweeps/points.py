@@ -1,0 +1,73 @@
+"""The points of a sweep: the grid's full product times the Monte Carlo sample, each a set
+of input values, and the case document of a point."""
+
+from __future__ import annotations
+
+import copy
+import itertools
+import math
+
+import numpy as np
+
+from sweeps.request import Samples, SweepRequest
+
+# where each swept or sampled input lives in the case document
+OPERATION = ("rotary_speed_rpm", "weight_on_bit_n")
+WELLBORE = (
+    "formation_axial_stiffness_n_m",
+    "formation_youngs_modulus_pa",
+    "viscous_damping_n_s_m2",
+    "mud_density_kg_m3",
+)
+TOOL_FIELDS = {
+    "vard_frequency_hz": ("vard_tool", "frequency_hz"),
+    "vard_force_amplitude_n": ("vard_tool", "force_amplitude_n"),
+    "shock_sub_stiffness_n_m": ("shock_sub", "axial_stiffness_n_m"),
+}
+
+
+def grid_axes(request: SweepRequest) -> dict[str, list[float]]:
+    """The grid's inputs and values, in the request's order (empty without a grid)."""
+    return {} if request.grid is None else request.grid.model_dump(exclude_none=True)
+
+
+def draw(samples: Samples) -> list[dict[str, float]]:
+    """``samples.count`` reproducible draws (numpy PCG64 from ``seed``), inputs in the
+    order of the Distributions fields; lognormal matches the given mean and std."""
+    rng = np.random.default_rng(samples.seed)
+    columns = {}
+    for name, d in samples.distributions:
+        if d is None:
+            continue
+        if d.kind == "uniform":
+            columns[name] = rng.uniform(d.min, d.max, samples.count)
+        elif d.kind == "normal":
+            columns[name] = rng.normal(d.mean, d.std, samples.count)
+        else:
+            sigma2 = math.log1p((d.std / d.mean) ** 2)
+            mu = math.log(d.mean) - sigma2 / 2
+            columns[name] = rng.lognormal(mu, math.sqrt(sigma2), samples.count)
+    return [{k: float(v[i]) for k, v in columns.items()} for i in range(samples.count)]
+
+
+def points(request: SweepRequest) -> list[dict[str, float]]:
+    """Every point's inputs: grid product (first input outermost), each at every sample."""
+    axes = grid_axes(request)
+    grid = [dict(zip(axes, values, strict=True)) for values in itertools.product(*axes.values())]
+    sample = [{}] if request.samples is None else draw(request.samples)
+    return [{**g, **s} for g in grid for s in sample]
+
+
+def point_case(case: dict, inputs: dict[str, float]) -> dict:
+    """The case document with the point's inputs written in (validated by the caller)."""
+    doc = copy.deepcopy(case)
+    kinds = [c["kind"] for c in doc["string"]]
+    for name, value in inputs.items():
+        if name in OPERATION:
+            doc["operation"][name] = value
+        elif name in WELLBORE:
+            doc["wellbore"][name] = value
+        else:
+            kind, field = TOOL_FIELDS[name]
+            doc["string"][kinds.index(kind)][field] = value
+    return doc
