@@ -1,9 +1,19 @@
-"""Result documents: small frozen dataclasses with to_dict() (MODEL.md, 'Outputs')."""
+"""Result documents: small frozen dataclasses with to_dict() (MODEL.md, 'Outputs').
+
+Each field's description (with its unit) is what the published OpenAPI document says of it.
+"""
 
 from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass
+from typing import Annotated, Any
+
+from pydantic import Field
+
+
+def _(text: str) -> Any:
+    return Field(description=text)
 
 
 class _Document:
@@ -18,94 +28,135 @@ class NaturalFrequencies(_Document):
     `lateral` lists both planes together: each frequency appears once per plane.
     """
 
-    axial: list[float]
-    lateral: list[float]
+    axial: Annotated[list[float], _("Axial natural frequencies, ascending, Hz.")]
+    lateral: Annotated[
+        list[float], _("Lateral natural frequencies, ascending, each once per plane, Hz.")
+    ]
 
 
 @dataclass(frozen=True)
 class SpanContact(_Document):
     """Wellbore contact of one span over the analysis window."""
 
-    span: int
-    bottom_m: float
-    top_m: float
-    clearance_m: float | None  # None: no contact station in the span
-    max_radial_displacement_m: float | None
-    impulse_n_s: float
-    peak_force_n: float
-    mean_force_n: float
-    contact_time_fraction: float
-    impact_count: int
+    span: Annotated[int, _("Span index from the bit (0-based).")]
+    bottom_m: Annotated[float, _("Height of the span's lower support above the bit, m.")]
+    top_m: Annotated[float, _("Height of the span's upper support above the bit, m.")]
+    clearance_m: Annotated[
+        float | None, _("Smallest radial clearance of its stations, m; null: no station.")
+    ]
+    max_radial_displacement_m: Annotated[
+        float | None, _("Largest radial displacement in the window, m; null: no station.")
+    ]
+    impulse_n_s: Annotated[float, _("Time integral of the contact force in the window, N s.")]
+    peak_force_n: Annotated[float, _("Largest total contact force of the span, N.")]
+    mean_force_n: Annotated[float, _("Window mean of the span's contact force, N.")]
+    contact_time_fraction: Annotated[float, _("Share of the window in contact (ratio, 0-1).")]
+    impact_count: Annotated[int, _("Contacts that start in the window (count).")]
 
 
 @dataclass(frozen=True)
 class BitForce(_Document):
     """Static weight on bit and the dynamic bit-formation force k_rock u(0, t) (N)."""
 
-    weight_on_bit_n: float
-    dynamic_amplitude_n: float  # amplitude of the VARD-frequency harmonic (half range if none)
-    dynamic_peak_n: float  # largest |k_rock u(0, t)| in the window
-    amplitude_frequency_hz: float | None
+    weight_on_bit_n: Annotated[float, _("Static weight on bit, N.")]
+    dynamic_amplitude_n: Annotated[
+        float,
+        _(
+            "Amplitude of the VARD-frequency harmonic of the bit force (half range "
+            "without VARD), N."
+        ),
+    ]
+    dynamic_peak_n: Annotated[float, _("Largest |k_rock u(0, t)| in the window, N.")]
+    amplitude_frequency_hz: Annotated[
+        float | None, _("Frequency of that harmonic (the VARD frequency), Hz; null: none.")
+    ]
 
 
 @dataclass(frozen=True)
 class ResonanceMargin(_Document):
     """Relative distance of a natural frequency from an excitation."""
 
-    mode: str
-    natural_frequency_hz: float
-    excitation: str
-    excitation_frequency_hz: float
-    margin: float
-    required: float
-    satisfied: bool
+    mode: Annotated[str, _("The mode, e.g. 'lateral 2' (text).")]
+    natural_frequency_hz: Annotated[float, _("Its natural frequency, Hz.")]
+    excitation: Annotated[str, _("The excitation, e.g. 'rotary x3' or 'vard' (text).")]
+    excitation_frequency_hz: Annotated[float, _("The excitation frequency, Hz.")]
+    margin: Annotated[float, _("|f_n - f_e| / f_n (ratio).")]
+    required: Annotated[float, _("The margin required (ratio).")]
+    satisfied: Annotated[bool, _("margin >= required.")]
 
 
 @dataclass(frozen=True)
 class Resonance(_Document):
-    required_margin: float
-    satisfied: bool
-    binding: ResonanceMargin | None
-    margins: list[ResonanceMargin]
+    required_margin: Annotated[float, _("Margin required of every pair (ratio).")]
+    satisfied: Annotated[bool, _("Every margin is met.")]
+    binding: Annotated[ResonanceMargin | None, _("The smallest margin; null: none checked.")]
+    margins: Annotated[list[ResonanceMargin], _("Every mode-excitation pair checked.")]
 
 
 @dataclass(frozen=True)
 class ModeShapes(_Document):
     """Mode shapes normalised to a largest |value| of 1, sampled at heights (m)."""
 
-    lateral_heights_m: list[float]
-    lateral: list[list[float]]
-    axial_heights_m: list[float]
-    axial: list[list[float]]
+    lateral_heights_m: Annotated[list[float], _("Heights of the lateral samples above the bit, m.")]
+    lateral: Annotated[
+        list[list[float]], _("Per lateral mode, its shape at those heights (normalised, 1).")
+    ]
+    axial_heights_m: Annotated[list[float], _("Heights of the axial samples above the bit, m.")]
+    axial: Annotated[
+        list[list[float]], _("Per axial mode, its shape at those heights (normalised, 1).")
+    ]
+
+
+_SUCCESS = _("The analysis finished.")
+_STATUS = _("ok, or why not (e.g. integration_failed) (text).")
+_MESSAGE = _("What happened, in words (text).")
+_CASE = _("The case name (text).")
+_FREQUENCIES = _("Natural frequencies of the linearized model, Hz.")
+_CRITICAL = _("Weight on bit that buckles the BHA, N.")
+_RESONANCE = _("Every resonance margin and the binding one.")
+_SHAPES = _("Lateral and axial mode shapes.")
+_STATS = _("Solver statistics: build, reduce and integrate times (s), steps, counts.")
 
 
 @dataclass(frozen=True)
 class ModesResult(_Document):
-    success: bool
-    status: str
-    message: str
-    case: str
-    natural_frequencies_hz: NaturalFrequencies
-    critical_weight_on_bit_n: float
-    resonance: Resonance
-    mode_shapes: ModeShapes
-    stats: dict
+    success: Annotated[bool, _SUCCESS]
+    status: Annotated[str, _STATUS]
+    message: Annotated[str, _MESSAGE]
+    case: Annotated[str, _CASE]
+    natural_frequencies_hz: Annotated[NaturalFrequencies, _FREQUENCIES]
+    critical_weight_on_bit_n: Annotated[float, _CRITICAL]
+    resonance: Annotated[Resonance, _RESONANCE]
+    mode_shapes: Annotated[ModeShapes, _SHAPES]
+    stats: Annotated[dict, _STATS]
 
 
 @dataclass(frozen=True)
 class SimulationResult(_Document):
-    success: bool
-    status: str
-    message: str
-    case: str
-    input: dict  # the case document as validated (defaults filled in)
-    natural_frequencies_hz: NaturalFrequencies
-    critical_weight_on_bit_n: float
-    mode_shapes: ModeShapes
-    spectral_peaks_hz: dict  # empty, and the next four null/empty, if the integration failed
-    contact: list[SpanContact]
-    contact_severity_n: float | None
-    bit_force: BitForce | None
-    series: dict | None  # what a report draws (model/series.py)
-    resonance: Resonance
-    stats: dict
+    success: Annotated[bool, _SUCCESS]
+    status: Annotated[str, _STATUS]
+    message: Annotated[str, _MESSAGE]
+    case: Annotated[str, _CASE]
+    input: Annotated[dict, _("The case document as validated (defaults filled in).")]
+    natural_frequencies_hz: Annotated[NaturalFrequencies, _FREQUENCIES]
+    critical_weight_on_bit_n: Annotated[float, _CRITICAL]
+    mode_shapes: Annotated[ModeShapes, _SHAPES]
+    spectral_peaks_hz: Annotated[
+        dict,
+        _(
+            "FFT peaks of every generalized coordinate per family, Hz; empty, and the "
+            "next four null or empty, if the integration failed."
+        ),
+    ]
+    contact: Annotated[list[SpanContact], _("Wellbore contact of each span.")]
+    contact_severity_n: Annotated[float | None, _("Sum of the spans' mean contact force, N.")]
+    bit_force: Annotated[BitForce | None, _("Static and dynamic bit force, N.")]
+    series: Annotated[
+        dict | None,
+        _(
+            "What a report draws (model/series.py): the analysis window at 200 Hz, "
+            "spectra; forces N, displacements m, times s, frequencies Hz."
+        ),
+    ]
+    resonance: Annotated[Resonance, _RESONANCE]
+    stats: Annotated[dict, _STATS]

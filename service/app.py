@@ -21,6 +21,7 @@ from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
 from pydantic.json_schema import models_json_schema
 from sqlalchemy import Engine
 
+from model.results import ModesResult, SimulationResult
 from model.schema import Case, CaseError
 from optimizer.request import OptimizeRequest
 from reports import render_html, render_pdf
@@ -120,7 +121,7 @@ async def _analyse(pool: AnalysisPool, kind: str, case: Case, settings: Settings
 @v1.post(
     "/simulate",
     operation_id="simulate",
-    response_model=dict[str, Any],
+    response_model=SimulationResult,
     responses=_ANALYSIS_ERRORS,
     openapi_extra=_body_schema("Case"),
     tags=["analysis"],
@@ -147,7 +148,7 @@ async def simulate(
 @v1.post(
     "/modes",
     operation_id="modes",
-    response_model=dict[str, Any],
+    response_model=ModesResult,
     responses=_ANALYSIS_ERRORS,
     openapi_extra=_body_schema("Case"),
     tags=["analysis"],

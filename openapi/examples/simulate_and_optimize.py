@@ -82,9 +82,10 @@ def run(args: argparse.Namespace) -> None:
     deadline = time.monotonic() + args.timeout_s
     with client:
         result = _parsed("simulate", simulate.sync_detailed(client=client, body=case), 200)
-        if not result["success"]:
-            raise Failure(f"simulate: {result['status']}: {result['message']}")
-        print(f"simulate {case.name}: contact severity {_severity(result.additional_properties)}")
+        if not result.success:
+            raise Failure(f"simulate: {result.status}: {result.message}")
+        severity = _severity({"contact_severity_n": result.contact_severity_n})
+        print(f"simulate {case.name}: contact severity {severity}")
 
         job = _parsed("optimize", optimize.sync_detailed(client=client, body=request), 202)
         cached = f" (the result of job {job.cached_from})" if job.cached_from else ""

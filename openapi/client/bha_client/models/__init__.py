@@ -1,6 +1,7 @@
 """Contains all the data models used in inputs/outputs"""
 
 from .bit import Bit
+from .bit_force import BitForce
 from .case import Case
 from .collar import Collar
 from .constraints import Constraints
@@ -24,7 +25,10 @@ from .job_summary_kind import JobSummaryKind
 from .job_summary_status import JobSummaryStatus
 from .list_jobs_kind_type_0 import ListJobsKindType0
 from .list_jobs_status_type_0 import ListJobsStatusType0
-from .modes_response_modes import ModesResponseModes
+from .mode_shapes import ModeShapes
+from .modes_result import ModesResult
+from .modes_result_stats import ModesResultStats
+from .natural_frequencies import NaturalFrequencies
 from .operation import Operation
 from .optimize_request import OptimizeRequest
 from .options import Options
@@ -32,10 +36,16 @@ from .positive_bounds import PositiveBounds
 from .progress import Progress
 from .progress_unit import ProgressUnit
 from .resonance import Resonance
+from .resonance_margin import ResonanceMargin
 from .samples import Samples
 from .shock_sub import ShockSub
-from .simulate_response_simulate import SimulateResponseSimulate
 from .simulation import Simulation
+from .simulation_result import SimulationResult
+from .simulation_result_input import SimulationResultInput
+from .simulation_result_series_type_0 import SimulationResultSeriesType0
+from .simulation_result_spectral_peaks_hz import SimulationResultSpectralPeaksHz
+from .simulation_result_stats import SimulationResultStats
+from .span_contact import SpanContact
 from .stabilizer import Stabilizer
 from .stabilizer_bounds import StabilizerBounds
 from .sweep_request import SweepRequest
@@ -45,6 +55,7 @@ from .wellbore import Wellbore
 
 __all__ = (
     "Bit",
+    "BitForce",
     "Case",
     "Collar",
     "Constraints",
@@ -68,7 +79,10 @@ __all__ = (
     "JobSummaryStatus",
     "ListJobsKindType0",
     "ListJobsStatusType0",
-    "ModesResponseModes",
+    "ModeShapes",
+    "ModesResult",
+    "ModesResultStats",
+    "NaturalFrequencies",
     "Operation",
     "OptimizeRequest",
     "Options",
@@ -76,10 +90,16 @@ __all__ = (
     "Progress",
     "ProgressUnit",
     "Resonance",
+    "ResonanceMargin",
     "Samples",
     "ShockSub",
-    "SimulateResponseSimulate",
     "Simulation",
+    "SimulationResult",
+    "SimulationResultInput",
+    "SimulationResultSeriesType0",
+    "SimulationResultSpectralPeaksHz",
+    "SimulationResultStats",
+    "SpanContact",
     "Stabilizer",
     "StabilizerBounds",
     "SweepRequest",

@@ -7,7 +7,7 @@ from ... import errors
 from ...client import AuthenticatedClient, Client
 from ...models.case import Case
 from ...models.error_body import ErrorBody
-from ...models.modes_response_modes import ModesResponseModes
+from ...models.modes_result import ModesResult
 from ...types import Response
 
 
@@ -32,9 +32,9 @@ def _get_kwargs(
 
 def _parse_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> ErrorBody | ModesResponseModes | None:
+) -> ErrorBody | ModesResult | None:
     if response.status_code == 200:
-        response_200 = ModesResponseModes.from_dict(response.json())
+        response_200 = ModesResult.from_dict(response.json())
 
         return response_200
 
@@ -66,7 +66,7 @@ def _parse_response(
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[ErrorBody | ModesResponseModes]:
+) -> Response[ErrorBody | ModesResult]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -79,7 +79,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
     body: Case,
-) -> Response[ErrorBody | ModesResponseModes]:
+) -> Response[ErrorBody | ModesResult]:
     """Modes
 
      Natural frequencies (Hz), critical WOB (N), resonance margins and mode shapes.
@@ -93,7 +93,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[ErrorBody | ModesResponseModes]
+        Response[ErrorBody | ModesResult]
     """
 
     kwargs = _get_kwargs(
@@ -111,7 +111,7 @@ def sync(
     *,
     client: AuthenticatedClient,
     body: Case,
-) -> ErrorBody | ModesResponseModes | None:
+) -> ErrorBody | ModesResult | None:
     """Modes
 
      Natural frequencies (Hz), critical WOB (N), resonance margins and mode shapes.
@@ -125,7 +125,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        ErrorBody | ModesResponseModes
+        ErrorBody | ModesResult
     """
 
     return sync_detailed(
@@ -138,7 +138,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
     body: Case,
-) -> Response[ErrorBody | ModesResponseModes]:
+) -> Response[ErrorBody | ModesResult]:
     """Modes
 
      Natural frequencies (Hz), critical WOB (N), resonance margins and mode shapes.
@@ -152,7 +152,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[ErrorBody | ModesResponseModes]
+        Response[ErrorBody | ModesResult]
     """
 
     kwargs = _get_kwargs(
@@ -168,7 +168,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
     body: Case,
-) -> ErrorBody | ModesResponseModes | None:
+) -> ErrorBody | ModesResult | None:
     """Modes
 
      Natural frequencies (Hz), critical WOB (N), resonance margins and mode shapes.
@@ -182,7 +182,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        ErrorBody | ModesResponseModes
+        ErrorBody | ModesResult
     """
 
     return (

@@ -7,7 +7,7 @@ from ... import errors
 from ...client import AuthenticatedClient, Client
 from ...models.case import Case
 from ...models.error_body import ErrorBody
-from ...models.simulate_response_simulate import SimulateResponseSimulate
+from ...models.simulation_result import SimulationResult
 from ...types import Response
 
 
@@ -32,9 +32,9 @@ def _get_kwargs(
 
 def _parse_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> ErrorBody | SimulateResponseSimulate | None:
+) -> ErrorBody | SimulationResult | None:
     if response.status_code == 200:
-        response_200 = SimulateResponseSimulate.from_dict(response.json())
+        response_200 = SimulationResult.from_dict(response.json())
 
         return response_200
 
@@ -66,7 +66,7 @@ def _parse_response(
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[ErrorBody | SimulateResponseSimulate]:
+) -> Response[ErrorBody | SimulationResult]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -79,7 +79,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
     body: Case,
-) -> Response[ErrorBody | SimulateResponseSimulate]:
+) -> Response[ErrorBody | SimulationResult]:
     """Simulate
 
      Simulate a case document: the result document of MODEL.md (contact, bit force, ...).
@@ -96,7 +96,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[ErrorBody | SimulateResponseSimulate]
+        Response[ErrorBody | SimulationResult]
     """
 
     kwargs = _get_kwargs(
@@ -114,7 +114,7 @@ def sync(
     *,
     client: AuthenticatedClient,
     body: Case,
-) -> ErrorBody | SimulateResponseSimulate | None:
+) -> ErrorBody | SimulationResult | None:
     """Simulate
 
      Simulate a case document: the result document of MODEL.md (contact, bit force, ...).
@@ -131,7 +131,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        ErrorBody | SimulateResponseSimulate
+        ErrorBody | SimulationResult
     """
 
     return sync_detailed(
@@ -144,7 +144,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
     body: Case,
-) -> Response[ErrorBody | SimulateResponseSimulate]:
+) -> Response[ErrorBody | SimulationResult]:
     """Simulate
 
      Simulate a case document: the result document of MODEL.md (contact, bit force, ...).
@@ -161,7 +161,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[ErrorBody | SimulateResponseSimulate]
+        Response[ErrorBody | SimulationResult]
     """
 
     kwargs = _get_kwargs(
@@ -177,7 +177,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
     body: Case,
-) -> ErrorBody | SimulateResponseSimulate | None:
+) -> ErrorBody | SimulationResult | None:
     """Simulate
 
      Simulate a case document: the result document of MODEL.md (contact, bit force, ...).
@@ -194,7 +194,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        ErrorBody | SimulateResponseSimulate
+        ErrorBody | SimulationResult
     """
 
     return (

@@ -1,32 +1,59 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any, TypeVar
+from typing import Any, TypeVar, cast
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
-T = TypeVar("T", bound="SimulateResponseSimulate")
+T = TypeVar("T", bound="NaturalFrequencies")
 
 
 @_attrs_define
-class SimulateResponseSimulate:
+class NaturalFrequencies:
+    """Of the linearized reduced model about the static state, ascending (Hz).
+
+    `lateral` lists both planes together: each frequency appears once per plane.
+
+        Attributes:
+            axial (list[float]): Axial natural frequencies, ascending, Hz.
+            lateral (list[float]): Lateral natural frequencies, ascending, each once per plane, Hz.
+    """
+
+    axial: list[float]
+    lateral: list[float]
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
+        axial = self.axial
+
+        lateral = self.lateral
 
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
+        field_dict.update(
+            {
+                "axial": axial,
+                "lateral": lateral,
+            }
+        )
 
         return field_dict
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         d = dict(src_dict)
-        simulate_response_simulate = cls()
+        axial = cast(list[float], d.pop("axial"))
 
-        simulate_response_simulate.additional_properties = d
-        return simulate_response_simulate
+        lateral = cast(list[float], d.pop("lateral"))
+
+        natural_frequencies = cls(
+            axial=axial,
+            lateral=lateral,
+        )
+
+        natural_frequencies.additional_properties = d
+        return natural_frequencies
 
     @property
     def additional_keys(self) -> list[str]:

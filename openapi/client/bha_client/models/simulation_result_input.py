@@ -6,11 +6,13 @@ from typing import Any, TypeVar
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
-T = TypeVar("T", bound="ModesResponseModes")
+T = TypeVar("T", bound="SimulationResultInput")
 
 
 @_attrs_define
-class ModesResponseModes:
+class SimulationResultInput:
+    """The case document as validated (defaults filled in)."""
+
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -23,10 +25,10 @@ class ModesResponseModes:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         d = dict(src_dict)
-        modes_response_modes = cls()
+        simulation_result_input = cls()
 
-        modes_response_modes.additional_properties = d
-        return modes_response_modes
+        simulation_result_input.additional_properties = d
+        return simulation_result_input
 
     @property
     def additional_keys(self) -> list[str]:
