@@ -101,6 +101,8 @@ def main() -> None:
         f"latency p50 {np.percentile(lat, 50):.1f} s, p95 {np.percentile(lat, 95):.1f} s, "
         f"max {lat.max():.1f} s"
     )
+    if not jobs:
+        return
     statuses = [j["status"] for j in jobs]
     waits = [_seconds(j["started_at"], j["created_at"]) for j in jobs if j["started_at"]]
     runs = [_seconds(j["finished_at"], j["started_at"]) for j in jobs if j["started_at"]]

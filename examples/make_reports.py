@@ -1,8 +1,9 @@
 """Regenerate the committed example reports of the shared case (examples/reports/).
 
 Run: .venv/bin/python examples/make_reports.py [--skip-optimization]
-Simulates the shared case and runs its example optimization (about 1.5 minutes alone on
-2 cores), then writes each result's HTML and PDF report.
+Simulates the shared case, runs its example optimization (about 1.5 minutes alone on
+2 cores) and its rpm x WOB map (examples/requests/sweep-vertical-12in-vard-map.json, 32
+points, under a minute), then writes each result's HTML and PDF report.
 """
 
 from __future__ import annotations
@@ -16,9 +17,12 @@ from model.examples import CASES_DIR, example_case
 from optimizer.request import OptimizeRequest
 from optimizer.solve import optimize
 from reports import render_html, render_pdf
+from sweeps.request import SweepRequest
+from sweeps.run import run_sweep
 
 OUT = Path(__file__).resolve().parent / "reports"
 REQUEST = CASES_DIR.parent / "requests" / "optimize-vertical-12in-vard.json"
+MAP = CASES_DIR.parent / "requests" / "sweep-vertical-12in-vard-map.json"
 
 
 def _write(name: str, result: dict) -> None:
@@ -35,6 +39,8 @@ def main() -> None:
     OUT.mkdir(exist_ok=True)
     result, _ = run_simulation(example_case())
     _write("vertical-12in-vard-simulation", result.to_dict())
+    sweep = SweepRequest.model_validate(json.loads(MAP.read_text()))
+    _write("vertical-12in-vard-map", run_sweep(sweep))
     if not args.skip_optimization:
         request = OptimizeRequest.model_validate(json.loads(REQUEST.read_text()))
         _write("vertical-12in-vard-optimization", optimize(request).to_dict())

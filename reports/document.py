@@ -179,12 +179,16 @@ def render_document(source: Source) -> str:
         _section("sec-contact", "Contact severity", _contact(source)),
         _section("sec-solver", "Solver statistics", _solver(source)),
     ]
+    return page(f"BHA report: {source.name}", _header(source) + "".join(sections))
+
+
+def page(title: str, body: str) -> str:
+    """The HTML document around a report's body: title, generator, inline style, footer."""
     head = (
         '<meta charset="utf-8">'
-        + html.text("title", f"BHA report: {source.name}")
+        + html.text("title", title)
         + f'<meta name="generator" content="{GENERATOR}">'
         + html.tag("style", CSS)
     )
-    body = _header(source) + "".join(sections)
     body += html.text("footer", f"Made by {GENERATOR} from the stored result document only.")
     return f'<!DOCTYPE html>\n<html lang="en">\n<head>{head}</head>\n<body>{body}</body>\n</html>\n'

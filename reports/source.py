@@ -1,8 +1,9 @@
 """The result document a report is made from: which kind it is, and a checked view of it.
 
-Two kinds: a simulation result (`bha simulate`, model/results.py SimulationResult) and an
-optimization result (`bha optimize`, optimizer/solve.py OptimizationResult), both as plain
-dicts loaded from JSON. Only the parts a report reads are checked, each with a one-line
+Two kinds here: a simulation result (`bha simulate`, model/results.py SimulationResult) and
+an optimization result (`bha optimize`, optimizer/solve.py OptimizationResult), both as
+plain dicts loaded from JSON; a sweep result (`bha sweep`) is read by reports/sweep/source.py
+with the checks below. Only the parts a report reads are checked, each with a one-line
 `ReportError` naming the field.
 """
 
@@ -191,55 +192,55 @@ class Source:
         return self.runs[-1]
 
 
-def _at(where: str, path: str) -> str:
+def field_path(where: str, path: str) -> str:
     return f"{where}.{path}" if where else path
 
 
-def _need(doc, path: str, kind, where: str = ""):
+def need(doc, path: str, kind, where: str = ""):
     """The value at dotted `path` of `doc`, checked to be of `kind` (ReportError if not)."""
     value = doc
     for part in path.split("."):
         if not isinstance(value, dict) or part not in value:
-            raise ReportError(f"{_at(where, path)}: missing")
+            raise ReportError(f"{field_path(where, path)}: missing")
         value = value[part]
     if not isinstance(value, kind) or (isinstance(value, bool) and kind is Real):
         name = {Real: "a number", list: "a list", dict: "an object", str: "text"}[kind]
-        raise ReportError(f"{_at(where, path)}: must be {name}")
+        raise ReportError(f"{field_path(where, path)}: must be {name}")
     return value
 
 
-def _check_case(case: dict, where: str) -> None:
-    _need(case, "wellbore.hole_diameter_m", Real, where)
-    _need(case, "operation.rotary_speed_rpm", Real, where)
-    _need(case, "operation.weight_on_bit_n", Real, where)
-    string = _need(case, "string", list, where)
+def check_case(case: dict, where: str) -> None:
+    need(case, "wellbore.hole_diameter_m", Real, where)
+    need(case, "operation.rotary_speed_rpm", Real, where)
+    need(case, "operation.weight_on_bit_n", Real, where)
+    string = need(case, "string", list, where)
     if not string:
-        raise ReportError(f"{_at(where, 'string')}: empty")
+        raise ReportError(f"{field_path(where, 'string')}: empty")
     for i, comp in enumerate(string):
-        at = _at(where, f"string[{i}]")
+        at = field_path(where, f"string[{i}]")
         if not isinstance(comp, dict):
             raise ReportError(f"{at}: must be an object")
-        _need(comp, "kind", str, at)
+        need(comp, "kind", str, at)
         for key in ("length_m", "outer_diameter_m", "inner_diameter_m"):
-            _need(comp, key, Real, at)
+            need(comp, key, Real, at)
 
 
 def _check_simulation(doc: dict, where: str = "") -> None:
     for key in SIMULATION_KEYS:
         if key not in doc:
-            raise ReportError(f"{_at(where, key)}: missing")
-    _check_case(_need(doc, "input", dict, where), _at(where, "input"))
-    _need(doc, "natural_frequencies_hz.axial", list, where)
-    _need(doc, "natural_frequencies_hz.lateral", list, where)
-    _need(doc, "resonance.margins", list, where)
+            raise ReportError(f"{field_path(where, key)}: missing")
+    check_case(need(doc, "input", dict, where), field_path(where, "input"))
+    need(doc, "natural_frequencies_hz.axial", list, where)
+    need(doc, "natural_frequencies_hz.lateral", list, where)
+    need(doc, "resonance.margins", list, where)
     if doc.get("mode_shapes") is not None:
         for key in ("lateral_heights_m", "lateral", "axial_heights_m", "axial"):
-            _need(doc, f"mode_shapes.{key}", list, where)
+            need(doc, f"mode_shapes.{key}", list, where)
     if doc.get("series") is not None:
         for key in ("time_s", "bit_force_n", "spans", "spectrum_frequency_hz"):
-            _need(doc, f"series.{key}", list, where)
+            need(doc, f"series.{key}", list, where)
     if not isinstance(doc.get("contact") or [], list):
-        raise ReportError(f"{_at(where, 'contact')}: must be a list")
+        raise ReportError(f"{field_path(where, 'contact')}: must be a list")
 
 
 def read_result(doc) -> Source:
@@ -247,15 +248,15 @@ def read_result(doc) -> Source:
     if not isinstance(doc, dict):
         raise ReportError(f"a result document is a JSON object, not {type(doc).__name__}")
     if all(k in doc for k in OPTIMIZATION_KEYS):
-        baseline = _need(doc, "baseline", dict)
+        baseline = need(doc, "baseline", dict)
         _check_simulation(baseline, "baseline")
         runs = [Run("baseline", baseline)]
         if doc["optimized"] is not None:
-            _check_simulation(_need(doc, "optimized", dict), "optimized")
+            _check_simulation(need(doc, "optimized", dict), "optimized")
             runs.append(Run("optimized", doc["optimized"]))
         case = doc.get("case") if isinstance(doc.get("case"), dict) else None
         if case is not None:
-            _check_case(case, "case")
+            check_case(case, "case")
         elif len(runs) > 1:
             case = runs[1].case
         return Source("optimization", tuple(runs), doc, case)
@@ -268,7 +269,7 @@ def read_result(doc) -> Source:
         _check_simulation(doc)
         return Source("simulation", (Run("simulation", doc),), None, None)
     raise ReportError(
-        "not a simulation or optimization result document: expected the keys of "
-        f"bha simulate ({', '.join(SIMULATION_KEYS)}) or of bha optimize "
-        f"({', '.join(OPTIMIZATION_KEYS)})"
+        "not a simulation, optimization or sweep result document: expected the keys of "
+        f"bha simulate ({', '.join(SIMULATION_KEYS)}), of bha optimize "
+        f'({", ".join(OPTIMIZATION_KEYS)}) or "kind": "sweep" (bha sweep)'
     )

@@ -69,6 +69,7 @@ FIELDS: dict[str, Quantity] = {
     # design variables
     "shock_sub_stiffness_n_m": Quantity("shock-sub stiffness", "MN/m", 1e-6),
     "vard_frequency_hz": Quantity("VARD frequency", "Hz"),
+    "vard_force_amplitude_n": Quantity("VARD force amplitude", "kN", 1e-3),
     "position_m": Quantity("stabilizer centre height", "m"),
     # solver statistics
     "build_s": Quantity("model build", "s"),
@@ -123,6 +124,16 @@ def label(key: str) -> str:
 
 def unit(key: str) -> str:
     return FIELDS[key].unit if key in FIELDS else ""
+
+
+def scale(key: str) -> float:
+    """The factor from a field's SI value to its display unit."""
+    return FIELDS[key].scale if key in FIELDS else 1.0
+
+
+def axis_label(key: str) -> str:
+    """A field as an axis label with its display unit: 'weight on bit (kN)'."""
+    return label(key) + (f" ({unit(key)})" if unit(key) else "")
 
 
 def shown(key: str, value) -> str:

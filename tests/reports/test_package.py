@@ -1,4 +1,4 @@
-"""The reports package draws from stored data only: no model build, solver or service."""
+"""The reports package draws from stored data only: no model build, solver, sweep or service."""
 
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ from pathlib import Path
 
 import reports
 
-FORBIDDEN = ("casadi", "model", "optimizer", "service", "matplotlib.pyplot", "pylab")
+FORBIDDEN = ("casadi", "model", "optimizer", "service", "sweeps", "matplotlib.pyplot", "pylab")
 
 
 def _imports(path: Path) -> set[str]:

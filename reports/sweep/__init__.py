@@ -1,0 +1,7 @@
+"""Reports of sweep results (`bha sweep`): the severity map over the grid with resonance
+lines and the safe window, the spread over a Monte Carlo sample, and the points' tables."""
+
+from reports.sweep.document import render_sweep
+from reports.sweep.source import Sweep, is_sweep, read_sweep
+
+__all__ = ["Sweep", "is_sweep", "read_sweep", "render_sweep"]
