@@ -1,6 +1,6 @@
 """Regenerate the committed example reports of the shared case (examples/reports/).
 
-Run: .venv/bin/python examples/make_reports.py [--skip-optimization]
+Run: .venv/bin/python scripts/make_example_reports.py [--skip-optimization]
 Simulates the shared case, runs its example optimization (about 1.5 minutes alone on
 2 cores) and its rpm x WOB map (examples/requests/sweep-vertical-12in-vard-map.json, 32
 points, under a minute), then writes each result's HTML and PDF report.
@@ -20,7 +20,7 @@ from reports import render_html, render_pdf
 from sweeps.request import SweepRequest
 from sweeps.run import run_sweep
 
-OUT = Path(__file__).resolve().parent / "reports"
+OUT = Path(__file__).resolve().parent.parent / "examples" / "reports"
 REQUEST = CASES_DIR.parent / "requests" / "optimize-vertical-12in-vard.json"
 MAP = CASES_DIR.parent / "requests" / "sweep-vertical-12in-vard-map.json"
 
