@@ -76,15 +76,6 @@ def figure(source: Source, fig_id: str) -> str:
     return html.figure(fig_id, svg, caption + _partial(source, spec.needs))
 
 
-def _section(sec_id: str, title: str, body: list[str], chapter: bool = True) -> str:
-    return html.tag(
-        "section",
-        html.text("h2", title) + "".join(body),
-        id=sec_id,
-        class_="chapter" if chapter else None,
-    )
-
-
 def _inputs(source: Source) -> list[str]:
     case = source.baseline.case
     out = [
@@ -161,23 +152,23 @@ def render_document(source: Source) -> str:
     """The whole report as HTML text."""
     points = "".join(html.text("li", p.text, class_=p.tone) for p in summary(source))
     sections = [
-        _section(
+        html.section(
             "sec-summary", "Summary", [html.tag("ul", points, class_="summary")], chapter=False
         ),
-        _section("sec-design", "Design and inputs", _inputs(source)),
-        _section("sec-resonance", "Natural frequencies and resonance", _resonance(source)),
-        _section(
+        html.section("sec-design", "Design and inputs", _inputs(source)),
+        html.section("sec-resonance", "Natural frequencies and resonance", _resonance(source)),
+        html.section(
             "sec-modes",
             "Mode shapes",
             [figure(source, "fig-lateral-modes"), figure(source, "fig-axial-modes")],
         ),
-        _section(
+        html.section(
             "sec-response",
             "Response over the analysis window",
             [figure(source, f) for f in RESPONSE_FIGURES],
         ),
-        _section("sec-contact", "Contact severity", _contact(source)),
-        _section("sec-solver", "Solver statistics", _solver(source)),
+        html.section("sec-contact", "Contact severity", _contact(source)),
+        html.section("sec-solver", "Solver statistics", _solver(source)),
     ]
     return page(f"BHA report: {source.name}", _header(source) + "".join(sections))
 

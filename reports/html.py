@@ -49,3 +49,9 @@ def missing_figure(fig_id: str, caption: str, reason: str) -> str:
         id=fig_id,
         class_="missing",
     )
+
+
+def section(sec_id: str, title: str, body: list[str], chapter: bool = True) -> str:
+    """A <section> with its <h2> title; a chapter starts a new PDF page."""
+    heading = text("h2", title)
+    return tag("section", heading + "".join(body), id=sec_id, class_="chapter" if chapter else None)

@@ -133,35 +133,28 @@ def _base_case(sweep: Sweep) -> list[str]:
     ]
 
 
-def _section(sec_id: str, title: str, body: list[str], chapter: bool = True) -> str:
-    return html.tag(
-        "section",
-        html.text("h2", title) + "".join(body),
-        id=sec_id,
-        class_="chapter" if chapter else None,
-    )
-
-
 def render_sweep(sweep: Sweep) -> str:
     """The whole sweep report as HTML text."""
     points = "".join(html.text("li", p.text, class_=p.tone) for p in sweep_summary(sweep))
     fig_map, fig_sample = _figures(sweep)
     spread = [fig_sample] + ([html.table(statistics_table(sweep))] if sweep.samples else [])
     sections = [
-        _section("sec-summary", "Summary", [html.tag("ul", points, class_="summary")], False),
-        _section(
+        html.section("sec-summary", "Summary", [html.tag("ul", points, class_="summary")], False),
+        html.section(
             "sec-sweep",
             "Sweep definition",
             [html.table(grid_table(sweep)), html.table(distributions_table(sweep))],
             False,
         ),
-        _section(
+        html.section(
             "sec-map", "Contact severity and resonance over the grid", [fig_map], bool(sweep.axes)
         ),
-        _section("sec-samples", "Spread over the Monte Carlo sample", spread, bool(sweep.samples)),
-        _section("sec-points", "Points", [html.table(points_table(sweep))]),
-        _section("sec-base-case", "Base case", _base_case(sweep)),
-        _section("sec-work", "Work", [html.table(work_table(sweep))]),
+        html.section(
+            "sec-samples", "Spread over the Monte Carlo sample", spread, bool(sweep.samples)
+        ),
+        html.section("sec-points", "Points", [html.table(points_table(sweep))]),
+        html.section("sec-base-case", "Base case", _base_case(sweep)),
+        html.section("sec-work", "Work", [html.table(work_table(sweep))]),
     ]
     invalid = sum(not p.get("success") for p in sweep.points)
     header = html.tag(
