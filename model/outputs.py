@@ -11,7 +11,7 @@ from model.equations import Equations
 from model.results import (
     BitForce,
     NaturalFrequencies,
-    Resonance,
+    ResonanceCheck,
     ResonanceMargin,
     SpanContact,
 )
@@ -172,4 +172,4 @@ def resonance(frequencies: NaturalFrequencies, settings, rpm: float, vard_hz: fl
         if vard_hz:  # principal parametric resonance: f_V near twice a lateral frequency
             add(f"lateral {i + 1}", fn, "vard vs 2 x lateral", vard_hz, 2 * fn)
     binding = min(margins, key=lambda m: m.margin) if margins else None
-    return Resonance(req, all(m.satisfied for m in margins), binding, margins)
+    return ResonanceCheck(req, all(m.satisfied for m in margins), binding, margins)

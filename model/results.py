@@ -86,7 +86,7 @@ class ResonanceMargin(_Document):
 
 
 @dataclass(frozen=True)
-class Resonance(_Document):
+class ResonanceCheck(_Document):
     required_margin: Annotated[float, _("Margin required of every pair (ratio).")]
     satisfied: Annotated[bool, _("Every margin is met.")]
     binding: Annotated[ResonanceMargin | None, _("The smallest margin; null: none checked.")]
@@ -126,7 +126,7 @@ class ModesResult(_Document):
     case: Annotated[str, _CASE]
     natural_frequencies_hz: Annotated[NaturalFrequencies, _FREQUENCIES]
     critical_weight_on_bit_n: Annotated[float, _CRITICAL]
-    resonance: Annotated[Resonance, _RESONANCE]
+    resonance: Annotated[ResonanceCheck, _RESONANCE]
     mode_shapes: Annotated[ModeShapes, _SHAPES]
     stats: Annotated[dict, _STATS]
 
@@ -158,5 +158,5 @@ class SimulationResult(_Document):
             "spectra; forces N, displacements m, times s, frequencies Hz."
         ),
     ]
-    resonance: Annotated[Resonance, _RESONANCE]
+    resonance: Annotated[ResonanceCheck, _RESONANCE]
     stats: Annotated[dict, _STATS]

@@ -380,7 +380,11 @@ def _openapi(app: FastAPI) -> dict[str, Any]:
             [(Case, "validation"), (OptimizeRequest, "validation"), (SweepRequest, "validation")],
             ref_template="#/components/schemas/{model}",
         )
-        schema.setdefault("components", {}).setdefault("schemas", {}).update(defs["$defs"])
+        schemas = schema.setdefault("components", {}).setdefault("schemas", {})
+        clash = sorted(n for n, d in defs["$defs"].items() if schemas.get(n, d) != d)
+        if clash:  # one name for two models would describe one of them wrongly
+            raise RuntimeError(f"two models share the schema names {clash}")
+        schemas.update(defs["$defs"])
         if not app.state.settings.api_tokens:
             for operations in schema["paths"].values():
                 for operation in operations.values():

@@ -36,6 +36,7 @@ from .positive_bounds import PositiveBounds
 from .progress import Progress
 from .progress_unit import ProgressUnit
 from .resonance import Resonance
+from .resonance_check import ResonanceCheck
 from .resonance_margin import ResonanceMargin
 from .samples import Samples
 from .shock_sub import ShockSub
@@ -90,6 +91,7 @@ __all__ = (
     "Progress",
     "ProgressUnit",
     "Resonance",
+    "ResonanceCheck",
     "ResonanceMargin",
     "Samples",
     "ShockSub",

@@ -10,7 +10,7 @@ if TYPE_CHECKING:
     from ..models.mode_shapes import ModeShapes
     from ..models.modes_result_stats import ModesResultStats
     from ..models.natural_frequencies import NaturalFrequencies
-    from ..models.resonance import Resonance
+    from ..models.resonance_check import ResonanceCheck
 
 
 T = TypeVar("T", bound="ModesResult")
@@ -28,7 +28,7 @@ class ModesResult:
             (Hz).
 
             `lateral` lists both planes together: each frequency appears once per plane.
-        resonance (Resonance): Resonance-avoidance settings; every field has a default.
+        resonance (ResonanceCheck):
         stats (ModesResultStats): Solver statistics: build, reduce and integrate times (s), steps, counts.
         status (str): ok, or why not (e.g. integration_failed) (text).
         success (bool): The analysis finished.
@@ -39,7 +39,7 @@ class ModesResult:
     message: str
     mode_shapes: ModeShapes
     natural_frequencies_hz: NaturalFrequencies
-    resonance: Resonance
+    resonance: ResonanceCheck
     stats: ModesResultStats
     status: str
     success: bool
@@ -87,7 +87,7 @@ class ModesResult:
         from ..models.mode_shapes import ModeShapes  # noqa: PLC0415
         from ..models.modes_result_stats import ModesResultStats  # noqa: PLC0415
         from ..models.natural_frequencies import NaturalFrequencies  # noqa: PLC0415
-        from ..models.resonance import Resonance  # noqa: PLC0415
+        from ..models.resonance_check import ResonanceCheck  # noqa: PLC0415
 
         d = dict(src_dict)
         case = d.pop("case")
@@ -100,7 +100,7 @@ class ModesResult:
 
         natural_frequencies_hz = NaturalFrequencies.from_dict(d.pop("natural_frequencies_hz"))
 
-        resonance = Resonance.from_dict(d.pop("resonance"))
+        resonance = ResonanceCheck.from_dict(d.pop("resonance"))
 
         stats = ModesResultStats.from_dict(d.pop("stats"))
 

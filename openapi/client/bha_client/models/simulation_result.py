@@ -10,7 +10,7 @@ if TYPE_CHECKING:
     from ..models.bit_force import BitForce
     from ..models.mode_shapes import ModeShapes
     from ..models.natural_frequencies import NaturalFrequencies
-    from ..models.resonance import Resonance
+    from ..models.resonance_check import ResonanceCheck
     from ..models.simulation_result_input import SimulationResultInput
     from ..models.simulation_result_series_type_0 import SimulationResultSeriesType0
     from ..models.simulation_result_spectral_peaks_hz import SimulationResultSpectralPeaksHz
@@ -37,7 +37,7 @@ class SimulationResult:
             (Hz).
 
             `lateral` lists both planes together: each frequency appears once per plane.
-        resonance (Resonance): Resonance-avoidance settings; every field has a default.
+        resonance (ResonanceCheck):
         series (None | SimulationResultSeriesType0): What a report draws (model/series.py): the analysis window at 200
             Hz, spectra; forces N, displacements m, times s, frequencies Hz.
         spectral_peaks_hz (SimulationResultSpectralPeaksHz): FFT peaks of every generalized coordinate per family, Hz;
@@ -56,7 +56,7 @@ class SimulationResult:
     message: str
     mode_shapes: ModeShapes
     natural_frequencies_hz: NaturalFrequencies
-    resonance: Resonance
+    resonance: ResonanceCheck
     series: None | SimulationResultSeriesType0
     spectral_peaks_hz: SimulationResultSpectralPeaksHz
     stats: SimulationResultStats
@@ -139,7 +139,7 @@ class SimulationResult:
         from ..models.bit_force import BitForce  # noqa: PLC0415
         from ..models.mode_shapes import ModeShapes  # noqa: PLC0415
         from ..models.natural_frequencies import NaturalFrequencies  # noqa: PLC0415
-        from ..models.resonance import Resonance  # noqa: PLC0415
+        from ..models.resonance_check import ResonanceCheck  # noqa: PLC0415
         from ..models.simulation_result_input import SimulationResultInput  # noqa: PLC0415
         from ..models.simulation_result_series_type_0 import SimulationResultSeriesType0  # noqa: PLC0415
         from ..models.simulation_result_spectral_peaks_hz import SimulationResultSpectralPeaksHz  # noqa: PLC0415
@@ -189,7 +189,7 @@ class SimulationResult:
 
         natural_frequencies_hz = NaturalFrequencies.from_dict(d.pop("natural_frequencies_hz"))
 
-        resonance = Resonance.from_dict(d.pop("resonance"))
+        resonance = ResonanceCheck.from_dict(d.pop("resonance"))
 
         def _parse_series(data: object) -> None | SimulationResultSeriesType0:
             if data is None:
