@@ -1,15 +1,19 @@
-"""The optimizer against a coarse grid search over the same variables and constraints.
+"""The optimizer against a brute-force grid search over the same variables and constraints.
 
-For each request: `optimize` (its result verified by a full simulation), then every point
-of a grid of `--points` values per variable (the full product), each judged by its own
-full simulation at the case's resolution: contact severity, the resonance margins and
-support spacing (the design problem's own definitions, either side of every excitation),
-and the bit-force amplitude floor. Prints the grid's best feasible severity against the
-optimizer's, and whether the optimizer is within 2 % of it.
+For each request, one after the other in one run, each on the same process pool of every
+core: `optimize`, then every point of a grid of `--points` values per variable (the full
+product) that meets the margins and spacing on the reduced model (the optimizer's own
+definitions, either side of every excitation), each judged by its own full simulation at
+the case's resolution (contact severity, the bit-force amplitude floor). Prints both
+severities, their ratio, both wall times, whether the optimizer is within 2 % of the grid's
+best, and the rank correlation (Spearman) of the optimizer's final surrogate against the
+grid's full simulations over the grid points in contact (held out: the surrogate never saw
+them).
 
 The grid is even in the optimizer's unit coordinates (log-spaced for the shock-sub
-stiffness). Run: .venv/bin/python -m bench.grid [REQUEST.json ...] [--points N] [--starts N]
-     [--iterations N] [-o FILE]   (default: the three requests in examples/requests)
+stiffness). Run: .venv/bin/python -m bench.grid [REQUEST.json ...] [--points N] [-o FILE]
+(default: the requests of bench/requests, where no design in the box is free of contact;
+`examples/requests/optimize-*.json` are the ones where contact can be removed).
 """
 
 from __future__ import annotations
@@ -21,61 +25,84 @@ import time
 from pathlib import Path
 
 import numpy as np
+from scipy.stats import spearmanr
 
-from model.analysis import run_simulation
 from model.build import built_model, case_parameters
-from model.examples import CASES_DIR
-from model.schema import CaseError
-from optimizer.design import design_case, design_variables
+from optimizer.design import design_case, design_variables, design_vector
+from optimizer.evaluate import simulate_design
+from optimizer.feasibility import slack
 from optimizer.problem import build_problem
 from optimizer.request import OptimizeRequest
-from optimizer.solve import constraint_slack, design_model_case, optimize
+from optimizer.search import to_y
+from optimizer.solve import design_model_case, optimize
+from optimizer.surrogate import fit
+from sweeps.executors import LocalPool
 
-REQUESTS = sorted((CASES_DIR.parent / "requests").glob("optimize-*.json"))
+REQUESTS = sorted((Path(__file__).parent / "requests").glob("contact-*.json"))
 TOLERANCE = 0.02  # the optimizer may trail the grid's best by this fraction
 
 
-def grid_search(request: OptimizeRequest, points: int) -> dict:
-    """Best feasible design of a full-product grid, each point fully simulated."""
+def grid_search(request: OptimizeRequest, points: int, pool: LocalPool) -> dict:
+    """Best feasible design of a full-product grid, each point fully simulated on the pool."""
+    start = time.perf_counter()
     model = built_model(design_model_case(request))
     p0 = case_parameters(request.case, model)
     variables = design_variables(request, model, p0)
     problem = build_problem(model, request, p0, variables)
     cons = request.constraints
-    axes = [[v.physical(z) for z in np.linspace(0, 1, points)] for v in variables]
-    best, feasible, start = None, 0, time.perf_counter()
-    for x in itertools.product(*axes):
-        if constraint_slack(problem, np.array(x), cons) < 0:  # margins or spacing missed
-            continue
-        try:
-            run, _ = run_simulation(design_case(request.case, model, variables, x))
-        except CaseError:  # a design that buckles under the weight on bit
-            continue
-        if run.contact_severity_n is None:
+    units = list(itertools.product(*[np.linspace(0, 1, points)] * len(variables)))
+    xs = [np.array([v.physical(z) for v, z in zip(variables, u, strict=True)]) for u in units]
+    met = [i for i, x in enumerate(xs) if slack(problem, x) >= 0]  # margins and spacing
+    tasks = [(design_case(request.case, model, variables, xs[i]).model_dump(),) for i in met]
+    rows = []
+    for k, run in pool.run(simulate_design, tasks):
+        if isinstance(run, str) or run.contact_severity_n is None:  # buckles, or IDAS failed
             continue
         floor = cons.min_bit_dynamic_amplitude_n or 0.0
         if run.bit_force.dynamic_amplitude_n < floor:
             continue
-        feasible += 1
-        if best is None or run.contact_severity_n < best["severity_n"]:
-            best = {"x": [float(v) for v in x], "severity_n": run.contact_severity_n}
+        rows.append(
+            {
+                "z": list(units[met[k]]),
+                "x": xs[met[k]].tolist(),
+                "severity_n": run.contact_severity_n,
+            }
+        )
+    best = min(rows, key=lambda r: r["severity_n"], default=None)
     return {
-        "size": points ** len(variables),
-        "feasible": feasible,
+        "size": len(units),
+        "simulated": len(tasks),
+        "feasible": len(rows),
         "best": best,
+        "points": rows,
         "wall_time_s": time.perf_counter() - start,
     }
 
 
-def compare(path: Path, points: int, starts: int | None, iterations: int | None) -> dict:
-    doc = json.loads(path.read_text())
-    if starts:
-        doc["options"]["starts"] = starts
-    if iterations:
-        doc["options"]["max_iterations"] = iterations
-    request = OptimizeRequest.model_validate(doc)
-    result = optimize(request)
-    grid = grid_search(request, points)
+def surrogate_ranking(result, grid: dict, request: OptimizeRequest) -> float | None:
+    """Spearman of the surrogate fitted to the optimizer's evaluations (as its last round
+    fits it) against the grid's full simulations, over the grid points in contact."""
+    model = built_model(design_model_case(request))
+    variables = design_variables(request, model, case_parameters(request.case, model))
+    fitted = [e for e in result.evaluations if e.objective_n is not None and e.in_box]
+    z = np.array(
+        [
+            [v.unit(x) for v, x in zip(variables, design_vector(variables, e.design), strict=True)]
+            for e in fitted
+        ]
+    )
+    gp = fit(z, np.array([to_y(e.objective_n) for e in fitted]))
+    contact = [r for r in grid["points"] if r["severity_n"] > 0]
+    if len(contact) < 3:
+        return None
+    predicted = [gp.predict(np.array(r["z"]))[0] for r in contact]
+    return float(spearmanr(predicted, [r["severity_n"] for r in contact]).statistic)
+
+
+def compare(path: Path, points: int, pool: LocalPool) -> dict:
+    request = OptimizeRequest.model_validate(json.loads(path.read_text()))
+    result = optimize(request, executor=pool)
+    grid = grid_search(request, points, pool)
     baseline = result.baseline["contact_severity_n"]
     optimized = result.optimized["contact_severity_n"]
     best = grid["best"]["severity_n"] if grid["best"] else None
@@ -90,7 +117,9 @@ def compare(path: Path, points: int, starts: int | None, iterations: int | None)
         "optimizer_wall_time_s": result.wall_time_s,
         "work": result.work,
         "grid": grid,
+        "ratio": None if not best else optimized / best,
         "within_tolerance": best is None or optimized <= best * (1 + TOLERANCE) + 1e-9,
+        "surrogate_spearman_in_contact": surrogate_ranking(result, grid, request),
     }
 
 
@@ -98,24 +127,25 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("requests", nargs="*", type=Path, default=REQUESTS)
     parser.add_argument("--points", type=int, default=5, help="grid values per variable")
-    parser.add_argument("--starts", type=int, help="override the request's starts")
-    parser.add_argument("--iterations", type=int, help="override the request's max_iterations")
     parser.add_argument("-o", "--output", type=Path, help="write every comparison as JSON")
     args = parser.parse_args()
     rows = []
-    for path in args.requests:
-        row = compare(path, args.points, args.starts, args.iterations)
-        rows.append(row)
-        g = row["grid"]
-        best = g["best"]["severity_n"] if g["best"] else float("nan")
-        print(
-            f"{row['request']}: {row['status']} ({row['message']}), severity "
-            f"{row['baseline_severity_n']:.0f} N "
-            f"-> {row['optimized_severity_n']:.1f} N in {row['optimizer_wall_time_s']:.0f} s "
-            f"({row['work']}); grid {g['size']} points ({g['feasible']} feasible) best "
-            f"{best:.1f} N in {g['wall_time_s']:.0f} s; within 2 %: {row['within_tolerance']}",
-            flush=True,
-        )
+    with LocalPool() as pool:
+        for path in args.requests:
+            row = compare(path, args.points, pool)
+            rows.append(row)
+            g = row["grid"]
+            best = g["best"]["severity_n"] if g["best"] else float("nan")
+            rho = row["surrogate_spearman_in_contact"]
+            print(
+                f"{row['request']}: {row['status']} ({row['message']}), severity "
+                f"{row['baseline_severity_n']:.0f} N -> {row['optimized_severity_n']:.1f} N in "
+                f"{row['optimizer_wall_time_s']:.0f} s ({row['work']}); grid {g['size']} points "
+                f"({g['simulated']} simulated, {g['feasible']} feasible) best {best:.1f} N in "
+                f"{g['wall_time_s']:.0f} s; ratio {row['ratio']}; within 2 %: "
+                f"{row['within_tolerance']}; surrogate Spearman in contact {rho}",
+                flush=True,
+            )
     if args.output:
         args.output.write_text(json.dumps(rows, indent=2))
 

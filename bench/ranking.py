@@ -1,11 +1,17 @@
-"""How the optimizer's free-path severity ranks designs against the full simulation's severity.
+"""How the optimizer's objective ranks designs against the full simulation, inside contact bands.
 
-Sweeps one stabilizer of the shared case through its design range and prints, per
-position, the free-path severity S (the objective's quantity, optimizer/problem.py) and the
-contact severity of the full simulation; then whether both find the same contact-free
-designs, and Spearman's rank correlation over all positions and over the contact ones.
+The objective is a Gaussian process fitted to full simulations (optimizer/surrogate.py).
+Here it is fitted to a training sample of designs, as the search would have simulated
+them, and asked for designs it never saw: the scan's. Spearman's rank correlation of its
+predictions against the scan's full simulations, over the scan points in contact:
+- 1-D: stabilizer 1 of the shared case from 13 to 22 m (the earlier free-path scan), the
+  nominal severity;
+- 1-D robust: the same scan, the mean severity over stabilizer placements +-0.3 m
+  (8 draws, the same at every position: common random numbers);
+- 2-D: stabilizer 1 over its contact band (16.5-19 m) x shock-sub stiffness (log axis,
+  5e5-5e7 N/m), 15 mm collar eccentricity (contact everywhere), nominal severity.
 
-Run: .venv/bin/python -m bench.ranking [--stabilizer I] [--positions 13,15,...]
+Run: .venv/bin/python -m bench.ranking [--training N]   (all simulations on the process pool)
 """
 
 from __future__ import annotations
@@ -14,48 +20,105 @@ import argparse
 import json
 
 import numpy as np
-from scipy.stats import spearmanr
+from scipy.stats import qmc, spearmanr
 
 from bench.optimize import REQUEST
-from model.analysis import run_simulation
 from model.build import built_model, case_parameters
 from optimizer.design import design_case, design_variables
-from optimizer.problem import build_problem
+from optimizer.evaluate import simulate_design
 from optimizer.request import OptimizeRequest
+from optimizer.search import to_y
 from optimizer.solve import design_model_case
+from optimizer.surrogate import fit
+from sweeps.executors import LocalPool
 
-POSITIONS = "13,15,16,16.5,17,17.6,18,18.5,19,20,22"
+SCAN_M = [13, 15, 16, 16.5, 17, 17.6, 18, 18.5, 19, 20, 22]
+PLACEMENT = np.random.default_rng(0).uniform(-0.3, 0.3, 8)
+
+
+def _setup(variables: dict, eccentricity_m: float | None = None):
+    doc = json.loads(REQUEST.read_text())
+    doc["variables"] = variables
+    if eccentricity_m is not None:
+        for comp in doc["case"]["string"]:
+            if comp["kind"] == "collar":
+                comp["mass_eccentricity_m"] = eccentricity_m
+    request = OptimizeRequest.model_validate(doc)
+    model = built_model(design_model_case(request))
+    return request, model, design_variables(request, model, case_parameters(request.case, model))
+
+
+def _severities(pool, request, model, variables, designs, offsets=(0.0,)) -> np.ndarray:
+    """Mean full-simulation severity of each design over the stabilizer offsets (N)."""
+    cases = []
+    for x in designs:
+        for dx in offsets:
+            shifted = np.array(x, dtype=float)
+            shifted[-1] += dx  # the stabilizer is the last variable
+            cases.append((design_case(request.case, model, variables, shifted).model_dump(),))
+    values = np.zeros(len(cases))
+    for i, run in pool.run(simulate_design, cases):
+        values[i] = run.contact_severity_n
+    return values.reshape(len(designs), len(offsets)).mean(axis=1)
+
+
+def _rank(variables, train_x, train_s, test_x, test_s) -> dict:
+    unit = lambda xs: np.array([[v.unit(a) for v, a in zip(variables, x, strict=True)] for x in xs])  # noqa: E731
+    gp = fit(unit(train_x), np.array([to_y(s) for s in train_s]))
+    predicted = np.array([gp.predict(z)[0] for z in unit(test_x)])
+    contact = np.asarray(test_s) > 0
+    return {
+        "all": float(spearmanr(predicted, test_s).statistic),
+        "in_contact": float(spearmanr(predicted[contact], np.asarray(test_s)[contact]).statistic)
+        if contact.sum() > 2
+        else None,
+        "contact_points": int(contact.sum()),
+    }
+
+
+def scan_1d(pool, training: int, offsets) -> dict:
+    request, model, variables = _setup(
+        {"stabilizer_positions_m": [{"stabilizer": 1, "min": 13, "max": 22}]}
+    )
+    sobol = qmc.Sobol(1, rng=np.random.default_rng(1)).random(training).ravel()
+    train_x = [[13 + 9 * u] for u in sobol]
+    test_x = [[p] for p in SCAN_M]
+    train = _severities(pool, request, model, variables, train_x, offsets)
+    test = _severities(pool, request, model, variables, test_x, offsets)
+    for p, s in zip(SCAN_M, test, strict=True):
+        print(f"  stabilizer 1 at {p:5.2f} m: {s:8.1f} N", flush=True)
+    return _rank(variables, train_x, train, test_x, test)
+
+
+def scan_2d(pool, training: int) -> dict:
+    request, model, variables = _setup(
+        {
+            "shock_sub_stiffness_n_m": {"min": 5e5, "max": 5e7},
+            "stabilizer_positions_m": [{"stabilizer": 1, "min": 16.5, "max": 19}],
+        },
+        eccentricity_m=0.015,
+    )
+    physical = lambda z: [v.physical(a) for v, a in zip(variables, z, strict=True)]  # noqa: E731
+    sobol = qmc.Sobol(2, rng=np.random.default_rng(2)).random(training)
+    train_x = [physical(z) for z in sobol]
+    axis = np.linspace(0, 1, 5)
+    test_x = [physical((a, b)) for a in axis for b in axis]
+    train = _severities(pool, request, model, variables, train_x)
+    test = _severities(pool, request, model, variables, test_x)
+    return _rank(variables, train_x, train, test_x, test)
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("--stabilizer", type=int, default=1)
-    parser.add_argument("--positions", default=POSITIONS, help="centre heights, m")
+    parser.add_argument("--training", type=int, default=8, help="training designs (1-D)")
     args = parser.parse_args()
-    doc = json.loads(REQUEST.read_text())
-    doc["variables"] = {
-        "stabilizer_positions_m": [{"stabilizer": args.stabilizer, "min": 1, "max": 100}]
-    }
-    request = OptimizeRequest.model_validate(doc)
-    model = built_model(design_model_case(request))
-    p0 = case_parameters(request.case, model)
-    variables = design_variables(request, model, p0)
-    problem = build_problem(model, request, p0, variables)
-    free, true = [], []
-    print("position_m  free_path_severity_n  contact_severity_n")
-    for position in (float(s) for s in args.positions.split(",")):
-        free.append(float(problem.response(x=[position])["severity"]))
-        run, _ = run_simulation(design_case(request.case, model, variables, [position]))
-        true.append(run.contact_severity_n)
-        print(f"{position:10.2f}  {free[-1]:20.4g}  {true[-1]:18.1f}", flush=True)
-    free_a, true_a = np.array(free), np.array(true)
-    same = bool(np.array_equal(free_a > 0, true_a > 0))
-    contact = true_a > 0
-    print(f"same contact-free designs: {same}")
-    print(f"Spearman, all positions: {spearmanr(free_a, true_a).statistic:.2f}")
-    if contact.sum() > 2:
-        rho = spearmanr(free_a[contact], true_a[contact]).statistic
-        print(f"Spearman, contact only: {rho:.2f}")
+    with LocalPool() as pool:
+        print("1-D, nominal severity:", flush=True)
+        print(f"  Spearman {scan_1d(pool, args.training, (0.0,))}", flush=True)
+        print("1-D, mean severity over stabilizer placements +-0.3 m:", flush=True)
+        print(f"  Spearman {scan_1d(pool, args.training, tuple(PLACEMENT))}", flush=True)
+        print("2-D (stabilizer 1 x shock-sub stiffness), nominal severity:", flush=True)
+        print(f"  Spearman {scan_2d(pool, 2 * args.training)}", flush=True)
 
 
 if __name__ == "__main__":

@@ -5,6 +5,7 @@ from __future__ import annotations
 import time
 
 import numpy as np
+from threadpoolctl import threadpool_limits
 
 from model import outputs, series
 from model.build import BuiltModel, built_model, case_parameters
@@ -114,18 +115,24 @@ def run_modes(case) -> ModesResult:
 
 
 def run_simulation(case, with_series: bool = False):
-    """Simulate a case; returns (SimulationResult, full-rate series dict or None)."""
+    """Simulate a case; returns (SimulationResult, full-rate series dict or None).
+
+    The integration runs on one BLAS thread: a response with wellbore impacts is chaotic,
+    and a summation order that changes with the thread count moves its severity by
+    percents, so every process (CLI, service, optimizer and sweep workers) must agree.
+    """
     model, p, data, reduced, critical, stats = _prepare(case)
     sim, eq = case.simulation, model.equations
-    traj, _, _ = integrate(
-        model,
-        p,
-        sim.duration_s,
-        sim.output_sample_rate_hz,
-        sim.relative_tolerance,
-        sim.absolute_tolerance,
-        max_steps=sim.max_steps_per_sample,
-    )
+    with threadpool_limits(limits=1):
+        traj, _, _ = integrate(
+            model,
+            p,
+            sim.duration_s,
+            sim.output_sample_rate_hz,
+            sim.relative_tolerance,
+            sim.absolute_tolerance,
+            max_steps=sim.max_steps_per_sample,
+        )
     freqs = outputs.natural_frequencies(eq, data)
     vard_hz = _vard_hz(case)
     start = sim.analysis_start_s

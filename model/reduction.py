@@ -16,6 +16,8 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 import scipy.linalg
+import scipy.sparse
+import scipy.sparse.linalg
 
 from model import axial, lateral
 from model.layout import Layout, axial_dof_at, quadrature_points
@@ -54,9 +56,20 @@ def refined_eigenpairs(k, m, guess, count: int):
     return ca.horzcat(*phis), ca.vertcat(*lams)
 
 
-def numeric_eigen(k: np.ndarray, m: np.ndarray, count: int) -> tuple[np.ndarray, np.ndarray]:
-    """Lowest eigenpairs, mass-normalised, each with its largest entry positive."""
-    lam, phi = scipy.linalg.eigh(k, m, subset_by_index=[0, count - 1])
+def numeric_eigen(k, m, count: int) -> tuple[np.ndarray, np.ndarray]:
+    """Lowest eigenpairs, mass-normalised, each with its largest entry positive.
+
+    Dense arrays, or sparse ones (the axial bar of the whole string: shift-invert Lanczos
+    about zero, k being positive definite, instead of a dense solve of hundreds of dofs).
+    """
+    if scipy.sparse.issparse(k):
+        start = np.ones(k.shape[0])  # ARPACK's default start is random: results would vary
+        lam, phi = scipy.sparse.linalg.eigsh(k, count, m, sigma=0.0, which="LM", v0=start)
+        order = np.argsort(lam)
+        lam, phi = lam[order], phi[:, order]
+        phi /= np.sqrt(np.einsum("ij,ij->j", phi, m @ phi))
+    else:
+        lam, phi = scipy.linalg.eigh(k, m, subset_by_index=[0, count - 1])
     for i in range(count):
         j = np.argmax(np.abs(phi[:, i]))
         phi[:, i] *= np.sign(phi[j, i])
@@ -100,7 +113,7 @@ class Reducer:
         r = self.ritz(p=p)
         kl = (r["lateral_bending"] + r["lateral_geometric"]).full()
         lam_l, phi_l = numeric_eigen(kl, r["lateral_mass"].full(), self.resolution.lateral_modes)
-        ka, ma = r["axial_stiffness"].full(), r["axial_mass"].full()
+        ka, ma = _sparse(r["axial_stiffness"]), _sparse(r["axial_mass"])
         lam_a, phi_a = numeric_eigen(ka, ma, self.resolution.axial_modes)
         return {
             "lateral_guess": guess_vector(lam_l, phi_l),
@@ -111,6 +124,14 @@ class Reducer:
         """Reduced model at p, as numpy arrays."""
         out = self.reduce(p=p, **self.guesses(p))
         return {k: v.full() for k, v in out.items()}
+
+
+def _sparse(matrix: ca.DM) -> scipy.sparse.csc_matrix:
+    """A CasADi matrix as scipy's (CasADi stores compressed columns too)."""
+    sp = matrix.sparsity()
+    return scipy.sparse.csc_matrix(
+        (np.array(matrix.nonzeros()), sp.row(), sp.colind()), shape=matrix.shape
+    )
 
 
 def _ritz_function(layout: Layout, res: Resolution):

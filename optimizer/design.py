@@ -107,6 +107,14 @@ def design_document(variables: list[DesignVariable], x) -> dict:
     return out
 
 
+def design_vector(variables: list[DesignVariable], design: dict) -> np.ndarray:
+    """The physical design x of a design document (inverse of `design_document`)."""
+    stabs = {s["stabilizer"]: s["position_m"] for s in design.get("stabilizer_positions_m", [])}
+    return np.array(
+        [design[v.key] if v.stabilizer is None else stabs[v.stabilizer] for v in variables]
+    )
+
+
 def design_case(case: Case, model: BuiltModel, variables: list[DesignVariable], x) -> Case:
     """The full case document of a design (what `bha simulate` accepts)."""
     doc = case.model_dump()

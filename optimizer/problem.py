@@ -1,23 +1,16 @@
-"""The design problem in CasADi: wellbore penetration through IDAS, resonance and bit-force limits.
+"""The design constraints in CasADi: resonance margins, bit-force floor, support spacing.
 
-Objective: a smooth formulation of `contact_severity_n`. The true severity (the mean total
-Hertz force of the analysis window) follows impacts, and its pathwise derivative is not the
-derivative of its trend (tests/optimizer: central differences do not converge). We minimise
-instead the *free-path severity* S: the same window mean of the Hertz force, summed over
-the stations, evaluated on the path the string takes when the wall does not push back
-(`wall_contact` 0). That path is smooth in the design, and S = 0 exactly when the true
-severity is 0 (without contact both paths are the same path), so the designs free of
-contact are the same set; among contact designs S measures how far the whirl would go
-through the wall (README: how the two rank on grids). The objective is log(1 + S / S_ref),
-S_ref the Hertz force of a 1 mm penetration, since S spans many decades.
+Everything here comes from the reduced model alone, without time integration, with exact
+derivatives in the design (stabilizer positions through the mode shapes, by the
+reduction's Newton step): the natural frequencies and their margins to the excitations,
+the support heights, and the steady VARD harmonic of the bit force from the linear
+frequency response of the reduced axial model (MODEL.md: within 5 % of the FE bar's; every
+design the optimizer reports is checked on its full simulation). The objective, the
+severity, lives in `optimizer.search` (a surrogate of full simulations).
 
-Gradients are CasADi's exact derivatives through the modal reduction and IDAS's forward
-sensitivities, never finite differences. Epigraph form: a variable t >= log(1 + S / S_ref)
-is minimised, so that the objective and the bit-force amplitude come from one integration
-(IPOPT evaluates the objective and constraints separately). Resonance margins are
-disjunctive (a frequency may sit below or above an excitation): each start fixes every
-margin's side to where the start point lies, and the multi-start covers the combinations
-(`optimizer.solve`).
+Resonance margins are disjunctive (a frequency may sit below or above an excitation): each
+IPOPT run fixes every margin's side to where its start lies (`sides`), and the starts
+cover the combinations.
 """
 
 from __future__ import annotations
@@ -44,6 +37,7 @@ class EigenGuess(ca.Callback):
     def __init__(self, reducer: Reducer, size: int):
         ca.Callback.__init__(self)
         self.reducer, self.size = reducer, size
+        self.last = None  # (p, guesses) of the latest call
         self.sizes = (reducer.reduce.size1_in(1), reducer.reduce.size1_in(2))
         self.construct("eigen_guess", {})
 
@@ -60,8 +54,11 @@ class EigenGuess(ca.Callback):
         return ca.Sparsity.dense(self.sizes[i], 1)
 
     def eval(self, arg):
-        g = self.reducer.guesses(np.asarray(arg[0]).ravel())
-        return [g["lateral_guess"], g["axial_guess"]]
+        p = np.asarray(arg[0]).ravel()
+        if self.last is None or not np.array_equal(self.last[0], p):  # IPOPT asks g, then
+            g = self.reducer.guesses(p)  # its Jacobian, at one point: solve once
+            self.last = (p.copy(), [g["lateral_guess"], g["axial_guess"]])
+        return self.last[1]
 
     def has_jacobian(self):
         return True
@@ -86,13 +83,15 @@ class Margin:
 
 @dataclass
 class DesignProblem:
-    """Built functions of one request: x (physical) -> objective, constraints, outputs."""
+    """Built functions of one request over the physical design x (no time integration)."""
 
     variables: list[DesignVariable]
     margins: list[Margin]
-    response: ca.Function  # x -> free-path severity S (N), bit amplitude (N), objective
-    modal: ca.Function  # x -> frequencies (Hz), margin gaps, support heights (m); no IDAS
-    nlp: dict  # over z = [design scaled to [0, 1]; t], parameters = margin sides
+    modal: ca.Function  # x -> frequencies (Hz), margin gaps, spacing (m), amplitude (N)
+    constraints: ca.Function  # (x, sides) -> scaled constraints, >= 0 where met
+    margin: float  # the required resonance margin (ratio)
+    amplitude_floor_n: float | None  # the least bit dynamic amplitude, N
+    spacing_m: float  # the least support spacing, m
     keep: list  # the callback must outlive the functions that call it
 
 
@@ -117,42 +116,37 @@ def _margins(ax_count: int, lat_count: int, harmonics, has_vard: bool) -> list[M
     return out
 
 
-REFERENCE_PENETRATION_M = 1e-3
+def bit_amplitude(reduced: dict, values: dict, vard_hz):
+    """Steady VARD harmonic of the bit force k_rock |u(0)| (N): linear frequency response
+    of the reduced axial model, (K - w^2 M + i w C) a = F_V f_V."""
+    k, m, c = (reduced[f"axial_{n}"] for n in ("stiffness", "mass", "damping"))
+    w = 2 * np.pi * vard_hz
+    dynamic = k - w**2 * m
+    system = ca.blockcat([[dynamic, -w * c], [w * c, dynamic]])
+    load = values["vard_force_amplitude_n"] * reduced["axial_vard"]
+    a = ca.solve(system, ca.vertcat(load, ca.MX.zeros(load.shape[0])))
+    n = k.shape[0]
+    bit = reduced["axial_bit"]
+    response = ca.vertcat(ca.dot(bit, a[:n]), ca.dot(bit, a[n:]))
+    return values["formation_axial_stiffness_n_m"] * ca.sqrt(ca.sumsqr(response) + 1e-12)
 
 
 def build_problem(model: BuiltModel, request, p0: np.ndarray, variables) -> DesignProblem:
-    """Build the NLP of a request over a built model (once per request)."""
-    case, cons = request.case, request.constraints
-    sim = case.simulation
+    """Build the constraint functions of a request over a built model (once per request)."""
+    cons = request.constraints
     values = unpack(model.layout, p0)
-    eq = model.equations
     x = ca.MX.sym("x", len(variables))
     p = parameters_at(variables, ca.DM(p0), x)
     guess = EigenGuess(model.reducer, p0.size)
     g_l, g_a = guess(p)
-    data, reduced = model.symbolic_data(
-        p, {"lateral_guess": g_l, "axial_guess": g_a}, wall_contact=False
-    )
-
-    start, end = sim.analysis_start_s, sim.duration_s
-    integrator = model.grid_integrator(
-        (0.0, start, end), sim.relative_tolerance, sim.absolute_tolerance
-    )
-    na, nl = eq.axial_count, eq.lateral_count
-    seed = float(values["initial_lateral_displacement_m"][0]) * reduced["lateral_seed"]
-    x0 = ca.vertcat(ca.MX.zeros(na), seed, ca.MX.zeros(nl + eq.coordinate_count))
-    qf = integrator(x0=x0, p=data)["qf"]
-    window = qf[:, 2] - qf[:, 1]
-    severity = window[0] / (end - start)  # free-path severity S, N
-    reference = float(np.mean(values["hertz_stiffness_n_m1_5"])) * REFERENCE_PENETRATION_M**1.5
-    objective = ca.log1p(severity / reference)
-    amplitude = 2 / (end - start) * ca.sqrt(window[1] ** 2 + window[2] ** 2 + 1e-12)
+    reduced = model.reducer.reduce(p=p, lateral_guess=g_l, axial_guess=g_a)
+    symbolic = unpack(model.layout, p)
 
     ax, lat = _frequencies(reduced, cons.resonance_modes, model.resolution.axial_modes)
     freqs = ca.vertcat(ax, lat)
     rpm = float(values["rotary_speed_rpm"][0])
     has_vard = model.layout.vard_tool is not None
-    vard = unpack(model.layout, p)["vard_frequency_hz"]
+    vard = symbolic["vard_frequency_hz"]
     excitation = {f"rotary x{k}": k * rpm / 60 for k in cons.rotary_harmonics}
     margins = _margins(ax.shape[0], lat.shape[0], cons.rotary_harmonics, has_vard)
     gaps = []  # (natural - excitation) / natural, by margin: side * gap >= margin
@@ -161,42 +155,59 @@ def build_problem(model: BuiltModel, request, p0: np.ndarray, variables) -> Desi
         fe = vard if m.excitation == "vard" else excitation[m.excitation]
         gaps.append((fn - fe) / fn)
     gaps = ca.vertcat(*gaps)
+    amplitude = bit_amplitude(reduced, symbolic, vard) if has_vard else ca.MX(0)
 
     sides = ca.MX.sym("sides", len(margins))  # +1: natural above its excitation, -1 below
-    g = [objective, sides * gaps - cons.resonance_margin]
+    g = [sides * gaps - cons.resonance_margin]
     if cons.min_bit_dynamic_amplitude_n:
         g.append(amplitude / cons.min_bit_dynamic_amplitude_n - 1)
     supports = reduced["support_heights_m"]
-    g.append((supports[1:] - supports[:-1]) / cons.min_stabilizer_spacing_m - 1)
-    g = ca.vertcat(*g)
-
-    z = ca.MX.sym("z", len(variables))  # unit design coordinates in [0, 1]
-    # forward mode: a few design directions through IDAS's forward sensitivities, rather
-    # than an adjoint sweep over the thousands of entries of the integrator's data vector
-    ad = {"ad_weight": 0, "ad_weight_sp": 0}
-    # (t stays outside this function: as its input it would be one more direction)
-    constraints = ca.Function("constraints", [x, sides], [g], ad)
-    bound = ca.MX.sym("t")  # the epigraph variable
-    x_z = ca.vertcat(*[v.physical(z[i]) for i, v in enumerate(variables)])
-    g_z = constraints(x_z, sides)
-    nlp = {
-        "x": ca.vertcat(z, bound),
-        "p": sides,
-        "f": bound,
-        "g": ca.vertcat(bound - g_z[0], g_z[1:]),
-    }
-    response = ca.Function(
-        "response",
-        [x],
-        [severity, amplitude, objective],
-        ["x"],
-        ["severity", "amplitude", "objective"],
-    )
+    spacing = supports[1:] - supports[:-1]
+    g.append(spacing / cons.min_stabilizer_spacing_m - 1)
+    constraints = ca.Function("constraints", [x, sides], [ca.vertcat(*g)], ["x", "sides"], ["g"])
     modal = ca.Function(
         "modal",
         [x],
-        [freqs, gaps, supports],
+        [freqs, gaps, spacing, amplitude],
         ["x"],
-        ["frequencies", "gaps", "supports"],
+        ["frequencies", "gaps", "spacing", "amplitude"],
     )
-    return DesignProblem(variables, margins, response, modal, nlp, [guess])
+    return DesignProblem(
+        variables,
+        margins,
+        modal,
+        constraints,
+        cons.resonance_margin,
+        cons.min_bit_dynamic_amplitude_n,
+        cons.min_stabilizer_spacing_m,
+        [guess],
+    )
+
+
+def stacked_problem(problems: list[DesignProblem]) -> DesignProblem:
+    """One problem whose constraints are those of every problem at once (the margins of
+    every uncertainty sample, each with its own sides): its outputs are stacked."""
+    first = problems[0]
+    x = ca.MX.sym("x", len(first.variables))
+    outs = [p.modal(x=x) for p in problems]
+    names = ["frequencies", "gaps", "spacing", "amplitude"]
+    modal = ca.Function(
+        "modal", [x], [ca.vertcat(*[o[k] for o in outs]) for k in names], ["x"], names
+    )
+    sizes = [len(p.margins) for p in problems]
+    sides = ca.MX.sym("sides", sum(sizes))
+    parts = ca.vertsplit(sides, np.cumsum([0, *sizes]).tolist())
+    g = ca.vertcat(
+        *[p.constraints(x=x, sides=s)["g"] for p, s in zip(problems, parts, strict=True)]
+    )
+    constraints = ca.Function("constraints", [x, sides], [g], ["x", "sides"], ["g"])
+    return DesignProblem(
+        first.variables,
+        [m for p in problems for m in p.margins],
+        modal,
+        constraints,
+        first.margin,
+        first.amplitude_floor_n,
+        first.spacing_m,
+        [k for p in problems for k in p.keep],
+    )

@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
-from typing import Annotated
+from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 from model.schema import MAX_HARMONIC, Case, field_error
+from sweeps.request import Distribution, Distributions
 
 
 class _Strict(BaseModel):
@@ -71,17 +72,50 @@ class Constraints(_Strict):
 
 class Options(_Strict):
     max_iterations: int = Field(
-        default=100, ge=1, le=1000, description="IPOPT iterations per start."
+        default=100, ge=1, le=1000, description="IPOPT iterations per run on the surrogate."
     )
     starts: int = Field(
-        default=4,
+        default=8,
         ge=1,
-        le=32,
-        description="Most IPOPT starts (count); fewer when fewer screened points meet the "
-        "margins (optimizer/solve.py).",
+        le=64,
+        description="Screened designs that meet the constraints, simulated in full before "
+        "the surrogate's first fit, besides the baseline (count; fewer when fewer meet them).",
+    )
+    max_evaluations: int = Field(
+        default=40,
+        ge=2,
+        le=500,
+        description="Most full simulations of the search, the baseline's included (count).",
     )
     seed: int = Field(
         default=0, ge=0, lt=2**63, description="Seed of the start points after the first (>= 0)."
+    )
+
+
+class Uncertainty(_Strict):
+    """What the design must be robust to: the formation and mud (the sweeps' distributions)
+    and where the stabilizers really land. The same draws serve every design (common random
+    numbers), so designs are compared on one sample."""
+
+    count: int = Field(default=8, ge=1, le=64, description="Samples per design (count).")
+    seed: int = Field(default=0, ge=0, lt=2**63, description="Seed of the sample (>= 0).")
+    distributions: Distributions = Field(
+        default_factory=Distributions, description="Distribution of each uncertain input."
+    )
+    stabilizer_placement_m: Distribution | None = Field(
+        default=None,
+        description="Offset of each moved stabilizer's centre from its design height, m, "
+        "drawn for each stabilizer apart (e.g. uniform -0.3 to 0.3).",
+    )
+    statistic: Literal["mean", "p90"] = Field(
+        default="p90",
+        description="What is minimised: the sample's mean or 90th percentile of the contact "
+        "severity (text).",
+    )
+    margins: Literal["every_sample", "nominal"] = Field(
+        default="every_sample",
+        description="Resonance margins, spacing and bit-force floor met at every sample, or "
+        "at the nominal case only (text).",
     )
 
 
@@ -90,6 +124,11 @@ class OptimizeRequest(_Strict):
     variables: Variables = Field(description="Design variables and their bounds.")
     constraints: Constraints = Field(default_factory=Constraints, description="Design constraints.")
     options: Options = Field(default_factory=Options, description="Solver options.")
+    uncertainty: Uncertainty | None = Field(
+        default=None,
+        description="Robust design: minimise a statistic of the severity over a sample "
+        "(null: the nominal case's severity).",
+    )
 
     @model_validator(mode="after")
     def _consistent(self):
@@ -129,6 +168,27 @@ class OptimizeRequest(_Strict):
                     None,
                 )
             )
+        u = self.uncertainty
+        if u is not None:
+            drawn = u.distributions.model_dump(exclude_none=True)
+            if not drawn and u.stabilizer_placement_m is None:
+                errors.append(
+                    field_error(
+                        "nothing_uncertain",
+                        "name a distribution or a stabilizer placement",
+                        ("uncertainty",),
+                        None,
+                    )
+                )
+            if u.stabilizer_placement_m is not None and not v.stabilizer_positions_m:
+                errors.append(
+                    field_error(
+                        "no_stabilizer_variable",
+                        "no stabilizer position is a design variable",
+                        ("uncertainty", "stabilizer_placement_m"),
+                        None,
+                    )
+                )
         stabs = [i for i, k in enumerate(kinds) if k == "stabilizer"]
         seen: set[int] = set()
         for n, s in enumerate(v.stabilizer_positions_m):

@@ -1,4 +1,18 @@
-"""Multi-start IPOPT over the design problem, and the optimization result document."""
+"""The optimization: screening, the surrogate-guided search, and the result document.
+
+What is minimised is the full simulation's `contact_severity_n` (MODEL.md), through a
+Gaussian-process surrogate of it (`optimizer.search`); what is reported is always a full
+simulation at the case's own resolution. Statuses:
+- `optimal`: the design is free of wellbore contact with every constraint met (no design
+  can do better), or it is the best simulated design and the surrogate mean's local
+  minimum lies at it (within 0.02 of the unit box), i.e. a local optimum of the objective
+  the result reports;
+- `max_evaluations`: the evaluation budget ran out first; the design is the best simulated
+  one, and the message says where the surrogate's minimum lies;
+- `infeasible`: no design in the box meets the constraints; the result names the binding
+  one in the request's terms and says which variables move it;
+- `failed`: no design could be simulated.
+"""
 
 from __future__ import annotations
 
@@ -7,101 +21,79 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass
 
-import casadi as ca
 import numpy as np
-from scipy.stats import qmc
 
-from model.analysis import run_simulation
 from model.build import built_model, case_parameters
-from model.schema import Case, CaseError
+from model.schema import Case
+from optimizer import feasibility, robust
 from optimizer.design import design_case, design_document, design_variables
+from optimizer.feasibility import FEASIBLE, physical
 from optimizer.problem import build_problem
+from optimizer.search import SAME, Sample, Search, to_severity
+from sweeps.executors import Executor, LocalPool
+from sweeps.run import statistics
 
 DESIGN_AXIAL_MODES, DESIGN_LATERAL_MODES = 4, 8
-SCREEN_POINTS = 64  # Sobol points screened for start points (reduced model only)
-FEASIBLE = 1e-6  # largest scaled constraint violation of a feasible design
-STATUS = {
-    "Solve_Succeeded": "optimal",
-    "Solved_To_Acceptable_Level": "optimal",
-    "Maximum_Iterations_Exceeded": "max_iterations",
-    "Infeasible_Problem_Detected": "infeasible",
-    "Restoration_Failed": "infeasible",
-}
+OBJECTIVE = "contact_severity_n"
 
 
 @dataclass(frozen=True)
-class StartRecord:
-    """One IPOPT run: where it started, where it ended, and that design's full simulation."""
+class EvaluationRecord:
+    """One fully simulated design of the search."""
 
-    start: list[float]
     design: dict
-    objective: float  # log(1 + S / S_ref), S the free-path severity (optimizer/problem.py)
-    severity_n: float | None  # contact severity of the design's full simulation, N
-    violation: float  # largest scaled constraint violation
-    ipopt_status: str
-    iterations: int
+    source: str  # baseline, screened, surrogate minimum, exploration
+    severity_n: float | None  # contact severity of its nominal full simulation, N
+    objective_n: float | None  # what is minimised: that, or the statistic over the sample, N
+    sample: dict | None  # robust design: mean, p50, p90, worst severity of its sample (N)
+    predicted_n: float | None  # the surrogate's objective there before it was simulated, N
+    bit_dynamic_amplitude_n: float | None  # of its full simulation, N
+    violation: float  # largest scaled violation of margins and spacing (0: met)
+    feasible: bool  # every constraint met, the bit-force floor on the full simulation
+    in_box: bool  # inside the request's bounds (the baseline may not be)
+    message: str
 
 
 @dataclass(frozen=True)
 class OptimizationResult:
     success: bool
-    status: str  # optimal, max_iterations, infeasible, failed
+    status: str  # optimal, max_evaluations, infeasible, failed
     message: str
-    ipopt_status: str
-    iterations: int
+    objective: dict  # what was minimised, its value and the full simulation's at the design
+    ipopt_status: str  # of the last IPOPT run on the surrogate
+    iterations: int  # IPOPT iterations, all runs
     wall_time_s: float
     design: dict
     baseline_design: dict  # the request case's values of the same variables
     baseline: dict  # the full simulation result of the request's case (model.results)
-    optimized: dict | None  # that of the design; None only when the closest infeasible buckles
+    optimized: dict | None  # that of the design; None when it cannot be simulated
     margins: list[dict]  # every margin of the request at the design chosen
+    infeasibility: dict | None  # the binding constraint when none can be met
     case: dict
-    starts: list[StartRecord]
+    evaluations: list[EvaluationRecord]
     work: dict
 
     def to_dict(self) -> dict:
         return dataclasses.asdict(self)
 
 
-def constraint_slack(problem, x: np.ndarray, cons) -> float:
-    """Smallest scaled slack of the margins (either side) and the spacing at x; >= 0: met.
+def design_model_case(request) -> Case:
+    """The case at the resolution of the constraint model: 4 axial and 8 lateral modes.
 
-    No simulation: the reduced model only. The amplitude floor is left to IPOPT.
+    At least the modes the margins hold clear, never more than the case's own; the same
+    Ritz space, so the same lowest frequencies. Severities always come from full
+    simulations at the case's resolution.
     """
-    modal = problem.modal(x=x)
-    gaps = np.abs(modal["gaps"].full().ravel())
-    spacing = np.diff(modal["supports"].full().ravel())
-    slacks = np.concatenate(
-        [gaps / cons.resonance_margin - 1, spacing / cons.min_stabilizer_spacing_m - 1]
+    sim, modes = request.case.simulation, request.constraints.resonance_modes
+    doc = request.case.model_dump()
+    doc["simulation"].update(
+        axial_modes=min(sim.axial_modes, max(DESIGN_AXIAL_MODES, modes)),
+        lateral_modes=min(sim.lateral_modes, max(DESIGN_LATERAL_MODES, modes)),
     )
-    return float(slacks.min()) if slacks.size else 0.0
+    return Case.model_validate(doc)
 
 
-def _start_points(problem, cons, count: int, seed: int) -> list[np.ndarray]:
-    """Start points in unit coordinates, screened on the reduced model.
-
-    Candidates: the baseline design (clipped to the bounds) and a scrambled Sobol sample of
-    the unit box. The starts are the candidates that meet the margins and spacing (the
-    baseline first, then in sample order, which spreads them), up to `count`; only when
-    none does, the `count` closest to meeting them. A start that meets them fixes a
-    combination of margin sides that can be met; one that does not can spend every
-    iteration in IPOPT's restoration phase.
-    """
-    variables = problem.variables
-    base = np.clip([v.unit(v.baseline) for v in variables], 0, 1)
-    sample = qmc.Sobol(len(variables), rng=np.random.default_rng(seed)).random(SCREEN_POINTS)
-    candidates = [base, *sample]
-    slack = [constraint_slack(problem, _physical(variables, z), cons) for z in candidates]
-    met = [i for i, s in enumerate(slack) if s >= 0]
-    chosen = met or sorted(range(len(candidates)), key=lambda i: -slack[i])
-    return [candidates[i] for i in chosen[:count]]
-
-
-def _physical(variables, z: np.ndarray) -> np.ndarray:
-    return np.array([v.physical(zi) for v, zi in zip(variables, z, strict=True)])
-
-
-def _margins(problem, x: np.ndarray, required: float) -> list[dict]:
+def margins_at(problem, x: np.ndarray, required: float) -> list[dict]:
     """The request's resonance margins at design x: |f_n - f_e| / f_n against the required."""
     modal = problem.modal(x=x)
     freqs, gaps = (modal[k].full().ravel() for k in ("frequencies", "gaps"))
@@ -118,133 +110,223 @@ def _margins(problem, x: np.ndarray, required: float) -> list[dict]:
     ]
 
 
-def _violation(g: np.ndarray) -> float:
-    return float(max(0.0, -g.min())) if g.size else 0.0
+class Progress:
+    """Calls `report(fields)` with the phase, evaluations, best severity and elapsed time."""
+
+    def __init__(self, report: Callable[[dict], None] | None, budget: int):
+        self.report, self.budget, self.start = report, budget, time.perf_counter()
+
+    def __call__(self, phase: str, search: Search | None = None, round_: int = 0) -> None:
+        if self.report is None:
+            return
+        best = search.best() if search else None
+        self.report(
+            {
+                "phase": phase,
+                "round": round_,
+                "evaluations": len(search.samples) if search else 0,
+                "max_evaluations": self.budget,
+                "best_severity_n": None if best is None else best.objective_n,
+                "elapsed_s": time.perf_counter() - self.start,
+            }
+        )
 
 
-def design_model_case(request) -> Case:
-    """The case at the resolution the optimizer iterates on: 4 axial and 8 lateral modes.
+def optimize(
+    request,
+    progress: Callable[[dict], None] | None = None,
+    executor: Executor | None = None,
+) -> OptimizationResult:
+    """Minimise the full-simulation contact severity over the request's variables.
 
-    Enough for the free-path severity (README: within 0.1 % of 8 + 16 modes on the shared
-    case) and at least the modes the margins hold clear; never more than the case's own.
-    Every figure the result reports comes from full simulations at the case's resolution.
-    """
-    sim, modes = request.case.simulation, request.constraints.resonance_modes
-    doc = request.case.model_dump()
-    doc["simulation"].update(
-        axial_modes=min(sim.axial_modes, max(DESIGN_AXIAL_MODES, modes)),
-        lateral_modes=min(sim.lateral_modes, max(DESIGN_LATERAL_MODES, modes)),
-    )
-    return Case.model_validate(doc)
-
-
-def optimize(request, progress: Callable[[int], None] | None = None) -> OptimizationResult:
-    """Minimise contact severity over the request's variables (multi-start IPOPT).
-
-    `progress`, when given, is called with the number of starts finished after each one.
+    `progress`, when given, is called with a dict of the phase (screening, initial
+    designs, search, confirming), the round, the evaluations done and allowed, the best
+    full-simulation severity so far (N) and the elapsed time (s).
     """
     t0 = time.perf_counter()
-    case, opts = request.case, request.options
+    opts = request.options
     model = built_model(design_model_case(request))
-    p0 = case_parameters(case, model)
-    variables = design_variables(request, model, p0)
-    problem = build_problem(model, request, p0, variables)
-    solver = ca.nlpsol(
-        "design",
-        "ipopt",
-        problem.nlp,
-        {
-            "ipopt.hessian_approximation": "limited-memory",
-            "ipopt.max_iter": opts.max_iterations,
-            "ipopt.tol": 1e-6,
-            "ipopt.acceptable_tol": 1e-4,
-            "ipopt.print_level": 0,
-            "ipopt.sb": "yes",  # no banner on stdout
-            "print_time": False,
-            "error_on_fail": False,
-        },
+    variables = design_variables(request, model, case_parameters(request.case, model))
+    nominal, problem, cases_of, statistic = _problems(request, model, variables)
+    report = Progress(progress, opts.max_evaluations)
+    report("screening")
+    screened = feasibility.screen(problem, opts.seed)
+    feasible = screened.feasible()
+    if not feasible:  # the most feasible design the box allows, by IPOPT (no simulation)
+        closest = max(range(len(screened.points)), key=lambda i: screened.slacks[i])
+        z = feasibility.most_feasible(problem, screened.points[closest], opts.max_iterations)
+        if feasibility.slack(problem, physical(variables, z)) >= -FEASIBLE:
+            feasible = [z]
+    executor = LocalPool(min(2, opts.max_evaluations)) if executor is None else executor
+    search = Search(
+        problem,
+        cases_of,
+        executor,
+        request.constraints.min_bit_dynamic_amplitude_n,
+        opts.max_iterations,
+        opts.max_evaluations,
+        statistic,
     )
-    baseline_run, _ = run_simulation(case)
-    records, runs = [], []
-    work = {"objective": 0, "gradient": 0, "constraints": 0, "constraint_jacobian": 0}
-    for z0 in _start_points(problem, request.constraints, opts.starts, opts.seed):
-        x0 = _physical(variables, z0)
-        gaps = problem.modal(x=x0)["gaps"].full().ravel()
-        sides = np.where(gaps >= 0, 1.0, -1.0)
-        bound0 = float(problem.response(x=x0)["objective"])
-        sol = solver(
-            x0=np.append(z0, bound0),
-            p=sides,
-            lbx=0,
-            ubx=np.append(np.ones(len(z0)), np.inf),
-            lbg=0,
-            ubg=np.inf,
+    with executor:
+        x_base = np.array([v.baseline for v in variables])
+        base = (screened.points[0], "baseline", None)
+        if not np.allclose(physical(variables, base[0]), x_base, rtol=1e-12):  # outside the box
+            base = (*base, x_base)
+        if not feasible:
+            closest = (z, "closest to feasible", None)
+            search.simulate([base, closest] if np.any(z != base[0]) else [base])
+            return _result(request, search, nominal, model, "infeasible", t0, None)
+        report("initial designs", search)
+        initial = screened.spread(opts.starts, base[0]) or feasible[: opts.starts]
+        search.simulate([base] + [(z, "screened", None) for z in initial])
+        status, rounds, settled = _search(search, feasible, opts, report)
+        report("confirming", search, rounds)
+        return _result(request, search, nominal, model, status, t0, settled)
+
+
+def _problems(request, model, variables):
+    """The nominal constraints, those the search keeps (every sample's, for a robust design
+    that asks so), the case documents a design is simulated as, and the statistic."""
+    case = request.case
+    nominal = build_problem(model, request, case_parameters(case, model), variables)
+    u = request.uncertainty
+    if u is None:
+        return (
+            nominal,
+            nominal,
+            lambda x: [design_case(case, model, variables, x).model_dump()],
+            None,
         )
-        stats = solver.stats()
-        for key, name in (
-            ("objective", "nlp_f"),
-            ("gradient", "nlp_grad_f"),
-            ("constraints", "nlp_g"),
-            ("constraint_jacobian", "nlp_jac_g"),
-        ):
-            work[key] += int(stats.get(f"n_call_{name}", 0))
-        x = _physical(variables, np.clip(sol["x"].full().ravel()[:-1], 0, 1))
-        try:
-            run, _ = run_simulation(design_case(case, model, variables, x))
-        except CaseError as exc:  # e.g. a design that buckles under the weight on bit
-            run = exc
-        runs.append((x, run))
-        records.append(
-            StartRecord(
-                start=x0.tolist(),
-                design=design_document(variables, x),
-                objective=float(sol["f"]),
-                severity_n=None if isinstance(run, CaseError) else run.contact_severity_n,
-                violation=_violation(sol["g"].full().ravel()),
-                ipopt_status=stats["return_status"],
-                iterations=int(stats["iter_count"]),
-            )
-        )
-        if progress is not None:
-            progress(len(records))
-        if records[-1].severity_n == 0 and records[-1].violation <= FEASIBLE:
-            break  # no wellbore contact and every constraint met: no start can do better
-    work["simulations"] = len(runs) + 1
-    feasible = [
-        i for i, r in enumerate(records) if r.violation <= FEASIBLE and r.severity_n is not None
-    ]
-    if feasible:  # the least true severity, then the least free-path severity
-        best = min(feasible, key=lambda i: (records[i].severity_n, records[i].objective))
-        status = STATUS.get(records[best].ipopt_status, "failed")
-        if status == "infeasible":  # IPOPT gave up, but the point it left meets every constraint
-            status = "max_iterations"
-        message = f"best of {len(records)} starts"
-    else:
-        best = min(range(len(records)), key=lambda i: records[i].violation)
-        proven = all(STATUS.get(r.ipopt_status) == "infeasible" for r in records)
-        status = "infeasible" if proven else "max_iterations"
+    sample = robust.uncertainty_sample(u, variables)
+    problem = (
+        nominal
+        if u.margins == "nominal"
+        else robust.sample_problem(model, request, variables, sample)
+    )
+
+    def cases_of(x):
+        nominal_case = design_case(case, model, variables, x).model_dump()
+        return [nominal_case, *robust.sample_cases(case, model, variables, sample, x)]
+
+    return nominal, problem, cases_of, robust.STATISTICS[u.statistic]
+
+
+def _search(search: Search, candidates, opts, report) -> tuple[str, int, tuple | None]:
+    """Rounds of proposals until zero contact, the budget, or a settled surrogate minimum."""
+    settled_rounds, rounds = 0, 0
+    while True:
+        best = search.best()
+        if best is None:
+            failed = all(s.objective_n is None for s in search.samples)
+            return ("failed" if failed else "max_evaluations"), rounds, None
+        if best.objective_n == 0:
+            return "optimal", rounds, None
+        gp = search.surrogate()
+        room = opts.max_evaluations - len(search.samples)
+        batch, at_best = search.proposals(gp, candidates, max(0, min(2, room)))
+        settled_rounds = settled_rounds + 1 if at_best else 0
+        if settled_rounds >= 2 or room <= 0 or not batch:
+            z_mean, _ = search.minimise(gp, best.z, 0.0)
+            at = bool(np.max(np.abs(z_mean - best.z)) <= SAME)
+            settled = (z_mean, to_severity(gp.predict(z_mean)[0]))
+            return ("optimal" if at else "max_evaluations"), rounds, settled
+        rounds += 1
+        search.simulate(batch)
+        report("search", search, rounds)
+
+
+def _record(s: Sample, variables, floor_n) -> EvaluationRecord:
+    run = s.run
+    return EvaluationRecord(
+        design=design_document(variables, s.x),
+        source=s.source,
+        severity_n=s.severity_n,
+        objective_n=s.objective_n,
+        sample=None if s.statistic is None else statistics(s.sample_severities_n),
+        predicted_n=s.predicted_n,
+        bit_dynamic_amplitude_n=None
+        if isinstance(run, str) or run.bit_force is None
+        else run.bit_force.dynamic_amplitude_n,
+        violation=float(max(0.0, -s.slack)),
+        feasible=s.feasible(floor_n),
+        in_box=s.in_box,
+        message=run if isinstance(run, str) else run.message,
+    )
+
+
+def _objective(request, search: Search, chosen: Sample, fitted: bool, settled, variables) -> dict:
+    """What was minimised, its surrogate and simulated values at the design."""
+    u = request.uncertainty
+    over = "the nominal case" if u is None else f"the {u.statistic} over {u.count} samples"
+    return {
+        "quantity": OBJECTIVE,
+        "statistic": "nominal" if u is None else u.statistic,
+        "minimised": f"Gaussian-process mean of the full-simulation contact severity of {over} "
+        "(optimizer/surrogate.py); the design is the best fully simulated one",
+        "surrogate_n": to_severity(search.surrogate().predict(chosen.z)[0]) if fitted else None,
+        "full_simulation_n": chosen.objective_n,
+        "surrogate_minimum": None
+        if settled is None
+        else {
+            "design": design_document(variables, physical(variables, settled[0])),
+            "surrogate_n": settled[1],
+        },
+    }
+
+
+def _result(request, search: Search, nominal, model, status, t0, settled) -> OptimizationResult:
+    case, cons, variables = request.case, request.constraints, nominal.variables
+    samples = search.samples
+    best = search.best()
+    infeasibility = None
+    if best is None:  # nothing feasible simulated: the closest design in the box
+        chosen = min((s for s in samples if s.in_box), key=lambda s: -s.slack, default=samples[0])
+        infeasibility = feasibility.diagnosis(search.problem, chosen.x, request)
+        status = "infeasible" if status in ("infeasible", "max_evaluations") else status
         message = (
-            f"no start met the constraints; the closest design violates them by "
-            f"{records[best].violation:.3g} (scaled)"
-            + ("" if proven else ", and IPOPT had not finished: allow more iterations")
+            "no design in the box meets the constraints (reduced model, screened and by "
+            f"IPOPT): {feasibility.describe(infeasibility)}; the closest design is reported"
         )
-    chosen = design_case(case, model, variables, runs[best][0])
-    optimized_run = runs[best][1]
-    if isinstance(optimized_run, CaseError):  # only when no start met the constraints
-        message += f"; the closest design cannot be simulated: {optimized_run}"
+    else:
+        chosen = best
+        message = _message(status, search, best, settled)
+    fitted = best is not None and sum(s.objective_n is not None and s.in_box for s in samples) > 1
+    run, baseline = chosen.run, samples[0].run
     return OptimizationResult(
         success=status == "optimal",
         status=status,
         message=message,
-        ipopt_status=records[best].ipopt_status,
-        iterations=sum(r.iterations for r in records),
+        objective=_objective(request, search, chosen, fitted, settled, variables),
+        ipopt_status=search.last_ipopt_status,
+        iterations=search.ipopt_iterations,
         wall_time_s=time.perf_counter() - t0,
-        design=records[best].design,
+        design=design_document(variables, chosen.x),
         baseline_design=design_document(variables, [v.baseline for v in variables]),
-        baseline=baseline_run.to_dict(),
-        optimized=None if isinstance(optimized_run, CaseError) else optimized_run.to_dict(),
-        margins=_margins(problem, runs[best][0], request.constraints.resonance_margin),
-        case=chosen.model_dump(),
-        starts=records,
-        work=work,
+        baseline={} if isinstance(baseline, str) else baseline.to_dict(),
+        optimized=None if isinstance(run, str) else run.to_dict(),
+        margins=margins_at(nominal, chosen.x, cons.resonance_margin),
+        infeasibility=infeasibility,
+        case=design_case(case, model, variables, chosen.x).model_dump(),
+        evaluations=[_record(s, variables, cons.min_bit_dynamic_amplitude_n) for s in samples],
+        work={
+            "designs": len(samples),
+            "simulations": len(samples) + sum(len(s.sample_runs) for s in samples),
+            "ipopt_runs": search.ipopt_runs,
+            "ipopt_iterations": search.ipopt_iterations,
+        },
     )
+
+
+def _message(status: str, search: Search, best: Sample, settled) -> str:
+    n = len(search.samples)
+    if status == "optimal" and best.objective_n == 0:
+        return f"free of wellbore contact with every constraint met, after {n} designs"
+    if status == "optimal":
+        return f"the best of {n} fully simulated designs, where the surrogate's local minimum lies"
+    where = ""
+    if settled is not None:
+        where = (
+            f"; the surrogate's minimum lies elsewhere (predicted {settled[1]:.0f} N), not "
+            "yet confirmed by a simulation: allow more evaluations"
+        )
+    return f"the best of {n} fully simulated designs (evaluation budget reached){where}"

@@ -129,7 +129,7 @@ def _solver(source: Source) -> list[str]:
     if source.kind == "optimization":
         out += [
             html.table(tables.optimizer_table(source.optimization)),
-            html.table(tables.starts_table(source.optimization)),
+            html.table(tables.evaluations_table(source.optimization)),
         ]
     out.append(html.table(tables.stats_table(source)))
     return out

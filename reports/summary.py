@@ -97,8 +97,8 @@ def _optimization(source: Source) -> list[Point]:
     points = [
         Point(
             f"Optimization status: {status} ({opt.get('message', '')}); "
-            f"{number(opt.get('iterations'))} IPOPT iterations over "
-            f"{len(opt.get('starts') or [])} start(s), {number(opt.get('wall_time_s'))} s.",
+            f"{len(opt.get('evaluations') or [])} designs simulated in full, "
+            f"{number(opt.get('wall_time_s'))} s.",
             "good" if opt.get("success") else "bad",
         )
     ]

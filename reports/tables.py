@@ -214,48 +214,52 @@ def stats_table(source: Source) -> Table:
 
 
 def optimizer_table(opt: dict) -> Table:
-    """The optimizer's outcome: status, IPOPT, iterations, wall time, work counters."""
+    """The optimizer's outcome: status, objective, IPOPT, wall time, work counters."""
+    objective = opt.get("objective") or {}
     rows = [
         ("status", str(opt.get("status"))),
         ("message", str(opt.get("message", ""))),
-        ("IPOPT status (chosen start)", str(opt.get("ipopt_status", "–"))),
-        ("IPOPT iterations (all starts)", number(opt.get("iterations"))),
-        ("starts run", str(len(opt.get("starts") or []))),
+        ("objective", str(objective.get("minimised", "–"))),
+        (
+            "surrogate severity at the design",
+            shown("contact_severity_n", objective.get("surrogate_n")),
+        ),
+        (
+            "full-simulation severity at the design",
+            shown("contact_severity_n", objective.get("full_simulation_n")),
+        ),
+        ("IPOPT status (last run on the surrogate)", str(opt.get("ipopt_status", "–"))),
+        ("IPOPT iterations (all runs)", number(opt.get("iterations"))),
+        ("designs simulated", str(len(opt.get("evaluations") or []))),
         ("wall time", shown("wall_time_s", opt.get("wall_time_s"))),
     ]
     work = opt.get("work") or {}
-    rows += [(f"evaluations: {k.replace('_', ' ')}", number(v)) for k, v in work.items()]
+    rows += [(f"work: {k.replace('_', ' ')}", number(v)) for k, v in work.items()]
     return Table("tab-optimizer", "Optimizer statistics", ("quantity", "value"), rows)
 
 
-def starts_table(opt: dict) -> Table:
-    """Every IPOPT start: where it began and ended, and the full simulation's severity."""
+def evaluations_table(opt: dict) -> Table:
+    """Every fully simulated design: where it came from, the surrogate's prediction there
+    and the full simulation's severity."""
     rows = []
-    for i, s in enumerate(opt.get("starts") or []):
-        values = design_values(s.get("design") or {}).values()
-        ended = "; ".join(f"{name} {shown(unit_key, v)}" for name, v, unit_key in values)
+    for i, e in enumerate(opt.get("evaluations") or []):
+        values = design_values(e.get("design") or {}).values()
+        design = "; ".join(f"{name} {shown(unit_key, v)}" for name, v, unit_key in values)
         rows.append(
             (
                 str(i),
-                ended,
-                number(s.get("severity_n")),
-                number(s.get("objective")),
-                number(s.get("violation")),
-                str(s.get("ipopt_status", "–")),
-                number(s.get("iterations")),
+                str(e.get("source", "–")),
+                design,
+                number(e.get("predicted_n")),
+                number(e.get("severity_n")),
+                number(e.get("violation")),
+                "yes" if e.get("feasible") else "no",
             )
         )
     return Table(
-        "tab-starts",
-        "Optimizer starts: the design each ended at and its fully simulated contact severity",
-        (
-            "start",
-            "design reached",
-            "severity (N)",
-            "objective",
-            "violation",
-            "IPOPT",
-            "iterations",
-        ),
+        "tab-evaluations",
+        "Designs simulated by the optimizer: the surrogate's prediction before each "
+        "simulation and the full simulation's contact severity",
+        ("#", "source", "design", "predicted (N)", "severity (N)", "violation", "feasible"),
         rows,
     )

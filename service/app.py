@@ -190,7 +190,7 @@ async def submit_optimize(
         response,
         "optimize",
         optimize_request,
-        optimize_request.options.starts,
+        optimize_request.options.max_evaluations,
     )
 
 

@@ -107,16 +107,32 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def _optimize(args) -> int:
+    from tqdm import tqdm
+
     from optimizer.request import OptimizeRequest
     from optimizer.solve import optimize
 
     try:
-        result = optimize(load_document(args.request, OptimizeRequest))
+        request = load_document(args.request, OptimizeRequest)
     except CaseError as exc:
         sys.stderr.write(f"bha: {exc}\n")
         return EXIT_INPUT
+    budget = request.options.max_evaluations
+    with tqdm(desc="screening", total=budget, unit="sim", file=sys.stderr) as bar:
+
+        def progress(p: dict) -> None:
+            best = p["best_severity_n"]
+            bar.set_description(f"{p['phase']}, round {p['round']}")
+            bar.set_postfix_str("best -" if best is None else f"best {best:.0f} N")
+            bar.update(p["evaluations"] - bar.n)
+
+        try:
+            result = optimize(request, progress)
+        except CaseError as exc:
+            sys.stderr.write(f"bha: {exc}\n")
+            return EXIT_INPUT
     _write(result.to_dict(), args.output)
-    return 0 if result.status in ("optimal", "infeasible", "max_iterations") else 1
+    return 0 if result.status in ("optimal", "infeasible", "max_evaluations") else 1
 
 
 def _sweep(args) -> int:

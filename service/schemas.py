@@ -10,7 +10,7 @@ from service.store import Job
 
 JobStatus = Literal["queued", "running", "succeeded", "failed", "cancelled"]
 JobKind = Literal["optimize", "sweep", "simulate"]
-PROGRESS_UNIT = {"optimize": "starts", "sweep": "points", "simulate": "runs"}
+PROGRESS_UNIT = {"optimize": "evaluations", "sweep": "points", "simulate": "runs"}
 
 
 class _Response(BaseModel):
@@ -22,13 +22,25 @@ class Health(_Response):
 
 
 class Progress(_Response):
-    unit: Literal["starts", "points", "runs"] = Field(
-        description="What is counted: optimizer starts (optimize), sweep points (sweep) or "
+    unit: Literal["evaluations", "points", "runs"] = Field(
+        description="What is counted: full simulations of designs (optimize; the total is "
+        "the request's max_evaluations, a search may stop sooner), sweep points (sweep) or "
         "the one run of a simulate (text)."
     )
     done: int = Field(description="Steps finished (count, in unit).")
-    total: int = Field(description="Steps the job runs (count, in unit).")
+    total: int = Field(description="Steps the job runs at most (count, in unit).")
     fraction: float = Field(description="done / total (ratio, 0 to 1).")
+    phase: str | None = Field(
+        default=None,
+        description="What an optimization is doing: screening, initial designs, search, "
+        "confirming (text; null for other jobs).",
+    )
+    round: int | None = Field(default=None, description="Search rounds finished (count).")
+    best_severity_n: float | None = Field(
+        default=None,
+        description="Least full-simulation contact severity of a feasible design so far, N.",
+    )
+    elapsed_s: float | None = Field(default=None, description="Time since the job started, s.")
 
 
 class JobSummary(_Response):
@@ -85,7 +97,11 @@ def summary(job: Job) -> dict[str, Any]:
             "unit": PROGRESS_UNIT[job.kind],
             "done": job.starts_done,
             "total": job.starts_total,
-            "fraction": job.starts_done / total,
+            "fraction": min(job.starts_done / total, 1.0),
+            **{
+                k: (job.progress_detail or {}).get(k)
+                for k in ("phase", "round", "best_severity_n", "elapsed_s")
+            },
         },
         "attempts": job.attempts,
         "cancel_requested": job.cancel_requested,

@@ -57,6 +57,7 @@ jobs = Table(
     Column("started_at", String(32)),
     Column("finished_at", String(32)),
     Column("heartbeat_at", String(32)),  # last sign of life of the worker running it
+    Column("progress_detail", Text),  # JSON: what the running job last said of itself
 )
 
 
@@ -84,6 +85,7 @@ class Job:
     started_at: str | None
     finished_at: str | None
     heartbeat_at: str | None
+    progress_detail: dict | None = None
 
 
 def now(offset_s: float = 0.0) -> str:
@@ -130,6 +132,8 @@ def _job(row: Any) -> Job:
     data.pop("seq", None)
     data["request"] = json.loads(data["request"])
     data["result"] = None if data["result"] is None else json.loads(data["result"])
+    detail = data.get("progress_detail")
+    data["progress_detail"] = None if detail is None else json.loads(detail)
     data["cancel_requested"] = bool(data["cancel_requested"])
     return Job(**data)
 
@@ -294,9 +298,12 @@ def finish_cached(engine: Engine, job: Job, source: Job) -> bool:
     )
 
 
-def set_progress(engine: Engine, job: Job, starts_done: int) -> bool:
-    """Record how many optimizer starts the claimed ``job`` has finished."""
-    return _update(engine, _running(job), starts_done=starts_done, heartbeat_at=now())
+def set_progress(engine: Engine, job: Job, starts_done: int, detail: dict | None = None) -> bool:
+    """Record how many steps the claimed ``job`` has finished, and what it says of itself."""
+    fields: dict = {"starts_done": starts_done, "heartbeat_at": now()}
+    if detail is not None:
+        fields["progress_detail"] = json.dumps(detail, allow_nan=False)
+    return _update(engine, _running(job), **fields)
 
 
 def heartbeat(engine: Engine, job: Job) -> bool:

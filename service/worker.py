@@ -27,7 +27,7 @@ from service.settings import Settings
 
 log = logging.getLogger("bha.worker")
 
-ACCEPTED_STATUSES = ("optimal", "max_iterations", "infeasible")
+ACCEPTED_STATUSES = ("optimal", "max_evaluations", "infeasible")
 
 
 class WorkerPool:
@@ -147,7 +147,8 @@ def run_job(engine: Any, job: store.Job, poll_s: float, stopping: Any) -> str:
                     store.fail(engine, job, reason)
                     return f"failed: {reason}"
                 if kind == "progress":
-                    store.set_progress(engine, job, payload)
+                    done, detail = payload
+                    store.set_progress(engine, job, done, detail)
                     continue
                 child.join(5.0)
                 return _record(engine, job, kind, payload)
@@ -187,7 +188,10 @@ def _execute(kind: str, request_json: str, sender: Connection, worker_pid: int) 
     from model.schema import CaseError
 
     def progress(done: int, *_total: int) -> None:
-        sender.send(("progress", done))
+        sender.send(("progress", (done, None)))
+
+    def optimizer_progress(detail: dict) -> None:
+        sender.send(("progress", (detail["evaluations"], detail)))
 
     try:
         if kind == "sweep":
@@ -200,7 +204,7 @@ def _execute(kind: str, request_json: str, sender: Connection, worker_pid: int) 
             from optimizer.solve import optimize
 
             request = OptimizeRequest.model_validate_json(request_json)
-            result = optimize(request, progress).to_dict()
+            result = optimize(request, optimizer_progress).to_dict()
         message: tuple[str, str] = ("ok", json.dumps(result, allow_nan=False))
     except CaseError as exc:
         message = ("error", str(exc))

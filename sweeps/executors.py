@@ -7,7 +7,7 @@ import multiprocessing
 import os
 from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, Protocol
 
 Task = tuple[Any, ...]
@@ -20,9 +20,22 @@ class Executor(Protocol):
     def run(self, fn: Callable, tasks: Sequence[Task]) -> Iterator[tuple[int, Any]]:
         """(index, fn(*task)) for every task, in the order they finish."""
 
+    def __enter__(self) -> Executor:
+        """Keep the workers (and the models they built) for several `run` calls."""
+
+    def __exit__(self, *exc) -> None: ...
+
+
+class _Stateless:
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        return None
+
 
 @dataclass
-class Serial:
+class Serial(_Stateless):
     """Every point in this process, one after the other."""
 
     name: str = "serial"
@@ -35,21 +48,39 @@ class Serial:
 
 @dataclass
 class LocalPool:
-    """A pool of ``workers`` spawned processes; each keeps its built models between points."""
+    """A pool of ``workers`` spawned processes; each keeps its built models between points,
+    and between `run` calls inside a ``with`` block."""
 
     workers: int = os.cpu_count() or 1
     name: str = "process pool"
+    _pool: ProcessPoolExecutor | None = field(default=None, repr=False, compare=False)
+    _depth: int = field(default=0, repr=False, compare=False)  # nested `with` blocks
+
+    def __enter__(self):
+        if self._pool is None:
+            context = multiprocessing.get_context("spawn")
+            self._pool = ProcessPoolExecutor(self.workers, mp_context=context)
+        self._depth += 1
+        return self
+
+    def __exit__(self, *exc):
+        self._depth -= 1
+        if self._depth == 0:
+            self._pool.shutdown(cancel_futures=True)
+            self._pool = None
 
     def run(self, fn, tasks):
-        context = multiprocessing.get_context("spawn")
-        with ProcessPoolExecutor(self.workers, mp_context=context) as pool:
-            futures = {pool.submit(fn, *task): index for index, task in enumerate(tasks)}
-            for future in as_completed(futures):
-                yield futures[future], future.result()
+        if self._pool is None:
+            with self:
+                yield from self.run(fn, tasks)
+            return
+        futures = {self._pool.submit(fn, *task): index for index, task in enumerate(tasks)}
+        for future in as_completed(futures):
+            yield futures[future], future.result()
 
 
 @dataclass
-class DaskCluster:
+class DaskCluster(_Stateless):
     """The workers of a Dask distributed scheduler at ``address`` (e.g. tcp://host:8786)."""
 
     address: str

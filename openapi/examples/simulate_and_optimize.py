@@ -64,7 +64,11 @@ def _parsed(what: str, response: Response, *ok: int) -> Any:
 
 def _progress(job: JobDetail) -> str:
     p = job.progress
-    return f"job {job.id}: {job.status}, {p.unit} {p.done}/{p.total} ({p.fraction:.0%})"
+    line = f"job {job.id}: {job.status}, {p.unit} {p.done}/{p.total} ({p.fraction:.0%})"
+    if isinstance(p.phase, str):  # an optimization says what it is doing
+        best = p.best_severity_n
+        line += f", {p.phase}" + ("" if not isinstance(best, float) else f", best {best:.0f} N")
+    return line
 
 
 def _severity(summary: dict | None) -> str:
@@ -110,7 +114,8 @@ def run(args: argparse.Namespace) -> None:
     outcome = job.result.additional_properties if job.result else {}
     print(
         f"optimization {outcome.get('status')}: {outcome.get('message')} "
-        f"({outcome.get('iterations')} iterations, {outcome.get('wall_time_s', 0.0):.1f} s)"
+        f"({len(outcome.get('evaluations') or [])} simulations, "
+        f"{outcome.get('wall_time_s', 0.0):.1f} s)"
     )
     print(f"design: {json.dumps(outcome.get('design'), sort_keys=True)}")
     print(

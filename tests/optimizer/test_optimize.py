@@ -1,13 +1,16 @@
-"""Multi-start IPOPT: statuses and results, on short simulations of the shared case."""
+"""The optimization: statuses, honest results, infeasible requests, on short simulations."""
 
 from __future__ import annotations
 
 import json
+import time
 
 import pytest
 
 from optimizer.request import OptimizeRequest
+from optimizer.search import SAME
 from optimizer.solve import optimize
+from sweeps.executors import Serial
 from tests.optimizer.requests import request, short_case
 from tests.service.test_cli import bha
 
@@ -22,39 +25,88 @@ def vard_band_request(max_iterations: int, starts: int) -> dict:
     )
 
 
-def test_bounds_that_cannot_meet_the_margins_end_infeasible():
-    result = optimize(OptimizeRequest.model_validate(vard_band_request(15, 2)))
-    assert result.status == "infeasible"
-    assert "closest design" in result.message
+def test_an_infeasible_request_is_said_in_its_own_terms_and_quickly():
+    """No design of the box meets the margin: the answer names the margin, the frequencies,
+    by how much, and the variable that moves it, after the baseline's simulation and the
+    closest design's alone."""
+    start = time.perf_counter()
+    result = optimize(OptimizeRequest.model_validate(vard_band_request(15, 2)), executor=Serial())
+    assert time.perf_counter() - start < 60
+    assert result.status == "infeasible" and not result.success
+    assert "closest design" in result.message and "axial 1" in result.message
+    why = result.infeasibility
+    assert why["mode"] == "axial 1" and why["excitation"] == "vard"
+    assert why["margin"] < why["required"] == 0.10
+    assert why["natural_frequency_hz"] == pytest.approx(1.44, abs=0.01)
+    assert why["moved_by"] == ["vard_frequency_hz"]
     assert 1.40 <= result.design["vard_frequency_hz"] <= 1.48
     assert result.optimized["success"] and result.baseline["success"]
-    assert len(result.starts) == 2
+    assert result.work["simulations"] <= 2
 
 
-def test_cli_optimize_prints_json(tmp_path):
+def test_a_margin_no_variable_moves_is_said_so():
+    """The axial mode's margin to the VARD frequency is not moved by the shock sub when the
+    VARD frequency cannot move: the diagnosis names no variable."""
+    doc = request(
+        short_case(1.0),
+        {"stabilizer_positions_m": [{"stabilizer": 2, "min": 40, "max": 50}]},
+        constraints={"resonance_modes": 1, "rotary_harmonics": [5]},
+    )
+    for comp in doc["case"]["string"]:
+        if comp["kind"] == "vard_tool":
+            comp["frequency_hz"] = 1.44  # on the first axial mode
+    result = optimize(OptimizeRequest.model_validate(doc), executor=Serial())
+    assert result.status == "infeasible"
+    assert result.infeasibility["moved_by"] == []
+    assert "moved by no variable of the request" in result.message
+
+
+def test_cli_optimize_prints_json_and_progress(tmp_path):
     path = tmp_path / "req.json"
     path.write_text(json.dumps(vard_band_request(5, 1)))
     run = bha("optimize", str(path))
     assert run.returncode == 0, run.stderr
     out = json.loads(run.stdout)
-    assert out["status"] in ("infeasible", "max_iterations") and "closest design" in out["message"]
+    assert out["status"] == "infeasible" and "closest design" in out["message"]
     assert "case" in out and "design" in out
+    assert "screening" in run.stderr  # the phase, on the progress bar
 
 
-def test_optimized_case_resimulates_to_the_reported_severity(tmp_path):
-    """`bha simulate` of the optimized case document gives the reported severity (1 %),
-    and every margin of the request holds there."""
-    doc = short_case(2.0, eccentricity_m=0.02)
+@pytest.fixture(scope="module")
+def contact_result():
+    """A shock-sub search on a case whose whirl goes through the wall at every stiffness."""
     req = OptimizeRequest.model_validate(
         request(
-            doc,
+            short_case(2.0, eccentricity_m=0.02),
             {"shock_sub_stiffness_n_m": {"min": 5e5, "max": 5e7}},
             constraints={"resonance_modes": 1, "rotary_harmonics": [5]},
-            options={"max_iterations": 3, "starts": 1},
+            options={"starts": 3, "max_evaluations": 7},
         )
     )
-    result = optimize(req)
+    return req, optimize(req)
+
+
+def test_the_design_is_the_best_simulated_and_its_status_is_honest(contact_result):
+    _, result = contact_result
+    feasible = [e for e in result.evaluations if e.feasible]
+    assert result.optimized["contact_severity_n"] == min(e.severity_n for e in feasible)
+    assert result.objective["full_simulation_n"] == result.optimized["contact_severity_n"]
     assert result.baseline["contact_severity_n"] > 0  # a design with wellbore contact
+    assert 4 <= result.work["simulations"] <= 7  # the baseline, 3 screened, proposals
+    assert result.status in ("optimal", "max_evaluations")
+    if result.status == "optimal" and result.optimized["contact_severity_n"] > 0:
+        minimum = result.objective["surrogate_minimum"]["design"]["shock_sub_stiffness_n_m"]
+        design = result.design["shock_sub_stiffness_n_m"]
+        assert abs(minimum / design - 1) < 10 * SAME  # the surrogate's minimum is here
+    sources = [e.source for e in result.evaluations]
+    assert sources[0] == "baseline" and sources[1:4] == ["screened"] * 3
+    assert all(e.predicted_n is not None for e in result.evaluations[4:])
+
+
+def test_optimized_case_resimulates_to_the_reported_severity(contact_result, tmp_path):
+    """`bha simulate` of the optimized case document gives the reported severity (1 %),
+    and every margin of the request holds there."""
+    _, result = contact_result
     path = tmp_path / "optimized.json"
     path.write_text(json.dumps(result.case))
     run = bha("simulate", str(path))
@@ -65,7 +117,6 @@ def test_optimized_case_resimulates_to_the_reported_severity(tmp_path):
     assert result.case["string"][2]["axial_stiffness_n_m"] == pytest.approx(
         result.design["shock_sub_stiffness_n_m"]
     )
-    assert result.message.startswith("best of")  # a design that meets every constraint
     assert len(result.margins) == 4  # axial 1 and lateral 1, against the VARD and rotary x5
     assert all(m["satisfied"] for m in result.margins)
     # the margins' frequencies are the full model's (the optimizer iterates on fewer modes);

@@ -115,7 +115,7 @@ def test_an_optimization_compares_baseline_and_optimized(pages, optimization):
     bha = " ".join(_figure_texts(report, "fig-bha"))
     assert "(was 17.60)" in bha  # the moved stabilizer, with where it was
     assert "tab-design" in report.tables and "tab-request-margins" in report.tables
-    assert "tab-components-optimized" in report.tables and "tab-starts" in report.tables
+    assert "tab-components-optimized" in report.tables and "tab-evaluations" in report.tables
 
 
 def test_no_external_reference_anywhere(pages):

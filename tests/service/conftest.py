@@ -34,7 +34,12 @@ def optimize_request(max_iterations: int = 2, seed: int = 0) -> dict:
         short_case(1.0),
         {"shock_sub_stiffness_n_m": {"min": 5e5, "max": 5e7}},
         constraints={"resonance_modes": 1, "rotary_harmonics": [5]},
-        options={"max_iterations": max_iterations, "starts": 1, "seed": seed},
+        options={
+            "max_iterations": max_iterations,
+            "starts": 1,
+            "max_evaluations": 3,
+            "seed": seed,
+        },
     )
 
 

@@ -233,7 +233,12 @@ def test_sweep_is_queued_with_points_as_progress_and_its_limits_name_the_field(m
     assert response.status_code == 202, response.text
     job = client.get(response.headers["location"]).json()
     assert job["kind"] == "sweep" and job["status"] == "queued"
-    assert job["progress"] == {"unit": "points", "done": 0, "total": 6, "fraction": 0.0}
+    assert job["progress"] == {"unit": "points", "done": 0, "total": 6, "fraction": 0.0} | {
+        "phase": None,
+        "round": None,
+        "best_severity_n": None,
+        "elapsed_s": None,
+    }
     big = {**grid, "weight_on_bit_n": [5e4, 1e5, 1.5e5, 2e5]}
     response = client.post("/v1/sweeps", json={"case": short_case(1.0), "grid": big})
     assert response.status_code == 422 and _locs(response) == [["body", "grid"]]

@@ -57,13 +57,14 @@ def test_generated_client_matches_the_document(tmp_path):
 
 def _small_request() -> dict:
     """The example request cut down to seconds: its shock-sub variable only, a 1 s simulation
-    with 6 + 6 modes, 1 start of 2 iterations, one mode held clear of the 5th harmonic.
+    with 6 + 6 modes, 1 screened design and at most 3 simulations, one mode held clear of
+    the 5th harmonic.
     """
     doc = json.loads(EXAMPLE_REQUEST.read_text())
     doc["case"]["simulation"].update(duration_s=1.0, axial_modes=6, lateral_modes=6)
     doc["variables"] = {"shock_sub_stiffness_n_m": doc["variables"]["shock_sub_stiffness_n_m"]}
     doc["constraints"].update(resonance_modes=1, rotary_harmonics=[5])
-    doc["options"].update(starts=1, max_iterations=2)
+    doc["options"].update(starts=1, max_iterations=2, max_evaluations=3)
     return doc
 
 
@@ -99,13 +100,15 @@ def test_example_script_simulates_optimizes_and_waits(server_factory, tmp_path):
     assert lines[0].endswith(" N")
     assert lines[1].startswith("submitted job ")
     job_id = lines[1].split()[2]
-    assert any(line.startswith(f"job {job_id}: succeeded, starts 1/1 (100%)") for line in lines)
+    assert any(
+        line.startswith(f"job {job_id}: succeeded, evaluations 3/3 (100%)") for line in lines
+    )
     assert lines[-3].split(":")[0] in (
         "optimization optimal",
-        "optimization max_iterations",
+        "optimization max_evaluations",
         "optimization infeasible",
     )
-    assert " iterations, " in lines[-3]
+    assert " simulations, " in lines[-3]
     assert lines[-2].startswith('design: {"shock_sub_stiffness_n_m": ')
     assert lines[-1].startswith("contact severity: baseline ")
 

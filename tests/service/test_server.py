@@ -9,6 +9,8 @@ from __future__ import annotations
 from tests.optimizer.requests import short_case
 from tests.service.conftest import optimize_request
 
+NO_DETAIL = {"phase": None, "round": None, "best_severity_n": None, "elapsed_s": None}
+
 
 def test_simulate_cancel_optimize_across_a_restart(server_factory):
     server = server_factory()
@@ -35,7 +37,7 @@ def test_simulate_cancel_optimize_across_a_restart(server_factory):
     server = server_factory()
     first, second = (server.wait(j["id"], {"succeeded", "failed", "cancelled"}) for j in jobs)
     assert first["status"] == "succeeded", first
-    assert first["result"]["status"] in ("optimal", "max_iterations", "infeasible")
+    assert first["result"]["status"] in ("optimal", "max_evaluations", "infeasible")
     assert first["progress"]["fraction"] == 1.0 and first["finished_at"] >= first["started_at"]
     assert first["attempts"] == 1 and first["cached_from"] is None  # handed back at the stop
     assert second["status"] == "succeeded" and second["cached_from"] == first["id"]
@@ -70,7 +72,9 @@ def test_a_sweep_job_runs_to_completion_with_its_points(server_factory):
     assert status == 202, job
     done = server.wait(job["id"], {"succeeded", "failed", "cancelled"})
     assert done["status"] == "succeeded", done
-    assert done["progress"] == {"unit": "points", "done": 2, "total": 2, "fraction": 1.0}
+    assert (
+        done["progress"] == {"unit": "points", "done": 2, "total": 2, "fraction": 1.0} | NO_DETAIL
+    )
     assert [p["inputs"] for p in done["result"]["points"]] == [
         {"rotary_speed_rpm": 45.0},
         {"rotary_speed_rpm": 55.0},

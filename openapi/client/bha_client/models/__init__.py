@@ -50,6 +50,9 @@ from .span_contact import SpanContact
 from .stabilizer import Stabilizer
 from .stabilizer_bounds import StabilizerBounds
 from .sweep_request import SweepRequest
+from .uncertainty import Uncertainty
+from .uncertainty_margins import UncertaintyMargins
+from .uncertainty_statistic import UncertaintyStatistic
 from .vard_tool import VardTool
 from .variables import Variables
 from .wellbore import Wellbore
@@ -105,6 +108,9 @@ __all__ = (
     "Stabilizer",
     "StabilizerBounds",
     "SweepRequest",
+    "Uncertainty",
+    "UncertaintyMargins",
+    "UncertaintyStatistic",
     "VardTool",
     "Variables",
     "Wellbore",

@@ -1,7 +1,7 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import TYPE_CHECKING, Any, TypeVar
+from typing import TYPE_CHECKING, Any, TypeVar, cast
 
 from attrs import define as _attrs_define
 
@@ -11,6 +11,7 @@ if TYPE_CHECKING:
     from ..models.case import Case
     from ..models.constraints import Constraints
     from ..models.options import Options
+    from ..models.uncertainty import Uncertainty
     from ..models.variables import Variables
 
 
@@ -25,14 +26,19 @@ class OptimizeRequest:
         variables (Variables):
         constraints (Constraints | Unset):
         options (Options | Unset):
+        uncertainty (None | Uncertainty | Unset): Robust design: minimise a statistic of the severity over a sample
+            (null: the nominal case's severity).
     """
 
     case: Case
     variables: Variables
     constraints: Constraints | Unset = UNSET
     options: Options | Unset = UNSET
+    uncertainty: None | Uncertainty | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.uncertainty import Uncertainty  # noqa: PLC0415
+
         case = self.case.to_dict()
 
         variables = self.variables.to_dict()
@@ -44,6 +50,14 @@ class OptimizeRequest:
         options: dict[str, Any] | Unset = UNSET
         if not isinstance(self.options, Unset):
             options = self.options.to_dict()
+
+        uncertainty: dict[str, Any] | None | Unset
+        if isinstance(self.uncertainty, Unset):
+            uncertainty = UNSET
+        elif isinstance(self.uncertainty, Uncertainty):
+            uncertainty = self.uncertainty.to_dict()
+        else:
+            uncertainty = self.uncertainty
 
         field_dict: dict[str, Any] = {}
 
@@ -57,6 +71,8 @@ class OptimizeRequest:
             field_dict["constraints"] = constraints
         if options is not UNSET:
             field_dict["options"] = options
+        if uncertainty is not UNSET:
+            field_dict["uncertainty"] = uncertainty
 
         return field_dict
 
@@ -65,6 +81,7 @@ class OptimizeRequest:
         from ..models.case import Case  # noqa: PLC0415
         from ..models.constraints import Constraints  # noqa: PLC0415
         from ..models.options import Options  # noqa: PLC0415
+        from ..models.uncertainty import Uncertainty  # noqa: PLC0415
         from ..models.variables import Variables  # noqa: PLC0415
 
         d = dict(src_dict)
@@ -86,11 +103,29 @@ class OptimizeRequest:
         else:
             options = Options.from_dict(_options)
 
+        def _parse_uncertainty(data: object) -> None | Uncertainty | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                uncertainty_type_0 = Uncertainty.from_dict(data)
+
+                return uncertainty_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | Uncertainty | Unset, data)
+
+        uncertainty = _parse_uncertainty(d.pop("uncertainty", UNSET))
+
         optimize_request = cls(
             case=case,
             variables=variables,
             constraints=constraints,
             options=options,
+            uncertainty=uncertainty,
         )
 
         return optimize_request

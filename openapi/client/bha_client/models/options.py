@@ -14,17 +14,22 @@ T = TypeVar("T", bound="Options")
 class Options:
     """
     Attributes:
-        max_iterations (int | Unset): IPOPT iterations per start. Default: 100.
+        max_evaluations (int | Unset): Most full simulations of the search, the baseline's included (count). Default:
+            40.
+        max_iterations (int | Unset): IPOPT iterations per run on the surrogate. Default: 100.
         seed (int | Unset): Seed of the start points after the first (>= 0). Default: 0.
-        starts (int | Unset): Most IPOPT starts (count); fewer when fewer screened points meet the margins
-            (optimizer/solve.py). Default: 4.
+        starts (int | Unset): Screened designs that meet the constraints, simulated in full before the surrogate's first
+            fit, besides the baseline (count; fewer when fewer meet them). Default: 8.
     """
 
+    max_evaluations: int | Unset = 40
     max_iterations: int | Unset = 100
     seed: int | Unset = 0
-    starts: int | Unset = 4
+    starts: int | Unset = 8
 
     def to_dict(self) -> dict[str, Any]:
+        max_evaluations = self.max_evaluations
+
         max_iterations = self.max_iterations
 
         seed = self.seed
@@ -34,6 +39,8 @@ class Options:
         field_dict: dict[str, Any] = {}
 
         field_dict.update({})
+        if max_evaluations is not UNSET:
+            field_dict["max_evaluations"] = max_evaluations
         if max_iterations is not UNSET:
             field_dict["max_iterations"] = max_iterations
         if seed is not UNSET:
@@ -46,6 +53,8 @@ class Options:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         d = dict(src_dict)
+        max_evaluations = d.pop("max_evaluations", UNSET)
+
         max_iterations = d.pop("max_iterations", UNSET)
 
         seed = d.pop("seed", UNSET)
@@ -53,6 +62,7 @@ class Options:
         starts = d.pop("starts", UNSET)
 
         options = cls(
+            max_evaluations=max_evaluations,
             max_iterations=max_iterations,
             seed=seed,
             starts=starts,

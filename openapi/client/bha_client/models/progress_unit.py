@@ -1,11 +1,11 @@
 from typing import Literal
 
-ProgressUnit = Literal["points", "runs", "starts"]
+ProgressUnit = Literal["evaluations", "points", "runs"]
 
 PROGRESS_UNIT_VALUES: set[ProgressUnit] = {
+    "evaluations",
     "points",
     "runs",
-    "starts",
 }
 
 
