@@ -4,8 +4,8 @@ The objective is a Gaussian process fitted to full simulations (optimizer/surrog
 Here it is fitted to a training sample of designs, as the search would have simulated
 them, and asked for designs it never saw: the scan's. Spearman's rank correlation of its
 predictions against the scan's full simulations, over the scan points in contact:
-- 1-D: stabilizer 1 of the shared case from 13 to 22 m (the earlier free-path scan), the
-  nominal severity;
+- 1-D: stabilizer 1 of the shared case from 13 to 22 m (where the old free-path objective
+  ranked at 0.26 in the band), the nominal severity;
 - 1-D robust: the same scan, the mean severity over stabilizer placements +-0.3 m
   (8 draws, the same at every position: common random numbers);
 - 2-D: stabilizer 1 over its contact band (16.5-19 m) x shock-sub stiffness (log axis,
@@ -26,6 +26,7 @@ from bench.optimize import REQUEST
 from model.build import built_model, case_parameters
 from optimizer.design import design_case, design_variables
 from optimizer.evaluate import simulate_design
+from optimizer.feasibility import physical
 from optimizer.request import OptimizeRequest
 from optimizer.search import to_y
 from optimizer.solve import design_model_case
@@ -62,10 +63,14 @@ def _severities(pool, request, model, variables, designs, offsets=(0.0,)) -> np.
     return values.reshape(len(designs), len(offsets)).mean(axis=1)
 
 
+def _units(variables, designs) -> np.ndarray:
+    return np.array([[v.unit(a) for v, a in zip(variables, x, strict=True)] for x in designs])
+
+
 def _rank(variables, train_x, train_s, test_x, test_s) -> dict:
-    unit = lambda xs: np.array([[v.unit(a) for v, a in zip(variables, x, strict=True)] for x in xs])  # noqa: E731
-    gp = fit(unit(train_x), np.array([to_y(s) for s in train_s]))
-    predicted = np.array([gp.predict(z)[0] for z in unit(test_x)])
+    """Spearman of the GP fitted to the training designs, at the test designs."""
+    gp = fit(_units(variables, train_x), np.array([to_y(s) for s in train_s]))
+    predicted = np.array([gp.predict(z)[0] for z in _units(variables, test_x)])
     contact = np.asarray(test_s) > 0
     return {
         "all": float(spearmanr(predicted, test_s).statistic),
@@ -98,11 +103,10 @@ def scan_2d(pool, training: int) -> dict:
         },
         eccentricity_m=0.015,
     )
-    physical = lambda z: [v.physical(a) for v, a in zip(variables, z, strict=True)]  # noqa: E731
     sobol = qmc.Sobol(2, rng=np.random.default_rng(2)).random(training)
-    train_x = [physical(z) for z in sobol]
+    train_x = [physical(variables, z) for z in sobol]
     axis = np.linspace(0, 1, 5)
-    test_x = [physical((a, b)) for a in axis for b in axis]
+    test_x = [physical(variables, (a, b)) for a in axis for b in axis]
     train = _severities(pool, request, model, variables, train_x)
     test = _severities(pool, request, model, variables, test_x)
     return _rank(variables, train_x, train, test_x, test)

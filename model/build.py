@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 import casadi as ca
 import numpy as np
 
-from model.equations import WALL_CONTACT, Equations, build_equations
+from model.equations import Equations, build_equations
 from model.layout import Layout, build_layout
 from model.parameters import case_values, pack, unpack
 from model.reduction import Reducer, Resolution, build_reducer
@@ -23,20 +23,14 @@ class BuiltModel:
     reducer: Reducer
     equations: Equations
 
-    def data(
-        self, p: np.ndarray, wall_contact: bool = True
-    ) -> tuple[np.ndarray, dict[str, np.ndarray]]:
-        """Packed integrator data and the reduced model at parameters p.
-
-        `wall_contact` False integrates the contact-free path (the wall exerts no force).
-        """
+    def data(self, p: np.ndarray) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+        """Packed integrator data and the reduced model at parameters p."""
         reduced = self.reducer(p)
         values = unpack(self.layout, p)
         operation = {k: np.asarray(values[k]) for k in self.equations.data_names if k in values}
-        operation[WALL_CONTACT] = float(wall_contact)
         return self.equations.pack(reduced, operation), reduced
 
-    def symbolic_data(self, p, guesses: dict[str, np.ndarray], wall_contact: bool = True):
+    def symbolic_data(self, p, guesses: dict[str, np.ndarray]):
         """Integrator data and reduced model as CasADi expressions of parameters p (MX).
 
         `guesses` are the numeric eigensolutions at the point of interest
@@ -45,7 +39,6 @@ class BuiltModel:
         reduced = self.reducer.reduce(p=p, **guesses)
         values = unpack(self.layout, p)
         operation = {k: values[k] for k in self.equations.data_names if k in values}
-        operation[WALL_CONTACT] = ca.DM(float(wall_contact))
         return self.equations.pack_symbolic(reduced, operation), reduced
 
     integrators: dict = field(default_factory=dict, compare=False, repr=False)
@@ -54,15 +47,7 @@ class BuiltModel:
         self, duration_s: float, samples: int, rtol: float, atol: float, max_steps: int = 200_000
     ) -> ca.Function:
         """IDAS integrator over an output grid of `samples` points in [0, duration_s] (cached)."""
-        return self.grid_integrator(
-            tuple(np.linspace(0.0, duration_s, samples)), rtol, atol, max_steps
-        )
-
-    def grid_integrator(
-        self, grid: tuple[float, ...], rtol: float, atol: float, max_steps: int = 200_000
-    ) -> ca.Function:
-        """IDAS integrator with outputs at the given times, from grid[0] (cached)."""
-        key = (grid, rtol, atol, max_steps)
+        key = (duration_s, samples, rtol, atol, max_steps)
         if key in self.integrators:
             return self.integrators[key]
         opts = {
@@ -70,8 +55,9 @@ class BuiltModel:
             "reltol": rtol,
             "max_num_steps": max_steps,
         }
+        grid = list(np.linspace(0.0, duration_s, samples))
         self.integrators[key] = ca.integrator(
-            "drillstring", "idas", self.equations.dae, grid[0], list(grid), opts
+            "drillstring", "idas", self.equations.dae, 0.0, grid, opts
         )
         return self.integrators[key]
 

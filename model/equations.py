@@ -49,7 +49,7 @@ class Equations:
     lateral_count: int
     station_span: np.ndarray  # span of every contact station
     clearance_m: np.ndarray  # radial clearance of every contact station
-    dae: dict  # {"x", "p", "t", "ode", "quad"} for casadi.integrator
+    dae: dict  # {"x", "p", "t", "ode"} for casadi.integrator
     energy: ca.Function  # (q, qd, data) -> mechanical energy, J
     linear: ca.Function  # data -> (stiffness, mass) of the linearized model at q = 0
 
@@ -78,9 +78,6 @@ OPERATION_NAMES = (
     "hertz_stiffness_n_m1_5",
     "formation_axial_stiffness_n_m",
 )
-# 1 in the simulation; 0 gives the contact-free path, on which the quadrature still sums
-# the Hertz force the wall would take (the optimizer's smooth objective, optimizer/problem.py)
-WALL_CONTACT = "wall_contact"
 
 
 def build_equations(
@@ -110,8 +107,7 @@ def build_equations(
     shapes = {k: reduced_shapes[k] for k in names}
     shapes.update({k: (1, 1) for k in OPERATION_NAMES})
     shapes["hertz_stiffness_n_m1_5"] = (n_st, 1)
-    names += list(OPERATION_NAMES) + [WALL_CONTACT]
-    shapes[WALL_CONTACT] = (1, 1)
+    names += list(OPERATION_NAMES)
     d = {k: SYM.sym(k, *shapes[k]) for k in names}
     data = ca.vertcat(*[ca.vec(d[k]) for k in names])
 
@@ -155,7 +151,7 @@ def build_equations(
     radius = radial_displacement(v_st, w_st)
     contact = hertz_force(radius, clearance, d["hertz_stiffness_n_m1_5"], ca.if_else, ca.fmax)
     shapes_st = d["lateral_station_shapes"]
-    wall = d[WALL_CONTACT] * contact / radius
+    wall = contact / radius
     generalized = ca.vertcat(
         d["vard_force_amplitude_n"]
         * ca.sin(2 * np.pi * d["vard_frequency_hz"] * t)
@@ -183,13 +179,8 @@ def build_equations(
     )
     force = -ca.substitute(residual, acc, ca.DM.zeros(nq))
     x = ca.vertcat(q, qd)
-    # quadratures for the design problem: total contact force, and the bit force
-    # k_rock u(0, t) against sin and cos of the VARD frequency (its harmonic amplitude)
-    bit_force = d["formation_axial_stiffness_n_m"] * ca.dot(d["axial_bit"], a)
-    phase = 2 * np.pi * d["vard_frequency_hz"] * t
-    quad = ca.vertcat(ca.sum1(contact), bit_force * ca.sin(phase), bit_force * ca.cos(phase))
     ode = ca.vertcat(qd, ca.mtimes(inverse, force))
-    dae = {"x": x, "p": data, "t": t, "ode": ode, "quad": quad}
+    dae = {"x": x, "p": data, "t": t, "ode": ode}
     q0 = ca.DM.zeros(q.shape[0])
     stiffness = ca.substitute(ca.hessian(potential, q)[0], q, q0)
     mass = ca.hessian(kinetic, qd)[0]

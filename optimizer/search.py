@@ -32,6 +32,7 @@ from optimizer.surrogate import Surrogate, expressions, fit, parameter_count
 SEVERITY_SCALE_N = 100.0  # y = log(1 + S / 100 N): severities span decades
 EXPLORATION = 2.0  # standard deviations below the mean, the exploration bound
 SAME = 0.02  # unit-coordinate distance (max norm) at which two designs count as one
+IMPROVEMENT = 0.01  # a surrogate minimum promising less than this fraction is no better
 DUPLICATE = 0.005  # a proposal this close to a simulated design is not simulated again
 
 
@@ -184,14 +185,24 @@ class Search:
         points = [s.z for s in self.samples] + others
         return all(np.max(np.abs(z - p)) > DUPLICATE for p in points)
 
+    def settled(self, gp: Surrogate, z_mean: np.ndarray, best: Sample) -> bool:
+        """The surrogate mean's minimum z_mean is the best simulated design: it lies there
+        (within SAME), or it promises less than IMPROVEMENT over it (a flat direction)."""
+        if np.max(np.abs(z_mean - best.z)) <= SAME:
+            return True
+        promised = to_severity(gp.predict(z_mean)[0])
+        known = min(best.objective_n, to_severity(gp.predict(best.z)[0]))
+        return promised >= (1 - IMPROVEMENT) * known
+
     def proposals(self, gp: Surrogate, candidates: list[np.ndarray], count: int):
-        """The next designs to simulate, and whether the mean's minimum is the best design."""
+        """The next designs to simulate, the GP mean's minimum from the best design, and
+        whether that minimum is settled at the best design."""
         best = self.best()
         out: list[tuple[np.ndarray, str, float | None]] = []
-        at_best = False
+        z_mean, at_best = None, False
         if best is not None:
             z_mean, _ = self.minimise(gp, best.z, 0.0)
-            at_best = bool(np.max(np.abs(z_mean - best.z)) <= SAME)
+            at_best = self.settled(gp, z_mean, best)
             if self.is_new(z_mean, []):
                 out.append((z_mean, "surrogate minimum", to_severity(gp.predict(z_mean)[0])))
         bounds = [gp.predict(z) for z in candidates]
@@ -204,4 +215,4 @@ class Search:
                 z_low = candidates[i]
             out.append((z_low, "exploration", to_severity(gp.predict(z_low)[0])))
             break
-        return out, at_best
+        return out, z_mean, at_best

@@ -5,8 +5,8 @@ Gaussian-process surrogate of it (`optimizer.search`); what is reported is alway
 simulation at the case's own resolution. Statuses:
 - `optimal`: the design is free of wellbore contact with every constraint met (no design
   can do better), or it is the best simulated design and the surrogate mean's local
-  minimum lies at it (within 0.02 of the unit box), i.e. a local optimum of the objective
-  the result reports;
+  minimum (IPOPT from it) lies at it (within 0.02 of the unit box) or promises less than
+  1 % better: a local optimum of the objective the result reports, to that tolerance;
 - `max_evaluations`: the evaluation budget ran out first; the design is the best simulated
   one, and the message says where the surrogate's minimum lies;
 - `infeasible`: no design in the box meets the constraints; the result names the binding
@@ -17,6 +17,7 @@ simulation at the case's own resolution. Statuses:
 from __future__ import annotations
 
 import dataclasses
+import os
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -29,7 +30,7 @@ from optimizer import feasibility, robust
 from optimizer.design import design_case, design_document, design_variables
 from optimizer.feasibility import FEASIBLE, physical
 from optimizer.problem import build_problem
-from optimizer.search import SAME, Sample, Search, to_severity
+from optimizer.search import Sample, Search, to_severity
 from sweeps.executors import Executor, LocalPool
 from sweeps.run import statistics
 
@@ -157,7 +158,9 @@ def optimize(
         z = feasibility.most_feasible(problem, screened.points[closest], opts.max_iterations)
         if feasibility.slack(problem, physical(variables, z)) >= -FEASIBLE:
             feasible = [z]
-    executor = LocalPool(min(2, opts.max_evaluations)) if executor is None else executor
+    if executor is None:  # rounds of 2 designs, each 1 + count simulations
+        per_design = 1 + (request.uncertainty.count if request.uncertainty else 0)
+        executor = LocalPool(min(os.cpu_count() or 1, 2 * per_design))
     search = Search(
         problem,
         cases_of,
@@ -223,13 +226,11 @@ def _search(search: Search, candidates, opts, report) -> tuple[str, int, tuple |
             return "optimal", rounds, None
         gp = search.surrogate()
         room = opts.max_evaluations - len(search.samples)
-        batch, at_best = search.proposals(gp, candidates, max(0, min(2, room)))
+        batch, z_mean, at_best = search.proposals(gp, candidates, max(0, min(2, room)))
         settled_rounds = settled_rounds + 1 if at_best else 0
         if settled_rounds >= 2 or room <= 0 or not batch:
-            z_mean, _ = search.minimise(gp, best.z, 0.0)
-            at = bool(np.max(np.abs(z_mean - best.z)) <= SAME)
             settled = (z_mean, to_severity(gp.predict(z_mean)[0]))
-            return ("optimal" if at else "max_evaluations"), rounds, settled
+            return ("optimal" if at_best else "max_evaluations"), rounds, settled
         rounds += 1
         search.simulate(batch)
         report("search", search, rounds)
@@ -322,7 +323,7 @@ def _message(status: str, search: Search, best: Sample, settled) -> str:
     if status == "optimal" and best.objective_n == 0:
         return f"free of wellbore contact with every constraint met, after {n} designs"
     if status == "optimal":
-        return f"the best of {n} fully simulated designs, where the surrogate's local minimum lies"
+        return f"the best of {n} fully simulated designs, a local minimum of the surrogate (to 1 %)"
     where = ""
     if settled is not None:
         where = (

@@ -5,10 +5,11 @@ from __future__ import annotations
 import json
 import time
 
+import numpy as np
 import pytest
 
 from optimizer.request import OptimizeRequest
-from optimizer.search import SAME
+from optimizer.search import IMPROVEMENT, SAME
 from optimizer.solve import optimize
 from sweeps.executors import Serial
 from tests.optimizer.requests import request, short_case
@@ -95,9 +96,12 @@ def test_the_design_is_the_best_simulated_and_its_status_is_honest(contact_resul
     assert 4 <= result.work["simulations"] <= 7  # the baseline, 3 screened, proposals
     assert result.status in ("optimal", "max_evaluations")
     if result.status == "optimal" and result.optimized["contact_severity_n"] > 0:
-        minimum = result.objective["surrogate_minimum"]["design"]["shock_sub_stiffness_n_m"]
+        minimum = result.objective["surrogate_minimum"]
         design = result.design["shock_sub_stiffness_n_m"]
-        assert abs(minimum / design - 1) < 10 * SAME  # the surrogate's minimum is here
+        k_min = minimum["design"]["shock_sub_stiffness_n_m"]
+        near = abs(np.log(k_min / design) / np.log(100)) <= SAME  # log axis, 5e5 to 5e7
+        known = min(result.objective["full_simulation_n"], result.objective["surrogate_n"])
+        assert near or minimum["surrogate_n"] >= (1 - IMPROVEMENT) * known
     sources = [e.source for e in result.evaluations]
     assert sources[0] == "baseline" and sources[1:4] == ["screened"] * 3
     assert all(e.predicted_n is not None for e in result.evaluations[4:])

@@ -83,7 +83,7 @@ def optimization_doc(baseline: dict, optimized: dict | None) -> dict:
     return {
         "success": optimized is not None,
         "status": "optimal" if optimized else "infeasible",
-        "message": "the best of 2 full simulations, where the surrogate's local minimum lies"
+        "message": "the best of 2 fully simulated designs, a local minimum of the surrogate"
         if optimized
         else "no design in the box meets the constraints",
         "objective": {
