@@ -84,7 +84,7 @@ def surrogate_ranking(result, grid: dict, request: OptimizeRequest) -> float | N
     fits it) against the grid's full simulations, over the grid points in contact."""
     model = built_model(design_model_case(request))
     variables = design_variables(request, model, case_parameters(request.case, model))
-    fitted = [e for e in result.evaluations if e.objective_n is not None and e.in_box]
+    fitted = [e for e in result.evaluations if e.objective_n and e.in_box]  # as the search
     z = np.array(
         [
             [v.unit(x) for v, x in zip(variables, design_vector(variables, e.design), strict=True)]

@@ -4,8 +4,8 @@ The objective is a Gaussian process fitted to full simulations (optimizer/surrog
 Here it is fitted to a training sample of designs, as the search would have simulated
 them, and asked for designs it never saw: the scan's. Spearman's rank correlation of its
 predictions against the scan's full simulations, over the scan points in contact:
-- 1-D: stabilizer 1 of the shared case from 13 to 22 m (where the old free-path objective
-  ranked at 0.26 in the band), the nominal severity;
+- 1-D: stabilizer 1 of the shared case from 13 to 22 m, every 0.25 m in its contact band
+  16.5-19 m (where the old free-path objective ranked at 0.26), the nominal severity;
 - 1-D robust: the same scan, the mean severity over stabilizer placements +-0.3 m
   (8 draws, the same at every position: common random numbers);
 - 2-D: stabilizer 1 over its contact band (16.5-19 m) x shock-sub stiffness (log axis,
@@ -33,7 +33,7 @@ from optimizer.solve import design_model_case
 from optimizer.surrogate import fit
 from sweeps.executors import LocalPool
 
-SCAN_M = [13, 15, 16, 16.5, 17, 17.6, 18, 18.5, 19, 20, 22]
+SCAN_M = [13, 15, 16, *np.arange(16.5, 19.01, 0.25).round(2), 20, 22]  # 0.25 m in the band
 PLACEMENT = np.random.default_rng(0).uniform(-0.3, 0.3, 8)
 
 
@@ -68,16 +68,27 @@ def _units(variables, designs) -> np.ndarray:
 
 
 def _rank(variables, train_x, train_s, test_x, test_s) -> dict:
-    """Spearman of the GP fitted to the training designs, at the test designs."""
-    gp = fit(_units(variables, train_x), np.array([to_y(s) for s in train_s]))
-    predicted = np.array([gp.predict(z)[0] for z in _units(variables, test_x)])
-    contact = np.asarray(test_s) > 0
+    """Spearman of the GP fitted to the training designs, at the test designs: over all of
+    them, and over those in contact; and of the GP fitted to the training designs in
+    contact only (what the search sees where contact cannot be removed)."""
+    train_s, test_s = np.asarray(train_s), np.asarray(test_s)
+    contact = test_s > 0
+
+    def spearman(keep: np.ndarray, among: np.ndarray) -> float | None:
+        if keep.sum() < 3 or among.sum() < 3:
+            return None
+        x = [x for x, k in zip(train_x, keep, strict=True) if k]
+        gp = fit(_units(variables, x), np.array([to_y(s) for s in train_s[keep]]))
+        predicted = np.array([gp.predict(z)[0] for z in _units(variables, test_x)])
+        return float(spearmanr(predicted[among], test_s[among]).statistic)
+
+    every = np.ones(len(train_s), dtype=bool)
     return {
-        "all": float(spearmanr(predicted, test_s).statistic),
-        "in_contact": float(spearmanr(predicted[contact], np.asarray(test_s)[contact]).statistic)
-        if contact.sum() > 2
-        else None,
+        "all": spearman(every, np.ones(len(test_s), dtype=bool)),
+        "in_contact": spearman(every, contact),
+        "in_contact_trained_in_contact": spearman(train_s > 0, contact),
         "contact_points": int(contact.sum()),
+        "training_in_contact": int((train_s > 0).sum()),
     }
 
 

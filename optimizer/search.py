@@ -160,7 +160,15 @@ class Search:
         return min(feasible, key=lambda s: s.objective_n) if feasible else None
 
     def surrogate(self) -> Surrogate:
+        """The GP of the simulated designs in contact (of all, while fewer than two are).
+
+        The search only runs while every feasible design touches the wall (a contact-free
+        one ends it), so the trend that matters is the one inside the contact band; the
+        cliff down to zero at the band's edge would bend a stationary kernel's fit of it
+        (bench/ranking.py: Spearman 0.5 with the contact-free designs, 1.0 without)."""
         data = [s for s in self.samples if s.objective_n is not None and s.in_box]
+        touching = [s for s in data if s.objective_n > 0]
+        data = touching if len(touching) >= 2 else data
         z = np.array([s.z for s in data])
         y = np.array([to_y(s.objective_n) for s in data])
         return fit(z, y)

@@ -178,6 +178,7 @@ def optimize(
         if not feasible:
             closest = (z, "closest to feasible", None)
             search.simulate([base, closest] if np.any(z != base[0]) else [base])
+            report("confirming", search)
             return _result(request, search, nominal, model, "infeasible", t0, None)
         report("initial designs", search)
         initial = screened.spread(opts.starts, base[0]) or feasible[: opts.starts]

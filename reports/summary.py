@@ -91,6 +91,27 @@ def _bit_force(run: Run) -> Point | None:
     )
 
 
+def _robust(opt: dict) -> list[Point]:
+    """A robust design's statistic over its uncertainty sample, baseline against design."""
+    statistic = (opt.get("objective") or {}).get("statistic")
+    evaluations = opt.get("evaluations") or []
+    if statistic in (None, "nominal") or not evaluations:
+        return []
+    chosen = next((e for e in evaluations if e.get("design") == opt.get("design")), None)
+    before, after = evaluations[0].get("sample") or {}, (chosen or {}).get("sample") or {}
+    if not before or not after:
+        return []
+    return [
+        Point(
+            f"Robust design, over {after.get('count')} samples of the uncertainty: contact "
+            f"severity p90 {number(before.get('p90_n'))} N → {number(after.get('p90_n'))} N, "
+            f"mean {number(before.get('mean_n'))} N → {number(after.get('mean_n'))} N, worst "
+            f"{number(before.get('worst_n'))} N → {number(after.get('worst_n'))} N.",
+            "good" if (after.get("p90_n") or 0) <= (before.get("p90_n") or 0) else "bad",
+        )
+    ]
+
+
 def _optimization(source: Source) -> list[Point]:
     opt = source.optimization or {}
     status = str(opt.get("status"))
@@ -115,6 +136,7 @@ def _optimization(source: Source) -> list[Point]:
                 "good" if after <= before else "bad",
             )
         )
+    points += _robust(opt)
     base = design_values(opt.get("baseline_design") or {})
     changes = []
     for key, (name, value, unit_key) in design_values(opt.get("design") or {}).items():

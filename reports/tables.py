@@ -252,14 +252,25 @@ def evaluations_table(opt: dict) -> Table:
                 design,
                 number(e.get("predicted_n")),
                 number(e.get("severity_n")),
+                number(e.get("objective_n")),
                 number(e.get("violation")),
                 "yes" if e.get("feasible") else "no",
             )
         )
     return Table(
         "tab-evaluations",
-        "Designs simulated by the optimizer: the surrogate's prediction before each "
-        "simulation and the full simulation's contact severity",
-        ("#", "source", "design", "predicted (N)", "severity (N)", "violation", "feasible"),
+        "Designs simulated by the optimizer: the surrogate's prediction of the objective "
+        "before each simulation, the nominal full simulation's contact severity, and the "
+        "objective (that severity, or its statistic over the uncertainty sample)",
+        (
+            "#",
+            "source",
+            "design",
+            "predicted (N)",
+            "severity (N)",
+            "objective (N)",
+            "violation",
+            "feasible",
+        ),
         rows,
     )

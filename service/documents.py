@@ -72,6 +72,16 @@ def read_optimize_request(raw: bytes, settings: Settings) -> OptimizeRequest:
     data = _json_object(raw, "an optimize request document")
     request = OptimizeRequest.model_validate(data)
     check_limits(request.case, settings, ["body", "case"])
+    per_design = 1 + (request.uncertainty.count if request.uncertainty else 0)
+    simulations = request.options.max_evaluations * per_design
+    if simulations > settings.max_sweep_points:
+        raise ApiError(
+            422,
+            ["body", "options", "max_evaluations"],
+            f"up to {simulations} simulations (max_evaluations x (1 + uncertainty.count)); "
+            f"at most {settings.max_sweep_points} on this service (BHA_MAX_SWEEP_POINTS)",
+            "limit_exceeded",
+        )
     return request
 
 

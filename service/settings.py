@@ -37,7 +37,9 @@ class Settings(BaseSettings):
     max_modes: int = Field(48, gt=0, description="axial_modes + lateral_modes limit (count)")
     max_body_bytes: int = Field(2 * 1024 * 1024, gt=0, description="request body limit, bytes")
     max_queued_jobs: int = Field(100, ge=0, description="queued jobs limit (count)")
-    max_sweep_points: int = Field(10_000, gt=0, description="points of one sweep limit (count)")
+    max_sweep_points: int = Field(
+        10_000, gt=0, description="simulations of one sweep or optimization limit (count)"
+    )
     max_attempts: int = Field(3, ge=1, description="runs of one job before it is failed (count)")
     api_tokens: CommaList = Field((), description="bearer tokens, comma-separated")
     cors_origins: CommaList = Field((), description="CORS origins, comma-separated")

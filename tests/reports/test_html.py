@@ -206,3 +206,14 @@ def test_a_malformed_part_is_a_one_line_report_error(simulation):
     doc["contact"] = [{"span": 0}]
     with pytest.raises(ReportError, match="^malformed result document: KeyError"):
         render_html(doc)
+
+
+def test_a_robust_design_states_its_sample_statistics(optimization):
+    doc = copy.deepcopy(optimization)
+    doc["objective"]["statistic"] = "p90"
+    spread = {"count": 8, "failed": 0, "mean_n": 900.0, "p50_n": 850.0, "worst_n": 1500.0}
+    doc["evaluations"][0]["sample"] = spread | {"p90_n": 1400.0}
+    doc["evaluations"][1]["sample"] = spread | {"p90_n": 1100.0, "worst_n": 1200.0}
+    text = render_html(doc)
+    assert "Robust design, over 8 samples" in text
+    assert "p90 1400 N → 1100 N" in text and "worst 1500 N → 1200 N" in text

@@ -248,3 +248,17 @@ def test_sweep_is_queued_with_points_as_progress_and_its_limits_name_the_field(m
     )
     assert response.status_code == 422
     assert _locs(response) == [["body", "grid", "rotary_speed_rpm"]]
+
+
+def test_an_optimization_of_more_simulations_than_the_service_runs_is_refused(make_client):
+    client = make_client(max_sweep_points=50)
+    doc = optimize_request()
+    doc["options"]["max_evaluations"] = 10
+    doc["uncertainty"] = {
+        "count": 8,
+        "distributions": {"mud_density_kg_m3": {"kind": "normal", "mean": 1200, "std": 50}},
+    }
+    response = client.post("/v1/optimize", json=doc)
+    assert response.status_code == 422, response.text
+    assert _locs(response) == [["body", "options", "max_evaluations"]]
+    assert "up to 90 simulations" in response.text and "BHA_MAX_SWEEP_POINTS" in response.text

@@ -39,6 +39,9 @@ def test_simulate_cancel_optimize_across_a_restart(server_factory):
     assert first["status"] == "succeeded", first
     assert first["result"]["status"] in ("optimal", "max_evaluations", "infeasible")
     assert first["progress"]["fraction"] == 1.0 and first["finished_at"] >= first["started_at"]
+    # what the optimization last said of itself: its phase, designs and best severity
+    assert first["progress"]["unit"] == "evaluations"
+    assert first["progress"]["phase"] == "confirming" and first["progress"]["elapsed_s"] > 0
     assert first["attempts"] == 1 and first["cached_from"] is None  # handed back at the stop
     assert second["status"] == "succeeded" and second["cached_from"] == first["id"]
     assert second["result"] == first["result"]
