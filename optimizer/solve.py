@@ -17,7 +17,6 @@ simulation at the case's own resolution. Statuses:
 from __future__ import annotations
 
 import dataclasses
-import os
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -31,7 +30,7 @@ from optimizer.design import design_case, design_document, design_variables
 from optimizer.feasibility import FEASIBLE, physical
 from optimizer.problem import build_problem
 from optimizer.search import Sample, Search, to_severity
-from sweeps.executors import Executor, LocalPool
+from sweeps.executors import Executor, executor_from_env
 from sweeps.run import statistics
 
 DESIGN_AXIAL_MODES, DESIGN_LATERAL_MODES = 4, 8
@@ -142,7 +141,9 @@ def optimize(
 
     `progress`, when given, is called with a dict of the phase (screening, initial
     designs, search, confirming), the round, the evaluations done and allowed, the best
-    full-simulation severity so far (N) and the elapsed time (s).
+    full-simulation severity so far (N) and the elapsed time (s). The simulations run on
+    `executor`, by default the sweeps' (a process pool of every core, or the Dask
+    scheduler at BHA_DASK_SCHEDULER).
     """
     t0 = time.perf_counter()
     opts = request.options
@@ -158,9 +159,7 @@ def optimize(
         z = feasibility.most_feasible(problem, screened.points[closest], opts.max_iterations)
         if feasibility.slack(problem, physical(variables, z)) >= -FEASIBLE:
             feasible = [z]
-    if executor is None:  # rounds of 2 designs, each 1 + count simulations
-        per_design = 1 + (request.uncertainty.count if request.uncertainty else 0)
-        executor = LocalPool(min(os.cpu_count() or 1, 2 * per_design))
+    executor = executor_from_env() if executor is None else executor  # pool, or Dask
     search = Search(
         problem,
         cases_of,
