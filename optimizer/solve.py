@@ -180,7 +180,8 @@ def optimize(
             report("confirming", search)
             return _result(request, search, nominal, model, "infeasible", t0, None)
         report("initial designs", search)
-        initial = screened.spread(opts.starts, base[0]) or feasible[: opts.starts]
+        count = min(opts.starts, opts.max_evaluations - 1)  # the baseline is one evaluation
+        initial = screened.spread(count, base[0]) or feasible[:count]
         search.simulate([base] + [(z, "screened", None) for z in initial])
         status, rounds, settled = _search(search, feasible, opts, report)
         report("confirming", search, rounds)

@@ -44,14 +44,8 @@ class Surrogate:
     inverse: np.ndarray  # K^-1, n x n
     length_scales: np.ndarray  # d
     signal: float  # normalised signal variance
-    noise: float  # normalised noise variance
     shift: float  # mean of the training values
     scale: float  # standard deviation of the training values
-
-    @property
-    def noise_variance(self) -> float:
-        """The white-noise variance in y's units: the part no nearby design follows."""
-        return self.noise * self.scale**2
 
     def predict(self, z: np.ndarray) -> tuple[float, float]:
         """Mean and standard deviation at one design z (numpy)."""
@@ -126,7 +120,7 @@ def fit(z: np.ndarray, y: np.ndarray, seed: int = 0) -> Surrogate:
     with warnings.catch_warnings():  # a length scale at its bound: that axis hardly matters
         warnings.simplefilter("ignore", ConvergenceWarning)
         gp.fit(z, y)
-    product, white = gp.kernel_.k1, gp.kernel_.k2
+    product = gp.kernel_.k1
     shift, scale = float(np.mean(y)), float(np.std(y)) or 1.0
     gram = gp.kernel_(z)  # signal * matern(Z, Z) + noise I, in normalised units
     inverse = np.linalg.inv(gram)
@@ -136,7 +130,6 @@ def fit(z: np.ndarray, y: np.ndarray, seed: int = 0) -> Surrogate:
         inverse=inverse,
         length_scales=np.atleast_1d(product.k2.length_scale).astype(float),
         signal=float(product.k1.constant_value),
-        noise=float(white.noise_level),
         shift=shift,
         scale=scale,
     )
