@@ -33,9 +33,8 @@ from optimizer.evaluate import simulate_design
 from optimizer.feasibility import slack
 from optimizer.problem import build_problem
 from optimizer.request import OptimizeRequest
-from optimizer.search import to_y
+from optimizer.search import fit_severities
 from optimizer.solve import design_model_case, optimize
-from optimizer.surrogate import fit
 from sweeps.executors import LocalPool
 
 REQUESTS = sorted((Path(__file__).parent / "requests").glob("contact-*.json"))
@@ -84,14 +83,10 @@ def surrogate_ranking(result, grid: dict, request: OptimizeRequest) -> float | N
     fits it) against the grid's full simulations, over the grid points in contact."""
     model = built_model(design_model_case(request))
     variables = design_variables(request, model, case_parameters(request.case, model))
-    fitted = [e for e in result.evaluations if e.objective_n and e.in_box]  # as the search
-    z = np.array(
-        [
-            [v.unit(x) for v, x in zip(variables, design_vector(variables, e.design), strict=True)]
-            for e in fitted
-        ]
-    )
-    gp = fit(z, np.array([to_y(e.objective_n) for e in fitted]))
+    fitted = [e for e in result.evaluations if e.objective_n is not None and e.in_box]
+    designs = [design_vector(variables, e.design) for e in fitted]
+    z = [[v.unit(x) for v, x in zip(variables, d, strict=True)] for d in designs]
+    gp = fit_severities(np.array(z), np.array([e.objective_n for e in fitted]))  # as the search
     contact = [r for r in grid["points"] if r["severity_n"] > 0]
     if len(contact) < 3:
         return None

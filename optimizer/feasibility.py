@@ -22,14 +22,16 @@ FEASIBLE = 1e-6  # largest scaled constraint violation of a feasible design
 UNMOVED = 1e-6  # a margin that changes less than this over a variable's range is not moved
 
 
-def physical(variables, z: np.ndarray) -> np.ndarray:
+def physical(variables, z):
+    """The physical design of unit coordinates z (numbers, or a CasADi column)."""
+    if isinstance(z, ca.MX):
+        return ca.vertcat(*[v.physical(z[i]) for i, v in enumerate(variables)])
     return np.array([v.physical(zi) for v, zi in zip(variables, z, strict=True)])
 
 
 def sides_at(problem: DesignProblem, x: np.ndarray) -> np.ndarray:
     """Every margin's side at x: +1 natural frequency above its excitation, -1 below."""
-    gaps = problem.modal(x=x)["gaps"].full().ravel()
-    return np.where(gaps >= 0, 1.0, -1.0)
+    return standing(problem, x)[1]
 
 
 def standing(problem: DesignProblem, x: np.ndarray) -> tuple[float, np.ndarray]:
@@ -94,7 +96,7 @@ def most_feasible(problem: DesignProblem, z0: np.ndarray, max_iter: int) -> np.n
     their sides at z0."""
     variables = problem.variables
     z, t = ca.MX.sym("z", len(variables)), ca.MX.sym("t")
-    x = ca.vertcat(*[v.physical(z[i]) for i, v in enumerate(variables)])
+    x = physical(variables, z)
     sides = sides_at(problem, physical(variables, z0))
     g = problem.constraints(x=x, sides=sides)["g"]
     solver = ca.nlpsol(
@@ -147,7 +149,7 @@ def diagnosis(problem: DesignProblem, x: np.ndarray, request) -> dict:
             "constraint": "resonance_margin",
             "mode": m.label,
             "natural_frequency_hz": float(freqs[m.natural]),
-            "excitation": m.excitation if m.factor == 1 else f"{m.excitation} (2 f_n)",
+            "excitation": m.against,
             "margin": float(abs(gaps[worst])),
             "required": cons.resonance_margin,
             "moved_by": movers,

@@ -15,7 +15,7 @@ cover the combinations.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import casadi as ca
 import numpy as np
@@ -79,6 +79,11 @@ class Margin:
     natural: int
     excitation: str  # "vard" or "rotary xk"
     factor: float  # 2 for the parametric margin (f_V against twice a lateral frequency)
+
+    @property
+    def against(self) -> str:
+        """What the natural frequency is held away from, as the result names it."""
+        return self.excitation if self.factor == 1 else f"{self.excitation} (2 f_n)"
 
 
 @dataclass
@@ -194,6 +199,13 @@ def stacked_problem(problems: list[DesignProblem]) -> DesignProblem:
     modal = ca.Function(
         "modal", [x], [ca.vertcat(*[o[k] for o in outs]) for k in names], ["x"], names
     )
+    # each sample's margins index its own block of the stacked frequencies
+    counts = [p.modal.size1_out("frequencies") for p in problems]
+    margins = [
+        replace(m, natural=m.natural + offset)
+        for p, offset in zip(problems, np.cumsum([0, *counts[:-1]]), strict=True)
+        for m in p.margins
+    ]
     sizes = [len(p.margins) for p in problems]
     sides = ca.MX.sym("sides", sum(sizes))
     parts = ca.vertsplit(sides, np.cumsum([0, *sizes]).tolist())
@@ -203,7 +215,7 @@ def stacked_problem(problems: list[DesignProblem]) -> DesignProblem:
     constraints = ca.Function("constraints", [x, sides], [g], ["x", "sides"], ["g"])
     return DesignProblem(
         first.variables,
-        [m for p in problems for m in p.margins],
+        margins,
         modal,
         constraints,
         first.margin,

@@ -85,6 +85,19 @@ class Sample:
         return not floor_n or self.run.bit_force.dynamic_amplitude_n >= floor_n * (1 - FEASIBLE)
 
 
+def fit_severities(z: np.ndarray, severities_n: np.ndarray) -> Surrogate:
+    """The GP of y = log(1 + S / 100 N) over the designs in contact (over all of them
+    while fewer than two are).
+
+    The search only runs while every feasible design touches the wall (a contact-free
+    one ends it), so the trend that matters is the one inside the contact band; the cliff
+    down to zero at the band's edge would bend a stationary kernel's fit of it
+    (bench/ranking.py: Spearman 0.5 with the contact-free designs, 1.0 without)."""
+    touching = severities_n > 0
+    keep = touching if touching.sum() >= 2 else np.ones(len(severities_n), dtype=bool)
+    return fit(z[keep], np.array([to_y(s) for s in severities_n[keep]]))
+
+
 @dataclass
 class Search:
     """The state of one search: problem, samples, IPOPT work, progress reporting."""
@@ -111,7 +124,7 @@ class Search:
             p = ca.MX.sym("p", margins + 1 + parameter_count(self.capacity, d))
             sides, kappa, packed = p[:margins], p[margins], p[margins + 1 :]
             mean, std = expressions(z, packed, self.capacity)
-            x = ca.vertcat(*[v.physical(z[i]) for i, v in enumerate(self.problem.variables)])
+            x = physical(self.problem.variables, z)
             g = self.problem.constraints(x=x, sides=sides)["g"]
             nlp = {"x": z, "p": p, "f": mean - kappa * std, "g": g}
             self._solver = ca.nlpsol("surrogate", "ipopt", nlp, _ipopt_options(self.max_iter))
@@ -160,18 +173,10 @@ class Search:
         return min(feasible, key=lambda s: s.objective_n) if feasible else None
 
     def surrogate(self) -> Surrogate:
-        """The GP of the simulated designs in contact (of all, while fewer than two are).
-
-        The search only runs while every feasible design touches the wall (a contact-free
-        one ends it), so the trend that matters is the one inside the contact band; the
-        cliff down to zero at the band's edge would bend a stationary kernel's fit of it
-        (bench/ranking.py: Spearman 0.5 with the contact-free designs, 1.0 without)."""
         data = [s for s in self.samples if s.objective_n is not None and s.in_box]
-        touching = [s for s in data if s.objective_n > 0]
-        data = touching if len(touching) >= 2 else data
-        z = np.array([s.z for s in data])
-        y = np.array([to_y(s.objective_n) for s in data])
-        return fit(z, y)
+        return fit_severities(
+            np.array([s.z for s in data]), np.array([s.objective_n for s in data])
+        )
 
     def minimise(self, gp: Surrogate, z0: np.ndarray, kappa: float) -> tuple[np.ndarray, float]:
         """IPOPT on mean - kappa std from z0 under the exact constraints (sides at z0)."""

@@ -101,7 +101,7 @@ def margins_at(problem, x: np.ndarray, required: float) -> list[dict]:
         {
             "mode": m.label,
             "natural_frequency_hz": float(freqs[m.natural]),
-            "excitation": m.excitation if m.factor == 1 else f"{m.excitation} (2 f_n)",
+            "excitation": m.against,
             "margin": float(abs(gap)),
             "required": required,
             "satisfied": bool(abs(gap) >= required * (1 - FEASIBLE)),

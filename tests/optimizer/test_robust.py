@@ -81,13 +81,21 @@ def test_every_sample_constraints_are_those_of_its_own_case(setup):
     x = np.array([18.0])
     gaps = stacked.modal(x=x)["gaps"].full().ravel()
     per_sample = np.split(gaps, len(sample.inputs))
+    frequencies = stacked.modal(x=x)["frequencies"].full().ravel()
+    margins = np.split(np.array(stacked.margins, dtype=object), len(sample.inputs))
     docs = sample_cases(req.case, model, variables, sample, x)
-    for doc, own in zip(docs, per_sample, strict=True):
+    for doc, own, own_margins in zip(docs, per_sample, margins, strict=True):
         case = Case.model_validate(doc)
         direct = build_problem(model, req, case_parameters(case, model), variables)
         at_its_own = [variables[0].baseline]  # p = p0 of that case: no further move
-        expected = direct.modal(x=at_its_own)["gaps"].full().ravel()
-        np.testing.assert_allclose(own, expected, rtol=1e-9)
+        modal = direct.modal(x=at_its_own)
+        np.testing.assert_allclose(own, modal["gaps"].full().ravel(), rtol=1e-9)
+        # each stacked margin names its own sample's natural frequency
+        direct_frequencies = modal["frequencies"].full().ravel()
+        for stacked_margin, m in zip(own_margins, direct.margins, strict=True):
+            assert frequencies[stacked_margin.natural] == pytest.approx(
+                direct_frequencies[m.natural], rel=1e-9
+            )
 
 
 def _fresh_p90(req: OptimizeRequest, result, fresh_seed: int, pool) -> float:
