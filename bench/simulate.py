@@ -1,22 +1,40 @@
-"""Benchmark of `bha simulate`: symbolic build versus integration (10 s simulated).
+"""Benchmark of `bha simulate`: interpreted against compiled model, side by side (10 s simulated).
 
-Run: .venv/bin/python -m bench.simulate  (prints a table; --repeat N for more runs)
+In this process: the symbolic build, the one-time compile, and the best of `--repeat`
+warm simulations per case and model. Then the whole `bha simulate` process of the shared
+case: interpreted (BHA_COMPILE=off), on a warm compiled cache, and as a new structure
+(an empty cache: the build, the compile and the simulation in one run).
+
+Run: .venv/bin/python -m bench.simulate  (prints two tables; --repeat N for more runs)
 """
 
 from __future__ import annotations
 
 import argparse
+import os
+import subprocess
+import sys
+import tempfile
 import time
+from pathlib import Path
 
+from model import build
 from model.analysis import run_simulation
-from model.build import built_model
 from model.examples import example_case, with_simulation
 
+ROOT = Path(__file__).resolve().parents[1]
+CASE = ROOT / "examples" / "cases" / "vertical-12in-vard.json"
 
-def _row(label: str, case, repeat: int) -> str:
+
+def _row(label: str, case, mode: str, repeat: int) -> str:
+    os.environ["BHA_COMPILE"] = mode
+    build._BUILT.clear()  # a model of its own per mode
     start = time.perf_counter()
-    built_model(case)  # first use builds the symbolic model (cached afterwards)
-    build = time.perf_counter() - start
+    model = build.built_model(case)
+    built = time.perf_counter() - start
+    start = time.perf_counter()
+    model.compiled_residual()  # BHA_COMPILE=wait: compiles (or loads) here
+    compile_s = time.perf_counter() - start
     best = None
     for _ in range(repeat):
         start = time.perf_counter()
@@ -26,31 +44,56 @@ def _row(label: str, case, repeat: int) -> str:
             best = (total, result)
     total, result = best
     s = result.stats
+    kind = "compiled" if s["compiled"] else "interpreted"
     return (
-        f"| {label} | {s['generalized_coordinates']} | {build:.2f} | {s['reduce_s']:.3f} | "
-        f"{s['integrate_s']:.2f} | {s['steps']} | {s['residual_evaluations']} | {total:.2f} | "
-        f"{result.contact_severity_n:.0f} |"
+        f"| {label} | {kind} | {s['generalized_coordinates']} | {built:.2f} | "
+        f"{compile_s:.2f} | {s['integrate_s']:.3f} | {s['steps']} | {total:.3f} | "
+        f"{result.contact_severity_n:.1f} |"
     )
+
+
+def _process_s(env: dict, repeat: int) -> float:
+    """Best wall time of a whole `bha simulate` process of the shared case."""
+    best = float("inf")
+    with tempfile.TemporaryDirectory() as tmp:
+        for _ in range(repeat):
+            start = time.perf_counter()
+            subprocess.run(
+                [sys.executable, "-m", "service.cli", "simulate", str(CASE), "-o", f"{tmp}/r.json"],
+                check=True,
+                env={**os.environ, **env},
+                cwd=ROOT,
+            )
+            best = min(best, time.perf_counter() - start)
+    return best
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--repeat", type=int, default=3)
     args = parser.parse_args()
-    case = example_case()
-    print(
-        "| case | coordinates | build s | reduce s | integrate s | steps | residuals | "
-        "simulate s (warm) | severity N |"
-    )
-    print("|---|---|---|---|---|---|---|---|---|")
-    print(_row("reference, defaults", case, args.repeat))
-    print(
-        _row(
-            "reference, 4 + 4 modes",
-            with_simulation(case, axial_modes=4, lateral_modes=4),
-            args.repeat,
+    with tempfile.TemporaryDirectory() as cache:
+        os.environ["BHA_CACHE_DIR"] = cache
+        case = example_case()
+        small = with_simulation(case, axial_modes=4, lateral_modes=4)
+        print(
+            "| case | model | coordinates | build s | compile s | integrate s | steps | "
+            "simulate s (warm) | severity N |"
         )
-    )
+        print("|---|---|---|---|---|---|---|---|---|")
+        for label, c in (("reference, defaults (8 + 16)", case), ("reference, 4 + 4", small)):
+            for mode in ("off", "wait"):
+                print(_row(label, c, mode, args.repeat), flush=True)
+        print("\n| `bha simulate` process, shared case | wall s |\n|---|---|")
+        interpreted = _process_s({"BHA_COMPILE": "off"}, args.repeat)
+        print(f"| interpreted (BHA_COMPILE=off) | {interpreted:.2f} |", flush=True)
+        warm = _process_s({"BHA_COMPILE": "background"}, args.repeat)  # the entry is cached
+        print(f"| compiled, warm cache | {warm:.2f} |", flush=True)
+    fresh = []
+    for _ in range(args.repeat):
+        with tempfile.TemporaryDirectory() as empty:
+            fresh.append(_process_s({"BHA_COMPILE": "background", "BHA_CACHE_DIR": empty}, 1))
+    print(f"| new structure (empty cache: build, compile, simulate) | {min(fresh):.2f} |")
 
 
 if __name__ == "__main__":

@@ -114,8 +114,11 @@ def run_modes(case) -> ModesResult:
     )
 
 
-def run_simulation(case, with_series: bool = False):
+def run_simulation(case, with_series: bool = False, detail: bool = True):
     """Simulate a case; returns (SimulationResult, full-rate series dict or None).
+
+    `detail=False` is the summary a sweep point keeps: no spectral peaks, report series or
+    mode shapes (empty), a third of the cost beyond the integration.
 
     The integration runs on one BLAS thread: a response with wellbore impacts is chaotic,
     and a summation order that changes with the thread count moves its severity by
@@ -132,6 +135,7 @@ def run_simulation(case, with_series: bool = False):
             sim.relative_tolerance,
             sim.absolute_tolerance,
             max_steps=sim.max_steps_per_sample,
+            prepared=(data, reduced),
         )
     freqs = outputs.natural_frequencies(eq, data)
     vard_hz = _vard_hz(case)
@@ -153,7 +157,9 @@ def run_simulation(case, with_series: bool = False):
             eq, traj.time_s, obs["radius"], obs["force"], supports, start
         )
         response = {
-            "spectral_peaks_hz": outputs.spectral_peaks(eq, traj.time_s, traj.q, start),
+            "spectral_peaks_hz": outputs.spectral_peaks(eq, traj.time_s, traj.q, start)
+            if detail
+            else {},
             "contact": contact,
             "contact_severity_n": float(sum(c.mean_force_n for c in contact)),
             "bit_force": outputs.bit_force(
@@ -168,7 +174,9 @@ def run_simulation(case, with_series: bool = False):
                 station_heights(model, p),
                 len(supports) - 1,
                 start,
-            ),
+            )
+            if detail
+            else None,
         }
     result = SimulationResult(
         success=traj.success,
@@ -178,7 +186,7 @@ def run_simulation(case, with_series: bool = False):
         input=case.model_dump(mode="json"),
         natural_frequencies_hz=freqs,
         critical_weight_on_bit_n=critical,
-        mode_shapes=mode_shapes(model, p, reduced),
+        mode_shapes=mode_shapes(model, p, reduced) if detail else ModeShapes([], [], [], []),
         **response,
         resonance=outputs.resonance(
             freqs, case.resonance, case.operation.rotary_speed_rpm, vard_hz
@@ -186,6 +194,7 @@ def run_simulation(case, with_series: bool = False):
         stats={
             **stats,
             "integrate_s": traj.wall_time_s,
+            "compiled": traj.compiled,
             "steps": traj.steps,
             "residual_evaluations": traj.rhs_evaluations,
             "samples": len(traj.time_s),

@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 import casadi as ca
 import numpy as np
 
+from model import compiled
 from model.equations import Equations, build_equations
 from model.layout import Layout, build_layout
 from model.parameters import case_values, pack, unpack
@@ -42,24 +43,36 @@ class BuiltModel:
         return self.equations.pack_symbolic(reduced, operation), reduced
 
     integrators: dict = field(default_factory=dict, compare=False, repr=False)
+    residual: dict = field(default_factory=dict, compare=False, repr=False)
+
+    def compiled_residual(self) -> ca.Function | None:
+        """The compiled residual once it is ready (model.compiled); None until then."""
+        if "compiled" not in self.residual:  # started at the first integration
+            self.residual["compiled"] = compiled.compiled_residual(self.equations.dae)
+        entry = self.residual["compiled"]
+        return None if entry is None else entry.ready()
 
     def integrator(
-        self, duration_s: float, samples: int, rtol: float, atol: float, max_steps: int = 200_000
-    ) -> ca.Function:
-        """IDAS integrator over an output grid of `samples` points in [0, duration_s] (cached)."""
-        key = (duration_s, samples, rtol, atol, max_steps)
-        if key in self.integrators:
-            return self.integrators[key]
-        opts = {
-            "abstol": atol,
-            "reltol": rtol,
-            "max_num_steps": max_steps,
-        }
-        grid = list(np.linspace(0.0, duration_s, samples))
-        self.integrators[key] = ca.integrator(
-            "drillstring", "idas", self.equations.dae, 0.0, grid, opts
-        )
-        return self.integrators[key]
+        self,
+        duration_s: float,
+        samples: int,
+        rtol: float,
+        atol: float,
+        max_steps: int = 200_000,
+        sensitivities: bool = False,
+    ) -> tuple[ca.Function, bool]:
+        """IDAS integrator over an output grid of `samples` points in [0, duration_s] (cached),
+        and whether it runs the compiled residual. The compiled residual has no derivative
+        with respect to the data: `sensitivities=True` (derivatives of the response with
+        respect to parameters) gets the interpreted one."""
+        function = None if sensitivities else self.compiled_residual()
+        key = (duration_s, samples, rtol, atol, max_steps, function is not None)
+        if key not in self.integrators:
+            opts = {"abstol": atol, "reltol": rtol, "max_num_steps": max_steps}
+            grid = list(np.linspace(0.0, duration_s, samples))
+            dae = self.equations.dae if function is None else function
+            self.integrators[key] = ca.integrator("drillstring", "idas", dae, 0.0, grid, opts)
+        return self.integrators[key], function is not None
 
 
 def resolution_of(case, layout: Layout) -> Resolution:

@@ -1,4 +1,4 @@
-"""Lagrange's equations of the reduced model, derived by CasADi from the energies.
+"""Lagrange's equations of the reduced model, from its energies.
 
 Generalized coordinates q = [a; b; c]: axial modal coordinates a (eigenmodes, then the
 VARD correction mode), lateral modal coordinates b (plane v) and c (plane w), with
@@ -19,9 +19,12 @@ shortening is carried to the rest of the string by its axial correction mode.
   D = 1/2 a_t' Ca a_t + 1/2 b_t' Cl b_t + 1/2 c_t' Cl c_t   (mud and shock-sub dashpot)
 
 and the generalized forces of the VARD force, the rotating mass eccentricity and the
-Hertzian wellbore contact at the stations. CasADi differentiates the energies into the
-residual `d/dt dT/dq_t - dT/dq + dV/dq + dD/dq_t - Q = M q_tt - f`; IDAS integrates
-`q_tt = M^-1 f` (M is the constant modal mass, its inverse part of the data).
+Hertzian wellbore contact at the stations. T is free of q and M constant, so Lagrange's
+equations are M q_tt = f with f = -dV/dq - dD/dq_t + Q: written out by hand in
+`_acceleration` (one pass of dense products, the cost of every IDAS residual), checked
+against CasADi's derivatives of T and V in the tests; IDAS integrates q_tt = M^-1 f (M^-1
+from the reduction, part of the data). T and V also give the energy and the linearized
+stiffness and mass (natural frequencies).
 """
 
 from __future__ import annotations
@@ -34,8 +37,8 @@ import numpy as np
 from model.contact import hertz_force, radial_displacement
 from model.layout import Layout, quadrature_points
 
-# MX, not SX: the residual is a few dense matrix products (BLAS) instead of ~40k scalar
-# nodes, about 3x faster per IDAS step (bench/simulate.py).
+# MX, not SX: the residual is a few dense matrix products instead of ~40k scalar nodes,
+# about 3x faster per IDAS step interpreted, and C of seconds to compile (model/compiled.py).
 SYM = ca.MX
 
 
@@ -60,6 +63,7 @@ class Equations:
     def pack(self, reduced: dict, operation: dict) -> np.ndarray:
         """Packed data vector from reduced-model arrays and operating values."""
         merged = {**reduced, **operation}
+        merged.update({k: np.asarray(merged[v]).T for k, v in TRANSPOSED.items()})
         return np.concatenate(
             [np.asarray(merged[k], dtype=float).reshape(-1, order="F") for k in self.data_names]
         )
@@ -67,8 +71,16 @@ class Equations:
     def pack_symbolic(self, reduced: dict, operation: dict):
         """The same packing for CasADi expressions (the optimizer's path)."""
         merged = {**reduced, **operation}
+        merged.update({k: merged[v].T for k, v in TRANSPOSED.items()})
         return ca.vertcat(*[ca.vec(merged[k]) for k in self.data_names])
 
+
+# Shape matrices also stored transposed, so that every product in the residual has its
+# long dimension in rows (a contiguous, vectorizable loop in the compiled C).
+TRANSPOSED = {
+    "lateral_slopes_t": "lateral_slopes",
+    "lateral_station_shapes_t": "lateral_station_shapes",
+}
 
 OPERATION_NAMES = (
     "torque_on_bit_n_m",
@@ -105,6 +117,8 @@ def build_equations(
     ]
     n_st = len(layout.stations)
     shapes = {k: reduced_shapes[k] for k in names}
+    shapes.update({k: reduced_shapes[v][::-1] for k, v in TRANSPOSED.items()})
+    names += list(TRANSPOSED)
     shapes.update({k: (1, 1) for k in OPERATION_NAMES})
     shapes["hertz_stiffness_n_m1_5"] = (n_st, 1)
     names += list(OPERATION_NAMES)
@@ -117,7 +131,7 @@ def build_equations(
     for g, (span, *_) in enumerate(points):
         span_sum[span, g] = 1.0
     nq = na + 2 * nl
-    q, qd, acc = SYM.sym("q", nq), SYM.sym("qd", nq), SYM.sym("acc", nq)
+    q, qd = SYM.sym("q", nq), SYM.sym("qd", nq)
     t = SYM.sym("t")
     a, b, c = q[:na], q[na : na + nl], q[na + nl :]
     ad, bd, cd = qd[:na], qd[na : na + nl], qd[na + nl :]
@@ -138,48 +152,8 @@ def build_equations(
         + 0.5 * d["torque_on_bit_n_m"] * ca.bilin(d["lateral_torque"], b, c)
         + ca.sum1((stretch * foreshortening + foreshortening**2 / 2) / d["span_compliance"])
     )
-    dissipation = 0.5 * (
-        ca.bilin(d["axial_damping"], ad, ad)
-        + ca.bilin(d["lateral_damping"], bd, bd)
-        + ca.bilin(d["lateral_damping"], cd, cd)
-    )
-
-    omega = 2 * np.pi * d["rotary_speed_rpm"] / 60
-    clearance = np.array([st.clearance_m for st in layout.stations])
-    v_st = ca.mtimes(d["lateral_station_shapes"].T, b)
-    w_st = ca.mtimes(d["lateral_station_shapes"].T, c)
-    radius = radial_displacement(v_st, w_st)
-    contact = hertz_force(radius, clearance, d["hertz_stiffness_n_m1_5"], ca.if_else, ca.fmax)
-    shapes_st = d["lateral_station_shapes"]
-    wall = contact / radius
-    generalized = ca.vertcat(
-        d["vard_force_amplitude_n"]
-        * ca.sin(2 * np.pi * d["vard_frequency_hz"] * t)
-        * d["axial_vard"],
-        omega**2 * ca.cos(omega * t) * d["lateral_eccentric_load"]
-        - ca.mtimes(shapes_st, wall * v_st),
-        omega**2 * ca.sin(omega * t) * d["lateral_eccentric_load"]
-        - ca.mtimes(shapes_st, wall * w_st),
-    )
-
-    # Lagrange: d/dt(dT/dqd) = (d2T/dqd dqd) qdd + (d2T/dqd dq) qd, with T free of q here
-    dT_dqd = ca.gradient(kinetic, qd)
-    residual = (
-        ca.mtimes(ca.jacobian(dT_dqd, qd), acc)
-        + ca.mtimes(ca.jacobian(dT_dqd, q), qd)
-        - ca.gradient(kinetic, q)
-        + ca.gradient(potential, q)
-        + ca.gradient(dissipation, qd)
-        - generalized
-    )
-    # The residual is M acc - f with M the constant modal mass: integrate qdd = M^-1 f,
-    # with M^-1 from the reduction (block diagonal: axial, v plane, w plane).
-    inverse = ca.diagcat(
-        d["axial_mass_inverse"], d["lateral_mass_inverse"], d["lateral_mass_inverse"]
-    )
-    force = -ca.substitute(residual, acc, ca.DM.zeros(nq))
+    ode = ca.vertcat(qd, _acceleration(layout, d, span_sum, q, qd, t, na, nl))
     x = ca.vertcat(q, qd)
-    ode = ca.vertcat(qd, ca.mtimes(inverse, force))
     dae = {"x": x, "p": data, "t": t, "ode": ode}
     q0 = ca.DM.zeros(q.shape[0])
     stiffness = ca.substitute(ca.hessian(potential, q)[0], q, q0)
@@ -190,10 +164,66 @@ def build_equations(
         axial_count=na,
         lateral_count=nl,
         station_span=np.array([st.span for st in layout.stations]),
-        clearance_m=clearance,
+        clearance_m=np.array([st.clearance_m for st in layout.stations]),
         dae=dae,
         energy=ca.Function(
             "energy", [q, qd, data], [kinetic + potential], ["q", "qd", "data"], ["e"]
         ),
         linear=ca.Function("linear", [data], [stiffness, mass], ["data"], ["stiffness", "mass"]),
     )
+
+
+def _acceleration(layout: Layout, d: dict, span_sum: np.ndarray, q, qd, t, na: int, nl: int):
+    """q_tt = M^-1 f: the generalized forces of MODEL.md written out, not differentiated.
+
+    f = -dV/dq - dD/dq_t + Q of the energies above (a test checks them against CasADi's
+    derivatives of those energies). The two lateral planes share every matrix, so they
+    are carried as one n x 2 block B = [b c]; the shape matrices come in the data also
+    transposed, so no matrix is transposed at run time.
+    """
+    a, ad = q[:na], qd[:na]
+    lat = ca.horzcat(q[na : na + nl], q[na + nl :])  # B = [b c]
+    lat_d = ca.horzcat(qd[na : na + nl], qd[na + nl :])
+    slopes = ca.mtimes(d["lateral_slopes_t"], lat)  # points x 2: v_s and w_s
+    weighted = d["slope_weights"] * ca.sum2(slopes**2) / 2
+    span_sum = ca.sparsify(ca.DM(span_sum))
+    foreshortening = ca.mtimes(span_sum, weighted)  # F_j
+    stretch = ca.mtimes(d["axial_span_stretch"].T, a)  # s_j
+    span_force = (stretch + foreshortening) / d["span_compliance"]  # N_j
+    point_force = ca.mtimes(span_sum.T, span_force) * d["slope_weights"]
+    coupling = ca.mtimes(d["lateral_slopes"], slopes * ca.repmat(point_force, 1, 2))
+
+    station = ca.mtimes(d["lateral_station_shapes_t"], lat)  # stations x 2: v, w
+    clearance = np.array([st.clearance_m for st in layout.stations])
+    radius = radial_displacement(station[:, 0], station[:, 1], ca.sqrt)
+    contact = hertz_force(
+        radius, clearance, d["hertz_stiffness_n_m1_5"], ca.if_else, ca.fmax, ca.sqrt
+    )
+    wall = ca.repmat(contact / radius, 1, 2) * station
+    wall_force = ca.mtimes(d["lateral_station_shapes"], wall)
+
+    torque = d["torque_on_bit_n_m"] / 2
+    g = d["lateral_torque"]
+    twist = ca.horzcat(ca.mtimes(g, lat[:, 1]), ca.mtimes(lat[:, 0].T, g).T)
+    omega = 2 * np.pi * d["rotary_speed_rpm"] / 60
+    forcing = omega**2 * ca.mtimes(
+        d["lateral_eccentric_load"], ca.horzcat(ca.cos(omega * t), ca.sin(omega * t))
+    )
+    lateral = (
+        forcing
+        - ca.mtimes(d["lateral_stiffness"], lat)
+        - ca.mtimes(d["lateral_damping"], lat_d)
+        - torque * twist
+        - coupling
+        - wall_force
+    )
+    vard = d["vard_force_amplitude_n"] * ca.sin(2 * np.pi * d["vard_frequency_hz"] * t)
+    axial = (
+        vard * d["axial_vard"]
+        - ca.mtimes(d["axial_stiffness"], a)
+        - ca.mtimes(d["axial_damping"], ad)
+        - ca.mtimes(d["axial_span_stretch"], foreshortening / d["span_compliance"])
+    )
+    axial_acc = ca.mtimes(d["axial_mass_inverse"], axial)
+    lateral_acc = ca.mtimes(d["lateral_mass_inverse"], lateral)
+    return ca.vertcat(axial_acc, lateral_acc[:, 0], lateral_acc[:, 1])

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import scipy.fft
 import scipy.linalg
 import scipy.signal
 
@@ -38,11 +39,13 @@ def analysis_window(time_s: np.ndarray, start_s: float) -> np.ndarray:
 
 
 def _peaks(signal: np.ndarray, dt: float, count: int = 3) -> list[float]:
-    """Frequencies (Hz) of the largest FFT peaks of a signal (Hann window, zero padding)."""
+    """Frequencies (Hz) of the largest FFT peaks of a signal (Hann window, zero padding to
+    at least 8 times its length, at a length of small prime factors: a window of 5001
+    samples padded to 40008 = 24 x 1667 took 3 ms an FFT, 135 of them a simulation)."""
     x = signal - signal.mean()
     if not np.any(x):
         return []
-    n = 8 * len(x)
+    n = scipy.fft.next_fast_len(8 * len(x), real=True)
     spec = np.abs(np.fft.rfft(x * np.hanning(len(x)), n))
     freq = np.fft.rfftfreq(n, dt)
     idx, _ = scipy.signal.find_peaks(spec, height=0.1 * spec.max())

@@ -23,6 +23,7 @@ class Trajectory:
     steps: int
     rhs_evaluations: int
     wall_time_s: float
+    compiled: bool  # the residual ran as compiled C (model.compiled)
 
 
 def initial_state(model: BuiltModel, p: np.ndarray, reduced: dict) -> np.ndarray:
@@ -44,13 +45,19 @@ def integrate(
     atol: float,
     x0: np.ndarray | None = None,
     max_steps: int = 200_000,
+    prepared: tuple[np.ndarray, dict] | None = None,
 ):
-    """Integrate from the static state; returns (Trajectory, packed data, reduced model)."""
-    data, reduced = model.data(p)
+    """Integrate from the static state; returns (Trajectory, packed data, reduced model).
+
+    `prepared`: the (data, reduced) of p when the caller has them (model.data(p)).
+    """
+    data, reduced = model.data(p) if prepared is None else prepared
     if x0 is None:
         x0 = initial_state(model, p, reduced)
     samples = int(round(duration_s * rate_hz)) + 1
-    integrator = model.integrator(float(duration_s), samples, float(rtol), float(atol), max_steps)
+    integrator, compiled = model.integrator(
+        float(duration_s), samples, float(rtol), float(atol), max_steps
+    )
     n = model.equations.coordinate_count
     start = time.perf_counter()
     try:
@@ -71,5 +78,6 @@ def integrate(
         steps=int(stats.get("nsteps", 0)),
         rhs_evaluations=int(stats.get("nfevals", 0)),
         wall_time_s=wall,
+        compiled=compiled,
     )
     return traj, data, reduced

@@ -82,6 +82,13 @@ def main(argv: list[str] | None = None) -> int:
         return _serve(args)
     if args.command == "report":
         return _report(args)
+    from model.compiled import CompileSettingError, compile_mode
+
+    try:
+        compile_mode()
+    except CompileSettingError as exc:
+        sys.stderr.write(f"bha: {exc}\n")
+        return EXIT_INPUT
     from model.analysis import run_modes, run_simulation  # heavy imports after parsing
 
     if args.command == "optimize":

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import os
 from functools import lru_cache
-from typing import Annotated
+from typing import Annotated, Literal
 
 from pydantic import Field, ValidationError, field_validator
 from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
@@ -46,6 +46,15 @@ class Settings(BaseSettings):
     poll_interval_s: float = Field(0.5, gt=0, description="worker queue and cancel poll, s")
     heartbeat_timeout_s: float = Field(
         30.0, gt=0, description="a running job whose worker is silent this long is re-queued, s"
+    )
+
+    compile: Literal["background", "wait", "off"] = Field(
+        "background",
+        description="compiled model per structure (model/compiled.py): compile in the "
+        "background while the first requests run interpreted, wait for it, or off",
+    )
+    cache_dir: str = Field(
+        "", description="compiled-model cache directory (default: the user's cache directory)"
     )
 
     @field_validator("api_tokens", "cors_origins", mode="before")

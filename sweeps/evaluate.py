@@ -15,37 +15,39 @@ def evaluate(case: dict, inputs: dict[str, float]) -> dict:
     (e.g. a WOB that buckles) says why.
 
     One BLAS thread, so a point gives the same numbers in every process and executor; the
-    built model is the process's cached one (model/build.py): built once per worker.
+    built model is the process's cached one (model/build.py): built once per worker. The
+    simulation is the summary one (no spectra, report series or mode shapes).
     """
     with threadpool_limits(limits=1):
         try:
-            result, _ = run_simulation(parse_case(point_case(case, inputs)))
+            case_model = parse_case(point_case(case, inputs))
+            result, _ = run_simulation(case_model, detail=False)
         except CaseError as exc:
             return {"inputs": inputs, "success": False, "status": "invalid", "error": str(exc)}
-    doc = result.to_dict()
-    modes = doc["input"]["resonance"]["modes"]
-    frequencies = doc["natural_frequencies_hz"]
+    modes = case_model.resonance.modes
+    binding = result.resonance.binding
+    frequencies = result.natural_frequencies_hz
     return {
         "inputs": inputs,
-        "success": doc["success"],
-        "status": doc["status"],
-        "error": None if doc["success"] else doc["message"],
-        "contact_severity_n": doc["contact_severity_n"],
+        "success": result.success,
+        "status": result.status,
+        "error": None if result.success else result.message,
+        "contact_severity_n": result.contact_severity_n,
         "contact": [
             {
-                "span": c["span"],
-                "mean_force_n": c["mean_force_n"],
-                "peak_force_n": c["peak_force_n"],
-                "contact_time_fraction": c["contact_time_fraction"],
+                "span": c.span,
+                "mean_force_n": c.mean_force_n,
+                "peak_force_n": c.peak_force_n,
+                "contact_time_fraction": c.contact_time_fraction,
             }
-            for c in doc["contact"]
+            for c in result.contact
         ],
-        "bit_force": doc["bit_force"],
+        "bit_force": None if result.bit_force is None else result.bit_force.to_dict(),
         "natural_frequencies_hz": {  # the modes the resonance check covers
-            "axial": frequencies["axial"][:modes],
-            "lateral": frequencies["lateral"][0::2][:modes],  # listed once per plane
+            "axial": frequencies.axial[:modes],
+            "lateral": frequencies.lateral[0::2][:modes],  # listed once per plane
         },
-        "resonance_satisfied": doc["resonance"]["satisfied"],
-        "binding_margin": doc["resonance"]["binding"],
-        "build_s": doc["stats"]["build_s"],
+        "resonance_satisfied": result.resonance.satisfied,
+        "binding_margin": None if binding is None else binding.to_dict(),
+        "build_s": result.stats["build_s"],
     }

@@ -63,7 +63,7 @@ def test_response_derivative_through_idas(setup):
     values = unpack(model.layout, p0)
     eq = model.equations
     dp = _stabilizer_move(model, 2)
-    integrator = model.integrator(0.5, 2, 1e-9, 1e-9)
+    integrator, _ = model.integrator(0.5, 2, 1e-9, 1e-9, sensitivities=True)
     guesses = model.reducer.guesses(p0)
     p = ca.MX.sym("p", p0.size)
     data, reduced = model.symbolic_data(p, guesses)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+import scipy.linalg
 
 from model.build import built_model, case_parameters
 from model.examples import example_case
@@ -98,3 +99,42 @@ def test_planes_are_identical_without_torque(torque):
     stiffness = eq.linear(data=data)["stiffness"].full()
     vv, ww = stiffness[na : na + nl, na : na + nl], stiffness[na + nl :, na + nl :]
     np.testing.assert_array_equal(vv, ww)
+
+
+def test_written_out_forces_are_the_derivatives_of_the_energies():
+    """M q_tt = -d(V + V_contact)/dq - C q_t: the hand-written forces against CasADi's AD.
+
+    V from the energy function (T + V at q_t = 0), the Hertz potential 2/5 k_H delta^(5/2)
+    per station written here from the contact law; C the reduced damping. At states in
+    and out of contact, with torque on the bit (no VARD or eccentric forcing at t = 0).
+    """
+    import casadi as ca
+
+    model, p = _model_and_parameters(vard_force_amplitude_n=0.0, rotary_speed_rpm=0.0)
+    eq = model.equations
+    data, reduced = model.data(p)
+    na, nl, n = eq.axial_count, eq.lateral_count, eq.coordinate_count
+    ode = ca.Function("ode", [eq.dae["x"], eq.dae["p"], eq.dae["t"]], [eq.dae["ode"]])
+    hertz = unpack(model.layout, p)["hertz_stiffness_n_m1_5"]
+    q = ca.MX.sym("q", n)
+    shapes = reduced["lateral_station_shapes"]
+    radius = ca.sqrt(
+        ca.mtimes(shapes.T, q[na : na + nl]) ** 2 + ca.mtimes(shapes.T, q[na + nl :]) ** 2 + 1e-14
+    )
+    delta = ca.fmax(radius - eq.clearance_m, 0)
+    contact = ca.sum1(0.4 * hertz * delta**2.5)
+    potential = eq.energy(q, ca.DM.zeros(n), data) + contact
+    force = ca.Function("force", [q], [-ca.gradient(potential, q)])
+    mass = eq.linear(data=data)["mass"].full()
+    damping = scipy.linalg.block_diag(
+        reduced["axial_damping"], reduced["lateral_damping"], reduced["lateral_damping"]
+    )
+    rng = np.random.default_rng(3)
+    for scale in (0.2, 3.0):  # out of contact; then most stations well into it
+        qs = np.concatenate([0.01 * rng.standard_normal(na), scale * rng.standard_normal(2 * nl)])
+        qds = rng.standard_normal(n)
+        r = np.hypot(shapes.T @ qs[na : na + nl], shapes.T @ qs[na + nl :])
+        assert (r > eq.clearance_m).any() == (scale > 1)
+        acc = ode(np.concatenate([qs, qds]), data, 0.0).full().ravel()[n:]
+        expected = force(qs).full().ravel() - damping @ qds
+        np.testing.assert_allclose(mass @ acc, expected, rtol=0, atol=1e-9 * np.abs(expected).max())
