@@ -11,6 +11,7 @@ Run: .venv/bin/python -m bench.simulate  (prints two tables; --repeat N for more
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import subprocess
 import sys
@@ -52,8 +53,9 @@ def _row(label: str, case, mode: str, repeat: int) -> str:
     )
 
 
-def _process_s(env: dict, repeat: int) -> float:
-    """Best wall time of a whole `bha simulate` process of the shared case."""
+def _process_s(env: dict, repeat: int) -> tuple[float, bool]:
+    """Best wall time of a whole `bha simulate` process of the shared case, and whether
+    its simulation ran compiled."""
     best = float("inf")
     with tempfile.TemporaryDirectory() as tmp:
         for _ in range(repeat):
@@ -65,7 +67,8 @@ def _process_s(env: dict, repeat: int) -> float:
                 cwd=ROOT,
             )
             best = min(best, time.perf_counter() - start)
-    return best
+            compiled = json.loads(Path(tmp, "r.json").read_text())["stats"]["compiled"]
+    return best, compiled
 
 
 def main() -> None:
@@ -84,16 +87,20 @@ def main() -> None:
         for label, c in (("reference, defaults (8 + 16)", case), ("reference, 4 + 4", small)):
             for mode in ("off", "wait"):
                 print(_row(label, c, mode, args.repeat), flush=True)
-        print("\n| `bha simulate` process, shared case | wall s |\n|---|---|")
+        print("\n| `bha simulate` process, shared case | wall s | ran compiled |\n|---|---|---|")
         interpreted = _process_s({"BHA_COMPILE": "off"}, args.repeat)
-        print(f"| interpreted (BHA_COMPILE=off) | {interpreted:.2f} |", flush=True)
+        print("| interpreted (BHA_COMPILE=off) | {:.2f} | {} |".format(*interpreted), flush=True)
         warm = _process_s({"BHA_COMPILE": "background"}, args.repeat)  # the entry is cached
-        print(f"| compiled, warm cache | {warm:.2f} |", flush=True)
+        print("| compiled, warm cache | {:.2f} | {} |".format(*warm), flush=True)
     fresh = []
     for _ in range(args.repeat):
         with tempfile.TemporaryDirectory() as empty:
-            fresh.append(_process_s({"BHA_COMPILE": "background", "BHA_CACHE_DIR": empty}, 1))
-    print(f"| new structure (empty cache: build, compile, simulate) | {min(fresh):.2f} |")
+            fresh.append(_process_s({"BHA_COMPILE": "wait", "BHA_CACHE_DIR": empty}, 1))
+    print(
+        "| new structure (empty cache: build, compile, simulate) | {:.2f} | {} |".format(
+            *min(fresh)
+        )
+    )
 
 
 if __name__ == "__main__":

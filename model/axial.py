@@ -13,25 +13,38 @@ import casadi as ca
 from model.layout import Layout
 
 
-def _add(mat, i: int, j: int, value):
-    if i >= 0 and j >= 0:
-        mat[i, j] = mat[i, j] + value
+class _Assembly:
+    """Entries of a symbolic sparse matrix, summed per (row, column) in the order added
+    (the same sums as adding into the matrix, without re-indexing it at every entry)."""
 
+    def __init__(self, n: int):
+        self.n = n
+        self.entries: dict[tuple[int, int], object] = {}
 
-def _add_link(mat, i: int, j: int, value):
-    """Add value * [[1, -1], [-1, 1]] between dofs i, j (-1 = fixed)."""
-    _add(mat, i, i, value)
-    _add(mat, j, j, value)
-    _add(mat, i, j, -value)
-    _add(mat, j, i, -value)
+    def add(self, i: int, j: int, value) -> None:
+        if i >= 0 and j >= 0:
+            old = self.entries.get((i, j))
+            self.entries[(i, j)] = value if old is None else old + value
 
+    def link(self, i: int, j: int, value) -> None:
+        """Add value * [[1, -1], [-1, 1]] between dofs i, j (-1 = fixed)."""
+        self.add(i, i, value)
+        self.add(j, j, value)
+        self.add(i, j, -value)
+        self.add(j, i, -value)
 
-def _add_consistent(mat, i: int, j: int, value):
-    """Add value / 6 * [[2, 1], [1, 2]] between dofs i, j (consistent line integral)."""
-    _add(mat, i, i, value / 3)
-    _add(mat, j, j, value / 3)
-    _add(mat, i, j, value / 6)
-    _add(mat, j, i, value / 6)
+    def consistent(self, i: int, j: int, value) -> None:
+        """Add value / 6 * [[2, 1], [1, 2]] between dofs i, j (consistent line integral)."""
+        self.add(i, i, value / 3)
+        self.add(j, j, value / 3)
+        self.add(i, j, value / 6)
+        self.add(j, i, value / 6)
+
+    def matrix(self) -> ca.SX:
+        rows, cols = zip(*self.entries, strict=True)
+        return ca.SX.triplet(
+            list(rows), list(cols), ca.vertcat(*self.entries.values()), self.n, self.n
+        )
 
 
 def fe_matrices(layout: Layout, p: dict) -> dict:
@@ -42,21 +55,19 @@ def fe_matrices(layout: Layout, p: dict) -> dict:
     """
     n = layout.axial_dofs
     lengths = p["lengths_m"]
-    k = ca.SX(ca.Sparsity(n, n))
-    m = ca.SX(ca.Sparsity(n, n))
-    c = ca.SX(ca.Sparsity(n, n))
+    k, m, c = _Assembly(n), _Assembly(n), _Assembly(n)
     for e in layout.axial_elements:
         sec = layout.sections[e.component]
         h = lengths[e.component] / e.count
-        _add_link(k, e.left, e.right, sec.axial_stiffness_n / h)
-        _add_consistent(m, e.left, e.right, sec.axial_mass_kg_m * h)
-        _add_consistent(c, e.left, e.right, p["viscous_damping_n_s_m2"] * h)
-    _add(k, 0, 0, p["formation_axial_stiffness_n_m"])
+        k.link(e.left, e.right, sec.axial_stiffness_n / h)
+        m.consistent(e.left, e.right, sec.axial_mass_kg_m * h)
+        c.consistent(e.left, e.right, p["viscous_damping_n_s_m2"] * h)
+    k.add(0, 0, p["formation_axial_stiffness_n_m"])
     if layout.shock_sub_dofs is not None:
         lo, up = layout.shock_sub_dofs
-        _add_link(k, lo, up, p["shock_sub_stiffness_n_m"])
-        _add_link(c, lo, up, p["shock_sub_damping_n_s_m"])
-    return {"stiffness": k, "mass": m, "damping": c}
+        k.link(lo, up, p["shock_sub_stiffness_n_m"])
+        c.link(lo, up, p["shock_sub_damping_n_s_m"])
+    return {"stiffness": k.matrix(), "mass": m.matrix(), "damping": c.matrix()}
 
 
 def span_compliance(layout: Layout, lengths, shock_sub_stiffness):

@@ -5,7 +5,6 @@ from __future__ import annotations
 import numpy as np
 import scipy.fft
 import scipy.linalg
-import scipy.signal
 
 from model.contact import hertz_force, radial_displacement
 from model.equations import Equations
@@ -38,6 +37,15 @@ def analysis_window(time_s: np.ndarray, start_s: float) -> np.ndarray:
     return time_s >= start_s - 1e-12
 
 
+def _local_maxima(values: np.ndarray, height: float) -> np.ndarray:
+    """Indices of the samples above both neighbours and at least `height` (scipy.signal's
+    find_peaks but for plateaus, which a float spectrum does not have; importing
+    scipy.signal cost 0.6 s of every process)."""
+    inner = values[1:-1]
+    peak = (inner > values[:-2]) & (inner > values[2:]) & (inner >= height)
+    return np.flatnonzero(peak) + 1
+
+
 def _peaks(signal: np.ndarray, dt: float, count: int = 3) -> list[float]:
     """Frequencies (Hz) of the largest FFT peaks of a signal (Hann window, zero padding to
     at least 8 times its length, at a length of small prime factors: a window of 5001
@@ -48,7 +56,7 @@ def _peaks(signal: np.ndarray, dt: float, count: int = 3) -> list[float]:
     n = scipy.fft.next_fast_len(8 * len(x), real=True)
     spec = np.abs(np.fft.rfft(x * np.hanning(len(x)), n))
     freq = np.fft.rfftfreq(n, dt)
-    idx, _ = scipy.signal.find_peaks(spec, height=0.1 * spec.max())
+    idx = _local_maxima(spec, 0.1 * spec.max())
     idx = idx[np.argsort(spec[idx])[::-1][:count]]
     out = []
     for i in idx:  # parabolic interpolation of the peak on the log spectrum
