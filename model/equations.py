@@ -152,7 +152,9 @@ def build_equations(
         + 0.5 * d["torque_on_bit_n_m"] * ca.bilin(d["lateral_torque"], b, c)
         + ca.sum1((stretch * foreshortening + foreshortening**2 / 2) / d["span_compliance"])
     )
-    ode = ca.vertcat(qd, _acceleration(layout, d, span_sum, q, qd, t, na, nl))
+    clearance = np.array([st.clearance_m for st in layout.stations])
+    acceleration = _acceleration(d, ca.sparsify(ca.DM(span_sum)), clearance, q, qd, t, na, nl)
+    ode = ca.vertcat(qd, acceleration)
     x = ca.vertcat(q, qd)
     dae = {"x": x, "p": data, "t": t, "ode": ode}
     q0 = ca.DM.zeros(q.shape[0])
@@ -164,7 +166,7 @@ def build_equations(
         axial_count=na,
         lateral_count=nl,
         station_span=np.array([st.span for st in layout.stations]),
-        clearance_m=np.array([st.clearance_m for st in layout.stations]),
+        clearance_m=clearance,
         dae=dae,
         energy=ca.Function(
             "energy", [q, qd, data], [kinetic + potential], ["q", "qd", "data"], ["e"]
@@ -173,20 +175,20 @@ def build_equations(
     )
 
 
-def _acceleration(layout: Layout, d: dict, span_sum: np.ndarray, q, qd, t, na: int, nl: int):
+def _acceleration(d: dict, span_sum: ca.DM, clearance: np.ndarray, q, qd, t, na: int, nl: int):
     """q_tt = M^-1 f: the generalized forces of MODEL.md written out, not differentiated.
 
     f = -dV/dq - dD/dq_t + Q of the energies above (a test checks them against CasADi's
     derivatives of those energies). The two lateral planes share every matrix, so they
     are carried as one n x 2 block B = [b c]; the shape matrices come in the data also
-    transposed, so no matrix is transposed at run time.
+    transposed, so no matrix is transposed at run time. `span_sum` (spans x points, sparse)
+    sums a span's quadrature points; `clearance` is every station's radial clearance, m.
     """
     a, ad = q[:na], qd[:na]
     lat = ca.horzcat(q[na : na + nl], q[na + nl :])  # B = [b c]
     lat_d = ca.horzcat(qd[na : na + nl], qd[na + nl :])
     slopes = ca.mtimes(d["lateral_slopes_t"], lat)  # points x 2: v_s and w_s
     weighted = d["slope_weights"] * ca.sum2(slopes**2) / 2
-    span_sum = ca.sparsify(ca.DM(span_sum))
     foreshortening = ca.mtimes(span_sum, weighted)  # F_j
     stretch = ca.mtimes(d["axial_span_stretch"].T, a)  # s_j
     span_force = (stretch + foreshortening) / d["span_compliance"]  # N_j
@@ -194,7 +196,6 @@ def _acceleration(layout: Layout, d: dict, span_sum: np.ndarray, q, qd, t, na: i
     coupling = ca.mtimes(d["lateral_slopes"], slopes * ca.repmat(point_force, 1, 2))
 
     station = ca.mtimes(d["lateral_station_shapes_t"], lat)  # stations x 2: v, w
-    clearance = np.array([st.clearance_m for st in layout.stations])
     radius = radial_displacement(station[:, 0], station[:, 1], ca.sqrt)
     contact = hertz_force(
         radius, clearance, d["hertz_stiffness_n_m1_5"], ca.if_else, ca.fmax, ca.sqrt

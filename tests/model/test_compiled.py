@@ -16,8 +16,9 @@ import numpy as np
 import pytest
 
 from model import compiled
-from model.build import _build, built_model, case_parameters
+from model.build import _build, case_parameters, resolution_of
 from model.examples import example_case
+from model.layout import build_layout
 from model.simulate import initial_state, integrate
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -31,6 +32,12 @@ def _small_source() -> str:
     return compiled.generate_source(compiled.residual_function(dae))
 
 
+def _fresh_model(case):
+    """A built model of the case's structure, not the process's cached one."""
+    layout = build_layout(case)
+    return _build(layout, resolution_of(case, layout))
+
+
 def _entries(directory: Path) -> list[str]:
     return sorted(f.name for f in directory.iterdir() if f.suffix in (".so", ".json"))
 
@@ -40,8 +47,7 @@ def test_compiled_and_interpreted_give_the_same_simulation(tmp_path, monkeypatch
     monkeypatch.setenv("BHA_CACHE_DIR", str(tmp_path))
     monkeypatch.setenv("BHA_COMPILE", "wait")
     case = example_case()
-    reference = built_model(case)
-    model = _build(reference.layout, reference.resolution)  # a model of its own: compiles
+    model = _fresh_model(case)  # a model of its own: compiles
     p = case_parameters(case, model)
     sim = case.simulation
     args = (sim.duration_s, sim.output_sample_rate_hz, sim.relative_tolerance)
@@ -68,8 +74,7 @@ def test_simulation_without_a_compiler_runs_interpreted(monkeypatch):
     monkeypatch.setenv("BHA_COMPILE", "background")
     monkeypatch.setenv("CC", "/nonexistent/cc")
     case = example_case()
-    reference = built_model(case)
-    model = _build(reference.layout, reference.resolution)
+    model = _fresh_model(case)
     trajectory, _, _ = integrate(model, case_parameters(case, model), 0.5, 100.0, 1e-6, 1e-6)
     assert trajectory.success and not trajectory.compiled
 
