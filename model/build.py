@@ -68,7 +68,13 @@ class BuiltModel:
         function = None if sensitivities else self.compiled_residual()
         key = (duration_s, samples, rtol, atol, max_steps, function is not None)
         if key not in self.integrators:
-            opts = {"abstol": atol, "reltol": rtol, "max_num_steps": max_steps}
+            opts = {
+                "abstol": atol,
+                "reltol": rtol,
+                "max_num_steps": max_steps,
+                "linear_solver": "lapacklu",  # dense LU of the 90 x 90 Newton matrix: the
+                # default QR costs a quarter of the compiled integration
+            }
             grid = list(np.linspace(0.0, duration_s, samples))
             dae = self.equations.dae if function is None else function
             self.integrators[key] = ca.integrator("drillstring", "idas", dae, 0.0, grid, opts)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 
+import casadi as ca
 import numpy as np
 
 from model.build import BuiltModel
@@ -36,6 +37,26 @@ def initial_state(model: BuiltModel, p: np.ndarray, reduced: dict) -> np.ndarray
     return x0
 
 
+def evaluate_into_arrays(function: ca.Function, **inputs: np.ndarray) -> tuple[dict, dict]:
+    """Outputs of a CasADi function of dense inputs and outputs as numpy arrays (its memory
+    buffer interface), and its stats; RuntimeError if it fails (IDAS). A call returning DM
+    built the 10001 x 180 trajectory in 0.03 s and converted it in 0.06-0.15 s more: a
+    fifth of an integration. Missing inputs are zeros."""
+    buffer, run = function.buffer()
+    arrays = []  # the buffer holds pointers only: keep the arrays alive
+    for i in range(function.n_in()):
+        value = inputs.get(function.name_in(i), np.zeros(function.numel_in(i)))
+        arrays.append(np.ascontiguousarray(value, dtype=float).reshape(-1, order="F"))
+        buffer.set_arg(i, memoryview(arrays[-1]))
+    outputs = {}
+    for i in range(function.n_out()):
+        rows, cols = function.size_out(i)
+        outputs[function.name_out(i)] = out = np.zeros((cols, rows))  # column-major storage
+        buffer.set_res(i, memoryview(out.reshape(-1)))
+    run()
+    return {k: v.T for k, v in outputs.items()}, buffer.stats()
+
+
 def integrate(
     model: BuiltModel,
     p: np.ndarray,
@@ -61,14 +82,14 @@ def integrate(
     n = model.equations.coordinate_count
     start = time.perf_counter()
     try:
-        out = integrator(x0=x0, p=data)
+        out, stats = evaluate_into_arrays(integrator, x0=x0, p=data)
         success, message = True, "integration finished"
-        x = out["xf"].full().T
+        x = out["xf"].T
     except RuntimeError as exc:  # IDAS failure: a status, not an exception
         success, message = False, f"IDAS failed: {str(exc).splitlines()[-1]}"
         x = np.full((samples, 2 * n), np.nan)
+        stats = {}
     wall = time.perf_counter() - start
-    stats = integrator.stats()
     traj = Trajectory(
         success=success and bool(stats.get("success", True)),
         message=message,

@@ -137,11 +137,11 @@ async def simulate(
     case = documents.read_case(raw, settings)
     result = await _analyse(pool, "simulate", case, settings)
     document = case.model_dump(mode="json")
-    job = await asyncio.to_thread(
+    job_id = await asyncio.to_thread(
         store.record, engine, "simulate", document, documents.request_sha256(document), result
     )
-    response.headers["Content-Location"] = f"/v1/jobs/{job.id}"
-    response.headers["Link"] = f'</v1/jobs/{job.id}/report>; rel="report"'
+    response.headers["Content-Location"] = f"/v1/jobs/{job_id}"
+    response.headers["Link"] = f'</v1/jobs/{job_id}/report>; rel="report"'
     return result
 
 

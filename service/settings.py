@@ -40,6 +40,13 @@ class Settings(BaseSettings):
     max_sweep_points: int = Field(
         10_000, gt=0, description="simulations of one sweep or optimization limit (count)"
     )
+    job_niceness: int = Field(
+        10,
+        ge=0,
+        le=19,
+        description="CPU priority of job processes (optimize, sweep) and their pools below "
+        "simulate and modes requests: a nice increment, 0 for equal priority",
+    )
     max_attempts: int = Field(3, ge=1, description="runs of one job before it is failed (count)")
     api_tokens: CommaList = Field((), description="bearer tokens, comma-separated")
     cors_origins: CommaList = Field((), description="CORS origins, comma-separated")

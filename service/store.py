@@ -186,8 +186,9 @@ def create(
     return _job(row)
 
 
-def record(engine: Engine, kind: str, request: dict, request_sha256: str, result: dict) -> Job:
-    """Insert a job that ran in the request itself (a simulation), succeeded with ``result``."""
+def record(engine: Engine, kind: str, request: dict, request_sha256: str, result: dict) -> str:
+    """Insert a job that ran in the request itself (a simulation), succeeded with ``result``;
+    returns its id."""
     stamp = now()
     values = {
         "id": uuid.uuid4().hex,
@@ -206,8 +207,7 @@ def record(engine: Engine, kind: str, request: dict, request_sha256: str, result
     }
     with engine.begin() as conn:
         conn.execute(jobs.insert().values(**values))
-        row = conn.execute(select(jobs).where(jobs.c.id == values["id"])).one()
-    return _job(row)
+    return values["id"]
 
 
 def get(engine: Engine, job_id: str) -> Job | None:

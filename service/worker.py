@@ -120,17 +120,21 @@ def _next_job(engine: Any, settings: Settings, stopping: Any) -> bool:
         log.info("job %s: succeeded (result of job %s)", job.id, cached.id)
         return True
     log.info("job %s: running (attempt %d)", job.id, job.attempts)
-    outcome = run_job(engine, job, settings.poll_interval_s, stopping)
+    outcome = run_job(engine, job, settings.poll_interval_s, stopping, settings.job_niceness)
     log.info("job %s: %s", job.id, outcome)
     return True
 
 
-def run_job(engine: Any, job: store.Job, poll_s: float, stopping: Any) -> str:
-    """Run one claimed job in a child process and record the outcome; returns it in words."""
+def run_job(engine: Any, job: store.Job, poll_s: float, stopping: Any, niceness: int = 0) -> str:
+    """Run one claimed job in a child process and record the outcome; returns it in words.
+
+    The child and its simulation pool run `niceness` below the service (os.nice), so a
+    queue of optimizations and sweeps leaves the cores to the simulate and modes requests
+    a user waits for."""
     receiver, sender = SPAWN.Pipe(duplex=False)
     child = SPAWN.Process(
         target=_execute,
-        args=(job.kind, json.dumps(job.request), sender, os.getpid()),
+        args=(job.kind, json.dumps(job.request), sender, os.getpid(), niceness),
         name=f"bha-job-{job.id}",
     )
     child.start()
@@ -180,10 +184,13 @@ def _record(engine: Any, job: store.Job, kind: str, payload: Any) -> str:
     return f"failed: {reason}"
 
 
-def _execute(kind: str, request_json: str, sender: Connection, worker_pid: int) -> None:
+def _execute(
+    kind: str, request_json: str, sender: Connection, worker_pid: int, niceness: int
+) -> None:
     """The job process: validate the request, run it (optimize or sweep), send
     ('progress', steps done) as it goes, then ('ok', JSON) or ('error', why)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    os.nice(niceness)  # inherited by the simulation pool it starts
     exit_when_orphaned(worker_pid)
     from model.schema import CaseError
 

@@ -1,13 +1,18 @@
-"""The worker pool restarts a worker process that died."""
+"""The worker pool restarts a worker process that died; jobs run at a lower priority."""
 
 from __future__ import annotations
 
+import contextlib
+import multiprocessing
 import os
 import signal
+import threading
 import time
 
+from service import documents, store
 from service.settings import Settings
-from service.worker import WorkerPool
+from service.worker import WorkerPool, run_job
+from tests.service.conftest import optimize_request
 
 
 def test_a_killed_worker_is_restarted(tmp_path):
@@ -26,3 +31,30 @@ def test_a_killed_worker_is_restarted(tmp_path):
     finally:
         pool.stop()
     assert not pool.processes
+
+
+def test_a_job_runs_below_the_service_priority(tmp_path):
+    """The job process (and the pool it starts) runs `job_niceness` below its worker."""
+    engine = store.connect(f"sqlite:///{tmp_path}/jobs.db")
+    request = optimize_request()
+    store.create(engine, request, documents.request_sha256(request))
+    job = store.claim_next(engine)
+    base = os.getpriority(os.PRIO_PROCESS, 0)
+    seen: list[int] = []  # the job process's priority, read until it changes (at its start)
+
+    def watch() -> None:
+        deadline = time.monotonic() + 60.0
+        while time.monotonic() < deadline and not (seen and seen[-1] != base):
+            for child in multiprocessing.active_children():
+                if child.name.startswith("bha-job-") and child.pid is not None:
+                    with contextlib.suppress(ProcessLookupError):
+                        seen.append(os.getpriority(os.PRIO_PROCESS, child.pid))
+            time.sleep(0.02)
+        store.cancel(engine, job.id)  # seen: no need to run it out
+
+    watcher = threading.Thread(target=watch, daemon=True)
+    watcher.start()
+    outcome = run_job(engine, job, 0.1, lambda: False, niceness=7)
+    watcher.join(5.0)
+    assert outcome == "cancelled"
+    assert seen and seen[-1] == base + 7
