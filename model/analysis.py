@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import time
+from dataclasses import dataclass
 
 import numpy as np
 from threadpoolctl import threadpool_limits
@@ -11,10 +12,11 @@ from model import outputs, series
 from model.build import BuiltModel, built_model, case_parameters
 from model.layout import boundaries
 from model.parameters import unpack
-from model.results import ModeShapes, ModesResult, SimulationResult
+from model.results import ModeShapes, ModesResult, SimulationResult, StaticState
 from model.schema import CaseError
-from model.simulate import integrate
+from model.simulate import initial_state, integrate
 from model.stability import critical_weight_on_bit
+from model.static import Equilibrium, solve_static, static_state, station_state
 
 
 def check_buckling(case, model: BuiltModel | None = None, p=None) -> float:
@@ -31,16 +33,38 @@ def check_buckling(case, model: BuiltModel | None = None, p=None) -> float:
     return critical
 
 
-def _prepare(case):
-    """Built model, parameters, data, reduced model; rejects a buckling WOB."""
+@dataclass(frozen=True)
+class _Prepared:
+    """A case made ready: built model, parameters, data, reduced model, static state."""
+
+    model: BuiltModel
+    p: np.ndarray
+    data: np.ndarray
+    reduced: dict
+    critical_wob_n: float
+    equilibrium: Equilibrium
+    static: StaticState
+    stats: dict
+
+
+def _prepare(case) -> _Prepared:
+    """Build, reduce, find the static state; rejects a buckling WOB (CaseError) and a
+    static state that cannot be found (StaticStateError)."""
     start = time.perf_counter()
     model = built_model(case)
     built = time.perf_counter()
     p = case_parameters(case, model)
     critical = check_buckling(case, model, p)
     data, reduced = model.data(p)
-    stats = {"build_s": built - start, "reduce_s": time.perf_counter() - built}
-    return model, p, data, reduced, critical, stats
+    reduced_at = time.perf_counter()
+    equilibrium = solve_static(model, data, case.wellbore.inclination_deg)
+    stats = {
+        "build_s": built - start,
+        "reduce_s": reduced_at - built,
+        "static_s": time.perf_counter() - reduced_at,
+    }
+    static = static_state(model, p, data, reduced, equilibrium)
+    return _Prepared(model, p, data, reduced, critical, equilibrium, static, stats)
 
 
 def _vard_hz(case) -> float | None:
@@ -98,8 +122,9 @@ def mode_shapes(model: BuiltModel, p: np.ndarray, reduced: dict) -> ModeShapes:
 
 def run_modes(case) -> ModesResult:
     """Natural frequencies, critical WOB, resonance margins and mode shapes of a case."""
-    model, p, data, reduced, critical, stats = _prepare(case)
-    freqs = outputs.natural_frequencies(model.equations, data)
+    ready = _prepare(case)
+    model = ready.model
+    freqs = outputs.natural_frequencies(model.equations, ready.data, ready.equilibrium.q)
     res = outputs.resonance(freqs, case.resonance, case.operation.rotary_speed_rpm, _vard_hz(case))
     return ModesResult(
         success=True,
@@ -107,10 +132,11 @@ def run_modes(case) -> ModesResult:
         message="modes computed",
         case=case.name,
         natural_frequencies_hz=freqs,
-        critical_weight_on_bit_n=critical,
+        critical_weight_on_bit_n=ready.critical_wob_n,
+        static=ready.static,
         resonance=res,
-        mode_shapes=mode_shapes(model, p, reduced),
-        stats={**stats, **_mode_counts(model)},
+        mode_shapes=mode_shapes(model, ready.p, ready.reduced),
+        stats={**ready.stats, **_mode_counts(model)},
     )
 
 
@@ -124,8 +150,11 @@ def run_simulation(case, with_series: bool = False, detail: bool = True):
     and a summation order that changes with the thread count moves its severity by
     percents, so every process (CLI, service, optimizer and sweep workers) must agree.
     """
-    model, p, data, reduced, critical, stats = _prepare(case)
+    ready = _prepare(case)
+    model, p, data, reduced, stats = ready.model, ready.p, ready.data, ready.reduced, ready.stats
     sim, eq = case.simulation, model.equations
+    x0 = initial_state(model, p, reduced)
+    x0[: eq.coordinate_count] += ready.equilibrium.q  # from the static state
     with threadpool_limits(limits=1):
         traj, _, _ = integrate(
             model,
@@ -134,10 +163,11 @@ def run_simulation(case, with_series: bool = False, detail: bool = True):
             sim.output_sample_rate_hz,
             sim.relative_tolerance,
             sim.absolute_tolerance,
+            x0=x0,
             max_steps=sim.max_steps_per_sample,
             prepared=(data, reduced),
         )
-    freqs = outputs.natural_frequencies(eq, data)
+    freqs = outputs.natural_frequencies(eq, data, ready.equilibrium.q)
     vard_hz = _vard_hz(case)
     start = sim.analysis_start_s
     supports = reduced["support_heights_m"].ravel()
@@ -146,6 +176,7 @@ def run_simulation(case, with_series: bool = False, detail: bool = True):
         "spectral_peaks_hz": {},
         "contact": [],
         "contact_severity_n": None,
+        "vibration_severity_n": None,
         "bit_force": None,
         "series": None,
     }  # no response figures from a failed integration
@@ -153,8 +184,9 @@ def run_simulation(case, with_series: bool = False, detail: bool = True):
     if traj.success:
         hertz = unpack(model.layout, p)["hertz_stiffness_n_m1_5"]
         obs = outputs.observe(eq, traj.q, reduced, hertz)
+        _, resting = station_state(model, ready.equilibrium.q, reduced, hertz)
         contact = outputs.contact_statistics(
-            eq, traj.time_s, obs["radius"], obs["force"], supports, start
+            eq, traj.time_s, obs["radius"], obs["force"], supports, start, resting
         )
         response = {
             "spectral_peaks_hz": outputs.spectral_peaks(eq, traj.time_s, traj.q, start)
@@ -162,6 +194,7 @@ def run_simulation(case, with_series: bool = False, detail: bool = True):
             else {},
             "contact": contact,
             "contact_severity_n": float(sum(c.mean_force_n for c in contact)),
+            "vibration_severity_n": float(sum(c.vibration_severity_n for c in contact)),
             "bit_force": outputs.bit_force(
                 traj.time_s, obs["bit"], k_rock, case.operation.weight_on_bit_n, vard_hz, start
             ),
@@ -185,7 +218,8 @@ def run_simulation(case, with_series: bool = False, detail: bool = True):
         case=case.name,
         input=case.model_dump(mode="json"),
         natural_frequencies_hz=freqs,
-        critical_weight_on_bit_n=critical,
+        critical_weight_on_bit_n=ready.critical_wob_n,
+        static=ready.static,
         mode_shapes=mode_shapes(model, p, reduced) if detail else ModeShapes([], [], [], []),
         **response,
         resonance=outputs.resonance(

@@ -82,7 +82,8 @@ class BuiltModel:
 
 
 def resolution_of(case, layout: Layout) -> Resolution:
-    """Mode counts of the case; a Ritz space at least twice the lateral mode count."""
+    """Mode counts of the case; a Ritz space at least twice the lateral mode count; in an
+    inclined hole a lateral correction mode for the static sag under gravity."""
     sim = case.simulation
     spans = layout.span_count
     bubbles = max(8, math.ceil((2 * sim.lateral_modes - spans - 1) / spans))
@@ -91,6 +92,7 @@ def resolution_of(case, layout: Layout) -> Resolution:
         lateral_modes=sim.lateral_modes,
         bubbles=bubbles,
         gauss_order=bubbles + 4,
+        gravity_mode=case.wellbore.inclination_deg > 0,
     )
 
 

@@ -23,3 +23,11 @@ def hertz_force(radius, clearance, stiffness, where=np.where, maximum=np.maximum
     delta = radius - clearance
     penetration = maximum(delta, 0)
     return where(delta > 0, stiffness * penetration * sqrt(penetration), 0)
+
+
+def hertz_energy(radius, clearance, stiffness, where=np.where, maximum=np.maximum, sqrt=np.sqrt):
+    """The contact's potential 2/5 k_H delta^(5/2) for delta > 0, else 0 (J): its derivative
+    in r is `hertz_force`, its second the contact's tangent stiffness 3/2 k_H delta^(1/2)."""
+    delta = radius - clearance
+    penetration = maximum(delta, 0)
+    return where(delta > 0, 0.4 * stiffness * penetration**2 * sqrt(penetration), 0)

@@ -87,15 +87,37 @@ def scatter(layout: Layout, span: int, bubbles: int, local):
     return col
 
 
+def axial_gravity(p):
+    """cos(alpha): the share of the buoyed weight along the string's axis."""
+    return ca.cos(p["inclination_deg"] * (np.pi / 180))
+
+
+def lateral_gravity(p):
+    """sin(alpha): the share of the buoyed weight toward the hole's low side."""
+    return ca.sin(p["inclination_deg"] * (np.pi / 180))
+
+
 def static_axial_force(layout: Layout, lengths, component: int, fraction, p):
-    """N0(s) = int_0^s w_b ds - WOB, tension positive (N)."""
+    """N0(s) = int_0^s w_b cos(alpha) ds - WOB, tension positive (N)."""
     rho_m = p["mud_density_kg_m3"]
     below = sum(
         (layout.sections[c].buoyed_weight_n_m(rho_m) * lengths[c] for c in range(component)),
         0 * rho_m,
     )
     own = layout.sections[component].buoyed_weight_n_m(rho_m) * fraction * lengths[component]
-    return below + own - p["weight_on_bit_n"]
+    return (below + own) * axial_gravity(p) - p["weight_on_bit_n"]
+
+
+def support_functions(xi, span_length):
+    """The two support functions of a span at xi: value, d/ds, d2/ds2 of the Hermite cubic
+    that is 1 at its bottom support (and 0 with zero slope at the top), then of the top's.
+
+    A virtual displacement by one of them moves one support only: the equilibrium residual
+    of the static state in that direction is the support's reaction (virtual work)."""
+    bottom = (1 - 3 * xi**2 + 2 * xi**3, (-6 * xi + 6 * xi**2) / span_length)
+    top = (3 * xi**2 - 2 * xi**3, (6 * xi - 6 * xi**2) / span_length)
+    curvature = (12 * xi - 6) / span_length**2
+    return (*bottom, curvature), (*top, -curvature)
 
 
 def ritz_matrices(layout: Layout, p: dict, bubbles: int, order: int) -> dict:
@@ -105,15 +127,28 @@ def ritz_matrices(layout: Layout, p: dict, bubbles: int, order: int) -> dict:
     unit_compression: -int psi' psi'^T (geometric stiffness per newton of WOB);
     damping: c int psi psi^T (mud); torque: int psi' psi''^T (times T_b it couples the
     planes); eccentric_load: int rho_s A_s e psi (times Omega^2, N); initial_shape:
-    int m_lat v0 psi with v0 = sin(pi xi) in every span (the seed, per metre).
+    int m_lat v0 psi with v0 = sin(pi xi) in every span (the seed, per metre);
+    gravity_load: -sin(alpha) int w_b psi (N, toward the low side -v); weight_load: the
+    same for a horizontal hole (its shape, for the lateral correction mode).
+    Against the support functions eta_i (one column per support, `support_functions`):
+    support_stiffness int (EI psi'' eta'' + N0 psi' eta'); support_slope_below and
+    support_slope_above int psi' eta' over the span below and above the support (times
+    that span's axial force from the coupling); support_torque int (psi'' eta' - psi' eta'')
+    (times T_b / 2, of the other plane); support_gravity -sin(alpha) int w_b eta (N).
     """
     lengths = p["lengths_m"]
     geometry = span_geometry(layout, lengths)
-    n = space_size(layout, bubbles)
+    supports = geometry[2]
+    n, n_sup = space_size(layout, bubbles), layout.span_count + 1
     names = ("mass", "bending", "geometric", "unit_compression", "damping", "torque")
     mats = {k: ca.SX.zeros(n, n) for k in names}
+    sup_names = ("support_stiffness", "support_slope_below", "support_slope_above")
+    sup = {k: ca.SX.zeros(n, n_sup) for k in (*sup_names, "support_torque")}
     vecs = {"eccentric_load": ca.SX.zeros(n), "initial_shape": ca.SX.zeros(n)}
+    vecs["gravity_load"], vecs["weight_load"] = ca.SX.zeros(n), ca.SX.zeros(n)
+    support_gravity = ca.SX.zeros(n_sup)
     rho_m, added = p["mud_density_kg_m3"], p["added_mass_coefficient"]
+    sin_alpha = lateral_gravity(p)
     for span, comp, frac, wfrac in quadrature_points(layout, order):
         sec = layout.sections[comp]
         w = wfrac * lengths[comp]
@@ -136,4 +171,19 @@ def ritz_matrices(layout: Layout, p: dict, bubbles: int, order: int) -> dict:
         vecs["initial_shape"][idx] = (
             vecs["initial_shape"][idx] + w * m_lat * ca.sin(np.pi * xi) * val
         )
-    return {**mats, **vecs}
+        weight = w * sec.buoyed_weight_n_m(rho_m)
+        vecs["weight_load"][idx] = vecs["weight_load"][idx] - weight * val
+        vecs["gravity_load"][idx] = vecs["gravity_load"][idx] - sin_alpha * weight * val
+        length = supports[span + 1] - supports[span]
+        for i, (eta, eta_s, eta_ss) in zip(
+            (span, span + 1), support_functions(xi, length), strict=True
+        ):
+            terms = {
+                "support_stiffness": w * (sec.bending_stiffness_n_m2 * eta_ss * d2 + n0 * eta_s * d1),
+                "support_slope_above" if i == span else "support_slope_below": w * eta_s * d1,
+                "support_torque": w * (eta_s * d2 - eta_ss * d1),
+            }
+            for k, column in terms.items():
+                sup[k][idx, i] = sup[k][idx, i] + column
+            support_gravity[i] = support_gravity[i] - sin_alpha * weight * eta
+    return {**mats, **vecs, **sup, "support_gravity": support_gravity}

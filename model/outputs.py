@@ -22,9 +22,10 @@ def _frequencies_hz(k: np.ndarray, m: np.ndarray) -> list[float]:
     return [float(np.sign(x) * np.sqrt(abs(x)) / (2 * np.pi)) for x in np.sort(lam)]
 
 
-def natural_frequencies(eq: Equations, data: np.ndarray) -> NaturalFrequencies:
-    """Eigenfrequencies of the model linearized about the static state, no contact (Hz)."""
-    lin = eq.linear(data=data)
+def natural_frequencies(eq: Equations, data: np.ndarray, q_static: np.ndarray) -> NaturalFrequencies:
+    """Eigenfrequencies of the model linearized about the static state q_static (Hz): a
+    station resting on the wall adds its Hertz tangent stiffness."""
+    lin = eq.linear(q=q_static, data=data)
     k, m = lin["stiffness"].full(), lin["mass"].full()
     na = eq.axial_count
     return NaturalFrequencies(
@@ -105,19 +106,26 @@ def span_clearance(eq: Equations, span: int) -> float | None:
     return float(mine.min()) if mine.size else None
 
 
-def contact_statistics(eq, time_s, radius, force, supports_m, start_s) -> list[SpanContact]:
-    """Impulse, peak and mean force, contact time fraction, impacts of every span."""
+def contact_statistics(
+    eq, time_s, radius, force, supports_m, start_s, static_force
+) -> list[SpanContact]:
+    """Impulse, peak and mean force, contact time fraction, impacts of every span; its
+    static (resting) force and vibration severity, the window mean of sum |F - F_static|
+    over its stations (`static_force`: per station, N)."""
     w = analysis_window(time_s, start_s)
     t = time_s[w]
     duration = float(t[-1] - t[0]) if len(t) > 1 else 0.0
     spans = len(supports_m) - 1
     r_span, f_span = span_series(eq, radius, force, spans)
+    change = np.abs(force[:, w] - np.asarray(static_force)[:, None])
     out = []
     for j in range(spans):
         f = f_span[j, w]
         touching = f > 0
         impulse = float(np.trapezoid(f, t)) if len(t) > 1 else 0.0
         clearance = span_clearance(eq, j)
+        mine = eq.station_span == j
+        vibration = float(np.trapezoid(change[mine].sum(axis=0), t)) if len(t) > 1 else 0.0
         out.append(
             SpanContact(
                 span=j,
@@ -130,6 +138,8 @@ def contact_statistics(eq, time_s, radius, force, supports_m, start_s) -> list[S
                 impulse_n_s=impulse,
                 peak_force_n=float(f.max()),
                 mean_force_n=impulse / duration if duration > 0 else 0.0,
+                static_force_n=float(np.sum(np.asarray(static_force)[mine])),
+                vibration_severity_n=vibration / duration if duration > 0 else 0.0,
                 contact_time_fraction=float(touching.mean()),
                 impact_count=int(np.count_nonzero(touching[1:] & ~touching[:-1])),
             )

@@ -32,6 +32,7 @@ def parameter_sizes(layout: Layout) -> dict[str, int]:
         "vard_frequency_hz": 1,
         "hertz_stiffness_n_m1_5": len(layout.stations),
         "initial_lateral_displacement_m": 1,
+        "inclination_deg": 1,
     }
 
 
@@ -108,4 +109,5 @@ def case_values(case, layout: Layout) -> dict[str, object]:
         "vard_frequency_hz": vard.frequency_hz if vard else 0.0,
         "hertz_stiffness_n_m1_5": hertz_stiffness(case, layout),
         "initial_lateral_displacement_m": case.simulation.initial_lateral_displacement_m,
+        "inclination_deg": wb.inclination_deg,
     }

@@ -33,6 +33,7 @@ class Resolution:
     bubbles: int = 8  # clamped bubble functions per span (lateral Ritz space)
     gauss_order: int = 12  # Gauss points per segment for the Ritz matrices (bubbles + 4: exact)
     nonlinear_order: int = 6  # Gauss points per segment for the axial-lateral coupling terms
+    gravity_mode: bool = False  # a lateral correction mode for the gravity of an inclined hole
 
 
 def refined_eigenpairs(k, m, guess, count: int):
@@ -147,17 +148,25 @@ def _ritz_function(layout: Layout, res: Resolution):
         _, d1, _, _ = lateral.local_shapes_at(geometry, span, comp, frac, res.bubbles)
         slopes.append(lateral.scatter(layout, span, res.bubbles, d1))
         weights.append(wfrac * lengths[comp])
-    station_vals = []
+    station_vals, station_support = [], []
+    supports = geometry[2]
     for st in layout.stations:
-        v, _, _, _ = lateral.local_shapes_at(
+        v, _, _, xi = lateral.local_shapes_at(
             geometry, st.span, st.component, st.fraction, res.bubbles
         )
         station_vals.append(lateral.scatter(layout, st.span, res.bubbles, v))
+        bottom, top = lateral.support_functions(xi, supports[st.span + 1] - supports[st.span])
+        column = ca.SX.zeros(layout.span_count + 1)
+        column[st.span], column[st.span + 1] = bottom[0], top[0]
+        station_support.append(column)
+    _, bit_slope, _, _ = lateral.local_shapes_at(geometry, 0, 0, 0.0, res.bubbles)
     outputs = {
         **{f"lateral_{k}": v for k, v in lat.items()},
         **{f"axial_{k}": v for k, v in ax.items()},
         "lateral_slopes": ca.horzcat(*slopes),
         "lateral_station_shapes": ca.horzcat(ca.SX(lat["mass"].shape[0], 0), *station_vals),
+        "support_station_shapes": ca.horzcat(ca.SX(layout.span_count + 1, 0), *station_support),
+        "lateral_bit_slope": lateral.scatter(layout, 0, res.bubbles, bit_slope),
         "slope_weights": ca.vertcat(*weights),
         "span_compliance": ca.vertcat(
             *axial.span_compliance(layout, lengths, p_sym["shock_sub_stiffness_n_m"])
@@ -178,6 +187,8 @@ def build_reducer(layout: Layout, res: Resolution) -> Reducer:
     r = ritz(p=p)
     kl = r["lateral_bending"] + r["lateral_geometric"]
     phi_l, _ = refined_eigenpairs(kl, r["lateral_mass"], g_l, nl)
+    if res.gravity_mode:  # the static sag under gravity, which the eigenmodes truncate
+        phi_l = correction_modes(kl, r["lateral_mass"], phi_l, [r["lateral_weight_load"]])
     ka, ma, cdamp = r["axial_stiffness"], r["axial_mass"], r["axial_damping"]
     phi_a, _ = refined_eigenpairs(ka, ma, g_a, na)
     ends = [0] + [axial_dof_at(layout, i, 0.5) for i in layout.stabilizers]
@@ -217,6 +228,19 @@ def build_reducer(layout: Layout, res: Resolution) -> Reducer:
         "lateral_seed": seed_coeff,
         "lateral_slopes": ca.mtimes(phi_l.T, r["lateral_slopes"]),
         "lateral_station_shapes": ca.mtimes(phi_l.T, r["lateral_station_shapes"]),
+        "lateral_gravity_load": ca.mtimes(phi_l.T, r["lateral_gravity_load"]),
+        "lateral_bit_slope": ca.mtimes(phi_l.T, r["lateral_bit_slope"]),
+        **{
+            k: ca.mtimes(phi_l.T, r[f"lateral_{k}"])
+            for k in (
+                "support_stiffness",
+                "support_slope_below",
+                "support_slope_above",
+                "support_torque",
+            )
+        },
+        "support_gravity": r["lateral_support_gravity"],
+        "support_station_shapes": r["support_station_shapes"],
         "slope_weights": r["slope_weights"],
         "span_compliance": r["span_compliance"],
         "lateral_basis": phi_l,

@@ -50,6 +50,10 @@ class SpanContact(_Document):
     impulse_n_s: Annotated[float, _("Time integral of the contact force in the window, N s.")]
     peak_force_n: Annotated[float, _("Largest total contact force of the span, N.")]
     mean_force_n: Annotated[float, _("Window mean of the span's contact force, N.")]
+    static_force_n: Annotated[float, _("Summed static (resting) Hertz force of its stations, N.")]
+    vibration_severity_n: Annotated[
+        float, _("Window mean of the summed |F(t) - F_static| over its stations, N.")
+    ]
     contact_time_fraction: Annotated[float, _("Share of the window in contact (ratio, 0-1).")]
     impact_count: Annotated[int, _("Contacts that start in the window (count).")]
 
@@ -107,6 +111,44 @@ class ModeShapes(_Document):
     ]
 
 
+@dataclass(frozen=True)
+class SupportForce(_Document):
+    """The static side force at one lateral support (the bit or a stabilizer)."""
+
+    height_m: Annotated[float, _("Height of the support above the bit, m.")]
+    side_force_n: Annotated[
+        float,
+        _(
+            "Side force the string exerts on the wall there, N, positive toward the high "
+            "side (at the bit: positive builds angle, negative drops it)."
+        ),
+    ]
+
+
+@dataclass(frozen=True)
+class SpanStatic(_Document):
+    """The static state of one span."""
+
+    span: Annotated[int, _("Span index from the bit (0-based).")]
+    max_sag_m: Annotated[float, _("Largest low-side displacement of its stations, m.")]
+    resting_wall_force_n: Annotated[float, _("Summed static Hertz force of its stations, N.")]
+
+
+@dataclass(frozen=True)
+class StaticState(_Document):
+    """The equilibrium under gravity in the inclined hole (MODEL.md, 'Directional wells')."""
+
+    inclination_deg: Annotated[float, _("Inclination of the hole from vertical, degrees.")]
+    supports: Annotated[list[SupportForce], _("Bit first, then every stabilizer upward.")]
+    bit_tilt_rad: Annotated[float, _("Slope v_s at the bit, rad, positive toward the high side.")]
+    spans: Annotated[list[SpanStatic], _("Sag and resting wall force of each span.")]
+    resting_wall_force_n: Annotated[float, _("Sum of the spans' resting wall force, N.")]
+    hook_load_n: Annotated[
+        float, _("Axial force at the top of the string: its weight along the hole less WOB, N.")
+    ]
+    newton_iterations: Annotated[int, _("Newton iterations of the static solve (count).")]
+
+
 _SUCCESS = _("The analysis finished.")
 _STATUS = _("ok, or why not (e.g. integration_failed) (text).")
 _MESSAGE = _("What happened, in words (text).")
@@ -116,6 +158,7 @@ _CRITICAL = _("Weight on bit that buckles the BHA, N.")
 _RESONANCE = _("Every resonance margin and the binding one.")
 _SHAPES = _("Lateral and axial mode shapes.")
 _STATS = _("Solver statistics: build, reduce and integrate times (s), steps, counts.")
+_STATIC = _("The static state in the inclined hole (all zeros but the hook load if vertical).")
 
 
 @dataclass(frozen=True)
@@ -126,6 +169,7 @@ class ModesResult(_Document):
     case: Annotated[str, _CASE]
     natural_frequencies_hz: Annotated[NaturalFrequencies, _FREQUENCIES]
     critical_weight_on_bit_n: Annotated[float, _CRITICAL]
+    static: Annotated[StaticState, _STATIC]
     resonance: Annotated[ResonanceCheck, _RESONANCE]
     mode_shapes: Annotated[ModeShapes, _SHAPES]
     stats: Annotated[dict, _STATS]
@@ -140,6 +184,7 @@ class SimulationResult(_Document):
     input: Annotated[dict, _("The case document as validated (defaults filled in).")]
     natural_frequencies_hz: Annotated[NaturalFrequencies, _FREQUENCIES]
     critical_weight_on_bit_n: Annotated[float, _CRITICAL]
+    static: Annotated[StaticState, _STATIC]
     mode_shapes: Annotated[ModeShapes, _SHAPES]
     spectral_peaks_hz: Annotated[
         dict,
@@ -150,6 +195,13 @@ class SimulationResult(_Document):
     ]
     contact: Annotated[list[SpanContact], _("Wellbore contact of each span.")]
     contact_severity_n: Annotated[float | None, _("Sum of the spans' mean contact force, N.")]
+    vibration_severity_n: Annotated[
+        float | None,
+        _(
+            "Sum of the spans' vibration severity: the wall force that changes, N (equals "
+            "contact_severity_n in a vertical well)."
+        ),
+    ]
     bit_force: Annotated[BitForce | None, _("Static and dynamic bit force, N.")]
     series: Annotated[
         dict | None,

@@ -115,6 +115,16 @@ class Wellbore(_SchemaModel):
             "overrides the value computed from the elastic constants when given."
         ),
     )
+    inclination_deg: float = Field(
+        default=0.0,
+        ge=0,
+        le=90,
+        description=(
+            "Inclination of the straight hole section from vertical, degrees (0 vertical, "
+            "90 horizontal): gravity w_b cos(alpha) along the string, w_b sin(alpha) toward "
+            "the low side."
+        ),
+    )
 
 
 # ------------------------------------------------------------------------- components

@@ -62,3 +62,21 @@ def uniform_bar(length_m: float):
         _comp("collar", length_m - 2.0),
     ]
     return parse_case(case_document(string))
+
+
+def inclined_spans(length_m: float, spans: int, weight_on_bit_n: float = 0.0):
+    """`spans` equal pinned spans of one section in a horizontal hole: the lateral load is the
+    whole buoyed weight, q = w_b (N/m), and N0 = -WOB (cos 90 deg: no axial weight). The
+    bit is as long as a stabilizer's half, so a span's centre is its collar's; 25 stations
+    per span put one there. A wide hole: no contact."""
+    string = [_comp("bit", 0.75)]
+    for _ in range(spans):
+        string += [_comp("collar", length_m - 1.5), _comp("stabilizer", 1.5, blade_diameter_m=0.5)]
+    return parse_case(
+        case_document(
+            string,
+            wellbore={"hole_diameter_m": 0.5, "inclination_deg": 90.0},
+            operation={"weight_on_bit_n": weight_on_bit_n},
+            simulation={"contact_stations_per_span": 25},
+        )
+    )

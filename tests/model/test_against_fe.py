@@ -9,6 +9,7 @@ import pytest
 
 from model.analysis import run_modes, run_simulation
 from model.examples import CASES_DIR, example_case, example_names, with_simulation
+from model.schema import parse_case
 from tests import fe_reference as fe
 
 CASES = example_names()
@@ -54,3 +55,53 @@ def test_bit_force_amplitude_within_5_percent_of_frequency_response(name):
     assert result.success
     theirs = fe.bit_force_amplitude(_document(name), mesh_m=2.0)
     assert result.bit_force.dynamic_amplitude_n == pytest.approx(theirs, rel=0.05)
+
+
+INCLINED = [("vertical-12in-vard", 10.0), ("vertical-12in-vard", 30.0), ("vertical-12in-vard", 60.0)]
+INCLINED += [(name, 30.0) for name in CASES if name != "vertical-12in-vard"]
+
+
+def _inclined(name: str, degrees: float, **simulation) -> dict:
+    doc = _document(name)
+    doc["wellbore"]["inclination_deg"] = degrees
+    doc["simulation"] = {**doc.get("simulation", {}), **simulation}
+    return doc
+
+
+@pytest.mark.parametrize(("name", "degrees"), INCLINED)
+def test_static_state_in_an_inclined_hole_against_fe(name, degrees):
+    """Side forces within 2 % of the BHA's largest, bit tilt within 2 % (2.5 % for the
+    five-span 17-1/2 in BHA: 2.1 % at 16 lateral modes, 1.2 % at 32), each span's sag
+    within 2 % or 0.5 mm, resting wall force within 5 %, hook load; default resolution.
+    (The FE static state leaves the driving torque out; it moves these by < 0.1 %.)"""
+    doc = _inclined(name, degrees)
+    ours = run_modes(parse_case(doc)).static
+    theirs = fe.static_state(doc, mesh_m=0.1)
+    forces = np.array([s.side_force_n for s in ours.supports])
+    expected = np.array([s["side_force_n"] for s in theirs["supports"]])
+    assert np.abs(forces - expected).max() <= 0.02 * np.abs(expected).max()
+    tilt_tolerance = 0.025 if name == "vertical-17in-five-stab" else 0.02
+    assert ours.bit_tilt_rad == pytest.approx(theirs["bit_tilt_rad"], rel=tilt_tolerance)
+    for span, other in zip(ours.spans, theirs["spans"], strict=True):
+        assert span.max_sag_m == pytest.approx(other["max_sag_m"], rel=0.02, abs=5e-4)
+    assert ours.resting_wall_force_n == pytest.approx(
+        theirs["resting_wall_force_n"], rel=0.05, abs=0.01 * np.abs(expected).max()
+    )
+    assert ours.hook_load_n == pytest.approx(theirs["hook_load_n"], rel=1e-9)
+    assert ours.resting_wall_force_n > 0  # every case rests a span on the low side
+
+
+def test_frequencies_about_the_resting_state_against_fe():
+    """The shared case at 30 degrees, torque off (spans 2 and 3 rest on the wall): the
+    lowest four of each plane within 1 % of the FE model's, at 32 lateral modes and 96
+    contact stations per span. (At the defaults, 16 and 24, the high-side plane's are
+    up to 14 % off: see the README, 'Directional wells'.)"""
+    doc = _inclined(
+        "vertical-12in-vard", 30.0, lateral_modes=32, contact_stations_per_span=96
+    )
+    doc["operation"]["torque_on_bit_n_m"] = 0.0
+    ours = np.array(run_modes(parse_case(doc)).natural_frequencies_hz.lateral)
+    for plane in ("v", "w"):
+        theirs = fe.static_lateral_frequencies(doc, mesh_m=0.1, count=4, plane=plane)
+        nearest = [ours[np.abs(ours - f).argmin()] for f in theirs]
+        np.testing.assert_allclose(nearest, theirs, rtol=0.01)

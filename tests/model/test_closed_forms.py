@@ -9,7 +9,7 @@ import pytest
 
 from model.analysis import run_modes
 from model.layout import G, Section
-from tests.model.synthetic import ID, OD, STEEL, uniform_bar, uniform_span
+from tests.model.synthetic import ID, OD, STEEL, inclined_spans, uniform_bar, uniform_span
 
 
 def pinned_span_hz(n: int, length: float, ei: float, m: float, tension: float) -> float:
@@ -47,3 +47,49 @@ def test_critical_weight_on_bit_of_a_uniform_span_is_euler():
     result = run_modes(uniform_span(length, 0.0))
     ei = Section("collar", OD, ID, 2.1e11, STEEL, 0.0).bending_stiffness_n_m2
     assert result.critical_weight_on_bit_n == pytest.approx(math.pi**2 * ei / length**2, rel=1e-6)
+
+
+def _span_load_and_stiffness(case) -> tuple[float, float]:
+    sec = Section("collar", OD, ID, 2.1e11, STEEL, 0.0)
+    return sec.buoyed_weight_n_m(case.wellbore.mud_density_kg_m3), sec.bending_stiffness_n_m2
+
+
+def test_a_pinned_span_under_a_uniform_lateral_load():
+    """Reactions q L / 2 toward the low side, midspan deflection 5 q L^4 / (384 EI)."""
+    length = 10.0
+    case = inclined_spans(length, 1)
+    q, ei = _span_load_and_stiffness(case)
+    static = run_modes(case).static
+    assert [s.height_m for s in static.supports] == pytest.approx([0.0, length])
+    for support in static.supports:
+        assert support.side_force_n == pytest.approx(-q * length / 2, rel=1e-6)
+    assert static.spans[0].max_sag_m == pytest.approx(5 * q * length**4 / (384 * ei), rel=1e-6)
+    assert static.resting_wall_force_n == 0.0
+    assert static.bit_tilt_rad == pytest.approx(-q * length**3 / (24 * ei), rel=1e-4)
+
+
+@pytest.mark.parametrize("share", [0.3, 0.7])
+def test_a_beam_column_amplifies_the_deflection_as_timoshenko(share):
+    """Under axial compression P the midspan deflection is 5 q L^4 / (384 EI) times
+    12 (2 sec u - 2 - u^2) / (5 u^4), u = (L / 2) sqrt(P / EI) (Timoshenko & Gere)."""
+    length = 10.0
+    ei = _span_load_and_stiffness(inclined_spans(length, 1))[1]
+    compression = share * math.pi**2 * ei / length**2
+    case = inclined_spans(length, 1, weight_on_bit_n=compression)
+    q = _span_load_and_stiffness(case)[0]
+    u = length / 2 * math.sqrt(compression / ei)
+    factor = 12 * (2 / math.cos(u) - 2 - u**2) / (5 * u**4)
+    expected = 5 * q * length**4 / (384 * ei) * factor
+    assert factor > 1.4  # the amplification is far from negligible
+    assert run_modes(case).static.spans[0].max_sag_m == pytest.approx(expected, rel=1e-4)
+
+
+def test_two_equal_continuous_spans_put_five_quarters_on_the_middle_support():
+    """Three-moment equation: end supports 3 q L / 8, the middle one 5 q L / 4 (to the
+    truncation of the static state to 16 modes: 2e-4 here, 3e-5 with 32)."""
+    length = 10.0
+    case = inclined_spans(length, 2)
+    q, _ = _span_load_and_stiffness(case)
+    forces = [s.side_force_n for s in run_modes(case).static.supports]
+    expected = [-3 / 8 * q * length, -5 / 4 * q * length, -3 / 8 * q * length]
+    np.testing.assert_allclose(forces, expected, rtol=5e-4)

@@ -96,7 +96,7 @@ def test_planes_are_identical_without_torque(torque):
         assert gap < 1e-6
     else:
         assert gap > 1e-4
-    stiffness = eq.linear(data=data)["stiffness"].full()
+    stiffness = eq.linear(q=np.zeros(eq.coordinate_count), data=data)["stiffness"].full()
     vv, ww = stiffness[na : na + nl, na : na + nl], stiffness[na + nl :, na + nl :]
     np.testing.assert_array_equal(vv, ww)
 
@@ -106,11 +106,14 @@ def test_written_out_forces_are_the_derivatives_of_the_energies():
 
     V from the energy function (T + V at q_t = 0), the Hertz potential 2/5 k_H delta^(5/2)
     per station written here from the contact law; C the reduced damping. At states in
-    and out of contact, with torque on the bit (no VARD or eccentric forcing at t = 0).
+    and out of contact, with torque on the bit and the gravity of a 30 degree hole (no VARD
+    or eccentric forcing at t = 0).
     """
     import casadi as ca
 
-    model, p = _model_and_parameters(vard_force_amplitude_n=0.0, rotary_speed_rpm=0.0)
+    model, p = _model_and_parameters(
+        vard_force_amplitude_n=0.0, rotary_speed_rpm=0.0, inclination_deg=30.0
+    )
     eq = model.equations
     data, reduced = model.data(p)
     na, nl, n = eq.axial_count, eq.lateral_count, eq.coordinate_count
@@ -125,7 +128,7 @@ def test_written_out_forces_are_the_derivatives_of_the_energies():
     contact = ca.sum1(0.4 * hertz * delta**2.5)
     potential = eq.energy(q, ca.DM.zeros(n), data) + contact
     force = ca.Function("force", [q], [-ca.gradient(potential, q)])
-    mass = eq.linear(data=data)["mass"].full()
+    mass = eq.linear(q=np.zeros(n), data=data)["mass"].full()
     damping = scipy.linalg.block_diag(
         reduced["axial_damping"], reduced["lateral_damping"], reduced["lateral_damping"]
     )

@@ -257,3 +257,280 @@ def test_new_cases_are_sensible(name):
     assert all(c.get("blade_diameter_m", 0.0) <= hole for c in case["string"])
     assert all(c["outer_diameter_m"] <= hole for c in case["string"])
     assert fe.bit_force_amplitude(case) > 0.0
+
+
+# ------------------------------------------------------------ directional wells: static
+
+Q_AIR = RHO * 9.81 * np.pi / 4 * (DO**2 - DI**2)  # N/m, buoyed weight with no mud
+
+
+def inclined_spans(
+    spans: int, span_m: float = 10.0, wob_n: float = 0.0, inclination_deg: float = 90.0
+) -> dict:
+    """``spans`` equal uniform spans pinned at the bit and stabilizer centres span_m apart.
+
+    One section throughout, no mud (w_b = rho g A_s), a hole of 1 m (0.4 m of clearance,
+    never reached). Horizontal by default: the lateral load is w_b, N0 = -WOB (cos 90 deg
+    leaves ~1e-12 N of weight). Each span is two collars, so its midpoint is a mesh node.
+    """
+    sec = {"outer_diameter_m": DO, "inner_diameter_m": DI}
+    half = span_m / 2
+    string = [
+        {"kind": "bit", "length_m": 0.5, **sec},
+        {"kind": "collar", "length_m": half - 0.5, **sec},
+        {"kind": "collar", "length_m": half - 0.75, **sec},
+        {"kind": "stabilizer", "length_m": 1.5, **sec},
+    ]
+    for _ in range(spans - 1):
+        string += [
+            {"kind": "collar", "length_m": half - 0.75, **sec},
+            {"kind": "collar", "length_m": half - 0.75, **sec},
+            {"kind": "stabilizer", "length_m": 1.5, **sec},
+        ]
+    string.append({"kind": "drill_pipe", "length_m": 20.0, **sec})
+    return {
+        "wellbore": {
+            "hole_diameter_m": 1.0,
+            "mud_density_kg_m3": 0.0,
+            "formation_youngs_modulus_pa": 2e10,
+            "formation_poisson_ratio": 0.25,
+            "inclination_deg": inclination_deg,
+        },
+        "string": string,
+        "operation": {"weight_on_bit_n": wob_n},
+    }
+
+
+def _at(state: dict, s: float) -> float:
+    i = int(np.argmin(np.abs(state["nodes"] - s)))
+    assert state["nodes"][i] == pytest.approx(s, abs=1e-9)
+    return float(state["v"][i])
+
+
+def test_uniform_span_under_lateral_load():
+    """Pinned-pinned span, uniform q, no axial force: R = qL/2, v(L/2) = -5qL^4/(384EI),
+    bit slope -qL^3/(24EI). Hermite elements with consistent loads are nodally exact, so
+    the tolerance is the solver's (1e-7)."""
+    span = 10.0
+    st = fe.static_state(inclined_spans(1, span))
+    assert [p["height_m"] for p in st["supports"]] == pytest.approx([0.0, span])
+    forces = [p["side_force_n"] for p in st["supports"]]
+    np.testing.assert_allclose(forces, [-Q_AIR * span / 2] * 2, rtol=1e-7)
+    assert _at(st, span / 2) == pytest.approx(-5 * Q_AIR * span**4 / (384 * EI), rel=1e-7)
+    assert st["bit_tilt_rad"] == pytest.approx(-Q_AIR * span**3 / (24 * EI), rel=1e-7)
+    assert st["spans"][0]["max_sag_m"] == pytest.approx(5 * Q_AIR * span**4 / (384 * EI))
+    assert st["resting_wall_force_n"] == 0.0 and np.abs(st["w"]).max() == 0.0
+
+
+def test_beam_column_amplification():
+    """The same span under compression P = 0.5 P_Euler (Timoshenko, Theory of Elastic
+    Stability 1.11): v(L/2) = 5qL^4/(384EI) 12(2 sec u - 2 - u^2)/(5u^4), end slope
+    qL^3/(24EI) 3(tan u - u)/u^3, u = (L/2) sqrt(P/EI) (amplification about 2); 0.1 m
+    mesh, 1e-6."""
+    span = 10.0
+    p = 0.5 * np.pi**2 * EI / span**2
+    u = span / 2 * np.sqrt(p / EI)
+    st = fe.static_state(inclined_spans(1, span, wob_n=p))
+    sag = 5 * Q_AIR * span**4 / (384 * EI) * 12 * (2 / np.cos(u) - 2 - u**2) / (5 * u**4)
+    tilt = Q_AIR * span**3 / (24 * EI) * 3 * (np.tan(u) - u) / u**3
+    assert _at(st, span / 2) == pytest.approx(-sag, rel=1e-6)
+    assert st["bit_tilt_rad"] == pytest.approx(-tilt, rel=1e-6)
+    forces = [s["side_force_n"] for s in st["supports"]]
+    np.testing.assert_allclose(forces, [-Q_AIR * span / 2] * 2, rtol=1e-7)
+
+
+def test_two_continuous_spans():
+    """Two equal continuous spans under q: 3qL/8 at the ends, 5qL/4 at the middle."""
+    span = 10.0
+    st = fe.static_state(inclined_spans(2, span))
+    forces = [s["side_force_n"] for s in st["supports"]]
+    np.testing.assert_allclose(forces, -Q_AIR * span * np.array([3 / 8, 5 / 4, 3 / 8]), rtol=1e-7)
+    assert st["bit_tilt_rad"] == pytest.approx(-Q_AIR * span**3 / (48 * EI), rel=1e-7)
+
+
+# MODEL.md "Directional wells": side forces (kN) at the bit and the stabilizers.
+SIDE_KN = {
+    10: [-1.54, -0.87, -7.64, -10.0, -3.29],
+    30: [-3.56, -5.86, -16.0, -20.2, -6.22],
+    60: [-5.65, -12.1, -24.3, -30.1, -9.12],
+}
+# The MODEL.md figures put w_b sin(alpha) x 0.375 m more on the top stabilizer than this
+# model: the share of the top stabilizer's upper half (0.75 m, above the lateral domain of
+# MODEL.md) that a beam element from its centre to its top would pass to the centre. It
+# fits all three inclinations to the figures' rounding (0.70 kN sin(alpha)); the other
+# supports agree to their rounding. See test_shared_case_top_support_discrepancy.
+TOP_EXTRA_M = 0.375
+
+
+def inclined(shared: dict, degrees: float) -> dict:
+    case = copy.deepcopy(shared)
+    case["wellbore"]["inclination_deg"] = degrees
+    return case
+
+
+def _collar_q(shared: dict, degrees: float) -> float:
+    collar = next(c for c in fe.layout(shared) if c["kind"] == "collar")
+    return collar["w_b"] * np.sin(np.radians(degrees))
+
+
+@pytest.fixture(scope="module")
+def states(shared) -> dict:
+    return {a: fe.static_state(inclined(shared, a)) for a in SIDE_KN}
+
+
+@pytest.mark.parametrize("degrees", list(SIDE_KN))
+def test_shared_case_side_forces_match_model_md(shared, states, degrees):
+    """Within 1 % of the largest side force (the figures have 3 digits: 50 N at 10-30 kN)."""
+    st = states[degrees]
+    ref = np.array(SIDE_KN[degrees]) * 1e3
+    assert [s["height_m"] for s in st["supports"]] == pytest.approx([0, 7.1, 17.6, 46.1, 74.6])
+    got = np.array([s["side_force_n"] for s in st["supports"]])
+    got[-1] -= TOP_EXTRA_M * _collar_q(shared, degrees)
+    np.testing.assert_allclose(got, ref, rtol=0, atol=0.01 * np.abs(ref).max())
+
+
+def test_shared_case_top_support_discrepancy(shared, states):
+    """The top-support difference to MODEL.md is one linear load, w_b sin(alpha) x 0.375 m:
+    the same length (to 2 %) at 30 and 60 degrees, where the figures resolve it."""
+    lengths = [
+        (st["supports"][-1]["side_force_n"] - SIDE_KN[a][-1] * 1e3) / _collar_q(shared, a)
+        for a, st in states.items()
+    ]
+    np.testing.assert_allclose(lengths[1:], TOP_EXTRA_M, rtol=0.02)
+    np.testing.assert_allclose(lengths[0], TOP_EXTRA_M, rtol=0.1)  # 10 N rounding of 3.29 kN
+
+
+def test_shared_case_static_state_at_30_degrees(shared, states):
+    st = states[30]
+    clearance = (shared["wellbore"]["hole_diameter_m"] - 0.2032) / 2
+    assert clearance == pytest.approx(0.054)
+    assert st["bit_tilt_rad"] == pytest.approx(-7.15e-4, rel=5e-3)
+    for span in st["spans"][:2]:  # clear of the wall
+        assert span["resting_wall_force_n"] == 0.0 and span["max_sag_m"] < 0.5 * clearance
+    for span in st["spans"][2:]:  # resting on the low side, sub-millimetre penetration
+        assert span["resting_wall_force_n"] > 1e3
+        assert span["max_sag_m"] == pytest.approx(clearance, abs=1e-3)
+    assert st["penetration_m"].max() < 1e-3
+    assert st["resting_wall_force_n"] == pytest.approx(18.1e3, rel=1e-2)
+    assert st["hook_load_n"] == pytest.approx(398.7e3, rel=2e-4)
+    assert np.abs(st["w"]).max() == 0.0
+
+
+def test_shared_case_static_state_at_10_degrees(states):
+    st = states[10]
+    assert st["bit_tilt_rad"] == pytest.approx(-4.0e-4, rel=2e-2)  # 2 digits
+    assert st["spans"][2]["max_sag_m"] == pytest.approx(0.041, abs=1e-3)
+    assert st["spans"][2]["resting_wall_force_n"] == 0.0
+    assert st["spans"][3]["resting_wall_force_n"] > 0.0
+    assert st["spans"][3]["max_sag_m"] == pytest.approx(0.054, abs=1e-3)
+
+
+@pytest.mark.parametrize("degrees", list(SIDE_KN))
+def test_static_state_is_in_equilibrium(shared, states, degrees):
+    """Supports plus wall carry the whole lateral weight of the beam (a rigid translation
+    is free of bending and geometric stiffness); every contact is Hertz's law."""
+    st = states[degrees]
+    top = fe.stabilizer_centres(shared).max()
+    sin = np.sin(np.radians(degrees))
+    load = sum(c["w_b"] * max(0.0, min(top, c["s1"]) - c["s0"]) for c in fe.layout(shared)) * sin
+    carried = -sum(s["side_force_n"] for s in st["supports"]) + st["resting_wall_force_n"]
+    assert carried == pytest.approx(load, rel=1e-8)
+    assert st["resting_wall_force_n"] == pytest.approx(st["wall_force_n"].sum(), rel=1e-12)
+
+
+def test_hertz_stiffness_formula_and_override(shared, states):
+    """MODEL.md's k_H = 4/3 E* sqrt(R*) given explicitly gives the same state; every
+    station obeys F = k_H delta^1.5. (States agree to the solver's 1e-9 residual.)"""
+    wb = shared["wellbore"]
+    e_star = 1 / (
+        (1 - 0.3**2) / E
+        + (1 - wb["formation_poisson_ratio"] ** 2) / wb["formation_youngs_modulus_pa"]
+    )
+    r_o, r_h = 0.2032 / 2, wb["hole_diameter_m"] / 2
+    k_h = 4 / 3 * e_star * np.sqrt(r_o * r_h / (r_h - r_o))
+    base = states[30]
+    np.testing.assert_allclose(base["wall_force_n"], k_h * base["penetration_m"] ** 1.5, rtol=1e-12)
+    case = inclined(shared, 30)
+    case["wellbore"]["hertz_stiffness_n_m1_5"] = k_h
+    got = fe.static_state(case)
+    np.testing.assert_allclose(got["v"], base["v"], rtol=0, atol=1e-9)
+    case["wellbore"]["hertz_stiffness_n_m1_5"] = 8 * k_h
+    stiff = fe.static_state(case)
+    np.testing.assert_allclose(
+        stiff["wall_force_n"], 8 * k_h * stiff["penetration_m"] ** 1.5, rtol=1e-12
+    )
+    assert stiff["penetration_m"].max() < 0.5 * base["penetration_m"].max()
+
+
+def test_one_plane_static_state_equals_two_planes(shared, states):
+    one = fe.static_state(inclined(shared, 30), planes=1)
+    np.testing.assert_allclose(one["v"], states[30]["v"], rtol=0, atol=1e-9)
+    np.testing.assert_allclose(
+        [s["side_force_n"] for s in one["supports"]],
+        [s["side_force_n"] for s in states[30]["supports"]],
+        rtol=1e-7,
+    )
+
+
+def test_contact_tangent_is_exact():
+    """The Newton / frequency tangent equals the central difference of the Hertz force,
+    radial 1.5 k delta^0.5 and tangential F/r, off any axis (v and w both non-zero)."""
+    st = {"node": np.array([0, 1, 2]), "c": np.array([0.05, 0.05, 0.06]), "k": np.full(3, 1e10)}
+    size = 6
+    u = np.zeros(2 * size)
+    u[[0, 2, 4]] = [0.04, -0.051, 0.01]  # v at the three nodes
+    u[[6, 8, 10]] = [0.031, 0.0004, -0.0599]  # w: two in contact, one clear
+    tangent = fe._contact(u, st, size, 2)["K"].toarray()
+    numeric = np.zeros_like(tangent)
+    h = 1e-9
+    for j in range(2 * size):
+        du = np.zeros_like(u)
+        du[j] = h
+        plus, minus = fe._contact(u + du, st, size, 2)["f"], fe._contact(u - du, st, size, 2)["f"]
+        numeric[:, j] = (plus - minus) / (2 * h)
+    np.testing.assert_allclose(tangent, numeric, rtol=1e-5, atol=1e-6 * np.abs(tangent).max())
+    assert np.abs(tangent).max() > 0
+
+
+@pytest.mark.parametrize(("mesh_m", "rtol"), [(0.2, 5e-3), (0.1, 1.5e-2)])
+def test_shared_case_frequencies_about_resting_state(shared, mesh_m, rtol):
+    """MODEL.md at 30 degrees: 2.41, 3.31, 3.73, 4.10 Hz. These are the v plane's (radial
+    Hertz tangent); point stations make them mesh-dependent by about 1 % (their stiffness
+    per length grows as the mesh shrinks), and the figures match the 0.2 m mesh. The w
+    plane, held only by the tangential F/r, is lower; the two planes together are sorted."""
+    case = inclined(shared, 30)
+    v_plane = fe.static_lateral_frequencies(case, mesh_m=mesh_m, plane="v")
+    np.testing.assert_allclose(v_plane, [2.41, 3.31, 3.73, 4.10], rtol=rtol)
+    w_plane = fe.static_lateral_frequencies(case, mesh_m=mesh_m, plane="w")
+    free = fe.lateral_frequencies(case, mesh_m=mesh_m)  # no wall at all
+    assert np.all(w_plane > free) and w_plane[0] < v_plane[0]
+    both = fe.static_lateral_frequencies(case, mesh_m=mesh_m, count=8)
+    np.testing.assert_allclose(both, np.sort(np.concatenate([v_plane, w_plane])), rtol=1e-9)
+
+
+def test_vertical_well_static_state_is_zero(shared):
+    """alpha = 0 (given or defaulted): no static displacement or side force, N0 unchanged,
+    the frequencies about the static state are the one-plane ones twice."""
+    case = inclined(shared, 0.0)
+    st = fe.static_state(case)
+    assert np.abs(st["v"]).max() == 0.0 and np.abs(st["w"]).max() == 0.0
+    assert all(s["side_force_n"] == 0.0 for s in st["supports"]) and st["bit_tilt_rad"] == 0.0
+    assert st["resting_wall_force_n"] == 0.0
+    assert all(s["max_sag_m"] == 0.0 for s in st["spans"])
+    s = np.linspace(0.0, fe.layout(shared)[-1]["s1"], 50)
+    np.testing.assert_array_equal(fe.static_axial_force(case, s), fe.static_axial_force(shared, s))
+    assert st["hook_load_n"] == fe.static_axial_force(shared, s[-1])
+    np.testing.assert_allclose(
+        fe.static_lateral_frequencies(case, count=8),
+        np.repeat(fe.lateral_frequencies(shared, count=4), 2),
+        rtol=1e-9,
+    )
+
+
+def test_inclination_scales_axial_weight(shared):
+    lay = fe.layout(shared)
+    length, wob = lay[-1]["s1"], shared["operation"]["weight_on_bit_n"]
+    weight = sum(c["w_b"] * (c["s1"] - c["s0"]) for c in lay)
+    for a in (30.0, 60.0):
+        hook = fe.static_axial_force(inclined(shared, a), length)
+        assert hook == pytest.approx(weight * np.cos(np.radians(a)) - wob, rel=1e-12)

@@ -28,7 +28,7 @@ def test_free_vibration_peaks_are_the_natural_frequencies():
     x0[: eq.axial_count - 1] = 1e-3
     traj, _, _ = integrate(model, p, 20.0, 50.0, 1e-8, 1e-8, x0=x0)
     peaks = outputs.spectral_peaks(eq, traj.time_s, traj.q, 0.0)
-    freqs = outputs.natural_frequencies(eq, data)
+    freqs = outputs.natural_frequencies(eq, data, np.zeros(eq.coordinate_count))
     # each mode's coordinate rings at its own frequency (resolution 1/20 Hz, interpolated)
     for i, f in enumerate(freqs.axial[:6]):
         assert abs(peaks["axial"][i][0] - f) < 0.01

@@ -47,8 +47,11 @@ from .simulation_result_series_type_0 import SimulationResultSeriesType0
 from .simulation_result_spectral_peaks_hz import SimulationResultSpectralPeaksHz
 from .simulation_result_stats import SimulationResultStats
 from .span_contact import SpanContact
+from .span_static import SpanStatic
 from .stabilizer import Stabilizer
 from .stabilizer_bounds import StabilizerBounds
+from .static_state import StaticState
+from .support_force import SupportForce
 from .sweep_request import SweepRequest
 from .uncertainty import Uncertainty
 from .uncertainty_margins import UncertaintyMargins
@@ -105,8 +108,11 @@ __all__ = (
     "SimulationResultSpectralPeaksHz",
     "SimulationResultStats",
     "SpanContact",
+    "SpanStatic",
     "Stabilizer",
     "StabilizerBounds",
+    "StaticState",
+    "SupportForce",
     "SweepRequest",
     "Uncertainty",
     "UncertaintyMargins",

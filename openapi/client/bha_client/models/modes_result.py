@@ -11,6 +11,7 @@ if TYPE_CHECKING:
     from ..models.modes_result_stats import ModesResultStats
     from ..models.natural_frequencies import NaturalFrequencies
     from ..models.resonance_check import ResonanceCheck
+    from ..models.static_state import StaticState
 
 
 T = TypeVar("T", bound="ModesResult")
@@ -29,6 +30,7 @@ class ModesResult:
 
             `lateral` lists both planes together: each frequency appears once per plane.
         resonance (ResonanceCheck):
+        static (StaticState): The equilibrium under gravity in the inclined hole (MODEL.md, 'Directional wells').
         stats (ModesResultStats): Solver statistics: build, reduce and integrate times (s), steps, counts.
         status (str): ok, or why not (e.g. integration_failed) (text).
         success (bool): The analysis finished.
@@ -40,6 +42,7 @@ class ModesResult:
     mode_shapes: ModeShapes
     natural_frequencies_hz: NaturalFrequencies
     resonance: ResonanceCheck
+    static: StaticState
     stats: ModesResultStats
     status: str
     success: bool
@@ -58,6 +61,8 @@ class ModesResult:
 
         resonance = self.resonance.to_dict()
 
+        static = self.static.to_dict()
+
         stats = self.stats.to_dict()
 
         status = self.status
@@ -74,6 +79,7 @@ class ModesResult:
                 "mode_shapes": mode_shapes,
                 "natural_frequencies_hz": natural_frequencies_hz,
                 "resonance": resonance,
+                "static": static,
                 "stats": stats,
                 "status": status,
                 "success": success,
@@ -88,6 +94,7 @@ class ModesResult:
         from ..models.modes_result_stats import ModesResultStats  # noqa: PLC0415
         from ..models.natural_frequencies import NaturalFrequencies  # noqa: PLC0415
         from ..models.resonance_check import ResonanceCheck  # noqa: PLC0415
+        from ..models.static_state import StaticState  # noqa: PLC0415
 
         d = dict(src_dict)
         case = d.pop("case")
@@ -102,6 +109,8 @@ class ModesResult:
 
         resonance = ResonanceCheck.from_dict(d.pop("resonance"))
 
+        static = StaticState.from_dict(d.pop("static"))
+
         stats = ModesResultStats.from_dict(d.pop("stats"))
 
         status = d.pop("status")
@@ -115,6 +124,7 @@ class ModesResult:
             mode_shapes=mode_shapes,
             natural_frequencies_hz=natural_frequencies_hz,
             resonance=resonance,
+            static=static,
             stats=stats,
             status=status,
             success=success,

@@ -16,6 +16,7 @@ if TYPE_CHECKING:
     from ..models.simulation_result_spectral_peaks_hz import SimulationResultSpectralPeaksHz
     from ..models.simulation_result_stats import SimulationResultStats
     from ..models.span_contact import SpanContact
+    from ..models.static_state import StaticState
 
 
 T = TypeVar("T", bound="SimulationResult")
@@ -42,9 +43,12 @@ class SimulationResult:
             Hz, spectra; forces N, displacements m, times s, frequencies Hz.
         spectral_peaks_hz (SimulationResultSpectralPeaksHz): FFT peaks of every generalized coordinate per family, Hz;
             empty, and the next four null or empty, if the integration failed.
+        static (StaticState): The equilibrium under gravity in the inclined hole (MODEL.md, 'Directional wells').
         stats (SimulationResultStats): Solver statistics: build, reduce and integrate times (s), steps, counts.
         status (str): ok, or why not (e.g. integration_failed) (text).
         success (bool): The analysis finished.
+        vibration_severity_n (float | None): Sum of the spans' vibration severity: the wall force that changes, N
+            (equals contact_severity_n in a vertical well).
     """
 
     bit_force: BitForce | None
@@ -59,9 +63,11 @@ class SimulationResult:
     resonance: ResonanceCheck
     series: None | SimulationResultSeriesType0
     spectral_peaks_hz: SimulationResultSpectralPeaksHz
+    static: StaticState
     stats: SimulationResultStats
     status: str
     success: bool
+    vibration_severity_n: float | None
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -104,11 +110,16 @@ class SimulationResult:
 
         spectral_peaks_hz = self.spectral_peaks_hz.to_dict()
 
+        static = self.static.to_dict()
+
         stats = self.stats.to_dict()
 
         status = self.status
 
         success = self.success
+
+        vibration_severity_n: float | None
+        vibration_severity_n = self.vibration_severity_n
 
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
@@ -126,9 +137,11 @@ class SimulationResult:
                 "resonance": resonance,
                 "series": series,
                 "spectral_peaks_hz": spectral_peaks_hz,
+                "static": static,
                 "stats": stats,
                 "status": status,
                 "success": success,
+                "vibration_severity_n": vibration_severity_n,
             }
         )
 
@@ -145,6 +158,7 @@ class SimulationResult:
         from ..models.simulation_result_spectral_peaks_hz import SimulationResultSpectralPeaksHz  # noqa: PLC0415
         from ..models.simulation_result_stats import SimulationResultStats  # noqa: PLC0415
         from ..models.span_contact import SpanContact  # noqa: PLC0415
+        from ..models.static_state import StaticState  # noqa: PLC0415
 
         d = dict(src_dict)
 
@@ -208,11 +222,20 @@ class SimulationResult:
 
         spectral_peaks_hz = SimulationResultSpectralPeaksHz.from_dict(d.pop("spectral_peaks_hz"))
 
+        static = StaticState.from_dict(d.pop("static"))
+
         stats = SimulationResultStats.from_dict(d.pop("stats"))
 
         status = d.pop("status")
 
         success = d.pop("success")
+
+        def _parse_vibration_severity_n(data: object) -> float | None:
+            if data is None:
+                return data
+            return cast(float | None, data)
+
+        vibration_severity_n = _parse_vibration_severity_n(d.pop("vibration_severity_n"))
 
         simulation_result = cls(
             bit_force=bit_force,
@@ -227,9 +250,11 @@ class SimulationResult:
             resonance=resonance,
             series=series,
             spectral_peaks_hz=spectral_peaks_hz,
+            static=static,
             stats=stats,
             status=status,
             success=success,
+            vibration_severity_n=vibration_severity_n,
         )
 
         simulation_result.additional_properties = d

@@ -23,7 +23,9 @@ class SpanContact:
         mean_force_n (float): Window mean of the span's contact force, N.
         peak_force_n (float): Largest total contact force of the span, N.
         span (int): Span index from the bit (0-based).
+        static_force_n (float): Summed static (resting) Hertz force of its stations, N.
         top_m (float): Height of the span's upper support above the bit, m.
+        vibration_severity_n (float): Window mean of the summed |F(t) - F_static| over its stations, N.
     """
 
     bottom_m: float
@@ -35,7 +37,9 @@ class SpanContact:
     mean_force_n: float
     peak_force_n: float
     span: int
+    static_force_n: float
     top_m: float
+    vibration_severity_n: float
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -59,7 +63,11 @@ class SpanContact:
 
         span = self.span
 
+        static_force_n = self.static_force_n
+
         top_m = self.top_m
+
+        vibration_severity_n = self.vibration_severity_n
 
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
@@ -74,7 +82,9 @@ class SpanContact:
                 "mean_force_n": mean_force_n,
                 "peak_force_n": peak_force_n,
                 "span": span,
+                "static_force_n": static_force_n,
                 "top_m": top_m,
+                "vibration_severity_n": vibration_severity_n,
             }
         )
 
@@ -111,7 +121,11 @@ class SpanContact:
 
         span = d.pop("span")
 
+        static_force_n = d.pop("static_force_n")
+
         top_m = d.pop("top_m")
+
+        vibration_severity_n = d.pop("vibration_severity_n")
 
         span_contact = cls(
             bottom_m=bottom_m,
@@ -123,7 +137,9 @@ class SpanContact:
             mean_force_n=mean_force_n,
             peak_force_n=peak_force_n,
             span=span,
+            static_force_n=static_force_n,
             top_m=top_m,
+            vibration_severity_n=vibration_severity_n,
         )
 
         span_contact.additional_properties = d

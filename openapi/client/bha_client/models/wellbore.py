@@ -24,6 +24,8 @@ class Wellbore:
             1.0.
         hertz_stiffness_n_m1_5 (float | None | Unset): Hertzian contact constant k_H in F = k_H delta^1.5, N/m^1.5;
             overrides the value computed from the elastic constants when given.
+        inclination_deg (float | Unset): Inclination of the straight hole section from vertical, degrees (0 vertical, 90
+            horizontal): gravity w_b cos(alpha) along the string, w_b sin(alpha) toward the low side. Default: 0.0.
         viscous_damping_n_s_m2 (float | Unset): Mud viscous damping per unit length of string, N s/m2. Default: 0.0.
     """
 
@@ -34,6 +36,7 @@ class Wellbore:
     mud_density_kg_m3: float
     added_mass_coefficient: float | Unset = 1.0
     hertz_stiffness_n_m1_5: float | None | Unset = UNSET
+    inclination_deg: float | Unset = 0.0
     viscous_damping_n_s_m2: float | Unset = 0.0
 
     def to_dict(self) -> dict[str, Any]:
@@ -55,6 +58,8 @@ class Wellbore:
         else:
             hertz_stiffness_n_m1_5 = self.hertz_stiffness_n_m1_5
 
+        inclination_deg = self.inclination_deg
+
         viscous_damping_n_s_m2 = self.viscous_damping_n_s_m2
 
         field_dict: dict[str, Any] = {}
@@ -72,6 +77,8 @@ class Wellbore:
             field_dict["added_mass_coefficient"] = added_mass_coefficient
         if hertz_stiffness_n_m1_5 is not UNSET:
             field_dict["hertz_stiffness_n_m1_5"] = hertz_stiffness_n_m1_5
+        if inclination_deg is not UNSET:
+            field_dict["inclination_deg"] = inclination_deg
         if viscous_damping_n_s_m2 is not UNSET:
             field_dict["viscous_damping_n_s_m2"] = viscous_damping_n_s_m2
 
@@ -101,6 +108,8 @@ class Wellbore:
 
         hertz_stiffness_n_m1_5 = _parse_hertz_stiffness_n_m1_5(d.pop("hertz_stiffness_n_m1_5", UNSET))
 
+        inclination_deg = d.pop("inclination_deg", UNSET)
+
         viscous_damping_n_s_m2 = d.pop("viscous_damping_n_s_m2", UNSET)
 
         wellbore = cls(
@@ -111,6 +120,7 @@ class Wellbore:
             mud_density_kg_m3=mud_density_kg_m3,
             added_mass_coefficient=added_mass_coefficient,
             hertz_stiffness_n_m1_5=hertz_stiffness_n_m1_5,
+            inclination_deg=inclination_deg,
             viscous_damping_n_s_m2=viscous_damping_n_s_m2,
         )
 

@@ -1,0 +1,134 @@
+"""The static state in an inclined hole (MODEL.md, 'Directional wells').
+
+The equilibrium of the reduced model under the lateral gravity load, the nonlinear strain
+(each span's axial force from the coupling) and the Hertz wall force: f(q) = 0 for the
+written-out generalized forces at rest and unexcited (`Equations.static_force`), solved by
+Newton's method with CasADi's exact Jacobian and a backtracking line search on |f|. In a
+vertical well the load is zero and so is the state, exactly. The transient starts from it,
+and the natural frequencies are those of the model linearized about it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg
+
+from model.build import BuiltModel
+from model.contact import hertz_force, radial_displacement
+from model.layout import G
+from model.parameters import unpack
+from model.results import SpanStatic, StaticState, SupportForce
+from model.schema import CaseError
+
+MAX_ITERATIONS = 60
+MAX_HALVINGS = 40
+RESIDUAL_TOLERANCE = 1e-10  # |f| relative to the gravity load's
+
+
+class StaticStateError(CaseError):
+    """No static state was found; str names the field and says why."""
+
+
+@dataclass(frozen=True)
+class Equilibrium:
+    """The static state: generalized coordinates q (m, modal) and the Newton iterations."""
+
+    q: np.ndarray
+    iterations: int
+
+
+def solve_static(model: BuiltModel, data: np.ndarray, inclination_deg: float) -> Equilibrium:
+    """The static equilibrium q of the reduced model for packed data; StaticStateError if
+    Newton's method does not converge.
+
+    Damped Newton with Deuflhard's natural monotonicity test: a step length is accepted
+    when the simplified Newton step at the trial point (the same Jacobian) is shorter than
+    the Newton step. Unlike |f|, this is blind to the scales of the coordinates: the stiff
+    axial coordinates' residual jumps when a span sags before they follow it, and a wall
+    entered too deep is backed out of.
+    """
+    eq = model.equations
+    q = np.zeros(eq.coordinate_count)
+    force = _residual(eq, q, data)
+    scale = float(np.linalg.norm(force))  # at q = 0 the residual is the gravity load
+    if scale == 0.0:
+        return Equilibrium(q, 0)
+    for iteration in range(1, MAX_ITERATIONS + 1):
+        lu = scipy.linalg.lu_factor(eq.static_jacobian(q=q, data=data)["j"].full())
+        step = scipy.linalg.lu_solve(lu, -force)
+        size = float(np.linalg.norm(step))
+        length = 1.0
+        for _ in range(MAX_HALVINGS):
+            trial = q + length * step
+            trial_force = _residual(eq, trial, data)
+            simplified = scipy.linalg.lu_solve(lu, -trial_force)
+            if np.isfinite(trial_force).all() and np.linalg.norm(simplified) <= (
+                1 - length / 4
+            ) * size:
+                break
+            length /= 2
+        else:
+            raise _failure(inclination_deg, "no step length reduces the Newton step", force, scale)
+        q, force = trial, trial_force
+        if np.linalg.norm(force) <= RESIDUAL_TOLERANCE * scale:
+            return Equilibrium(q, iteration)
+    raise _failure(inclination_deg, f"no convergence in {MAX_ITERATIONS} iterations", force, scale)
+
+
+def _residual(eq, q: np.ndarray, data: np.ndarray) -> np.ndarray:
+    return eq.static_force(q=q, data=data)["f"].full().ravel()
+
+
+def _failure(inclination_deg: float, why: str, force: np.ndarray, scale: float):
+    return StaticStateError(
+        f"wellbore.inclination_deg: no static state found at {inclination_deg:g} degrees "
+        f"({why}; residual {np.linalg.norm(force) / scale:.1e} of the gravity load)"
+    )
+
+
+def static_state(
+    model: BuiltModel, p: np.ndarray, data: np.ndarray, reduced: dict, equilibrium: Equilibrium
+) -> StaticState:
+    """The `static` block of a result: side forces, bit tilt, sag, resting force, hook load."""
+    eq, lay = model.equations, model.layout
+    values = unpack(lay, p)
+    q = equilibrium.q
+    supports = eq.supports(q=q, data=data)
+    heights = reduced["support_heights_m"].ravel()
+    station_v, force = station_state(model, q, reduced, values["hertz_stiffness_n_m1_5"])
+    spans = []
+    for j in range(lay.span_count):
+        mine = eq.station_span == j
+        sag = float(max(0.0, -station_v[mine].min())) if mine.any() else 0.0
+        spans.append(SpanStatic(j, sag, float(force[mine].sum())))
+    alpha = float(values["inclination_deg"][0])
+    lengths = np.asarray(values["lengths_m"], dtype=float)
+    rho_m = float(values["mud_density_kg_m3"][0])
+    weight = sum(
+        (sec.density_kg_m3 - rho_m) * G * sec.steel_area_m2 * length
+        for sec, length in zip(lay.sections, lengths, strict=True)
+    )
+    return StaticState(
+        inclination_deg=alpha,
+        supports=[
+            SupportForce(float(h), float(f))
+            for h, f in zip(heights, supports["side_force_n"].full().ravel(), strict=True)
+        ],
+        bit_tilt_rad=float(supports["bit_tilt_rad"]),
+        spans=spans,
+        resting_wall_force_n=float(sum(s.resting_wall_force_n for s in spans)),
+        hook_load_n=float(weight * np.cos(np.radians(alpha)) - values["weight_on_bit_n"][0]),
+        newton_iterations=equilibrium.iterations,
+    )
+
+
+def station_state(model: BuiltModel, q: np.ndarray, reduced: dict, hertz) -> tuple:
+    """Displacement v (m, toward the high side) and Hertz force (N) at every station."""
+    eq = model.equations
+    na, nl = eq.axial_count, eq.lateral_count
+    shapes = reduced["lateral_station_shapes"]
+    v, w = shapes.T @ q[na : na + nl], shapes.T @ q[na + nl :]
+    force = hertz_force(radial_displacement(v, w), eq.clearance_m, np.asarray(hertz))
+    return v, force
