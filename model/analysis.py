@@ -16,7 +16,13 @@ from model.results import ModeShapes, ModesResult, SimulationResult, StaticState
 from model.schema import CaseError
 from model.simulate import initial_state, integrate
 from model.stability import critical_weight_on_bit
-from model.static import Equilibrium, solve_static, static_state, station_state
+from model.static import (
+    Equilibrium,
+    solve_static,
+    static_state,
+    station_heights,
+    station_state,
+)
 
 
 def check_buckling(case, model: BuiltModel | None = None, p=None) -> float:
@@ -86,15 +92,6 @@ def _normalised(columns: np.ndarray) -> list[list[float]]:
     """Each column scaled to a largest magnitude of 1, to 6 decimals (a drawing's precision)."""
     scale = np.abs(columns).max(axis=0)
     return np.round(columns / np.where(scale > 0, scale, 1), 6).T.tolist()
-
-
-def station_heights(model: BuiltModel, p: np.ndarray) -> np.ndarray:
-    """Height above the bit (m) of every contact station."""
-    lengths = np.asarray(unpack(model.layout, p)["lengths_m"], dtype=float)
-    bounds = boundaries(lengths)
-    return np.array(
-        [bounds[s.component] + s.fraction * lengths[s.component] for s in model.layout.stations]
-    )
 
 
 def mode_shapes(model: BuiltModel, p: np.ndarray, reduced: dict) -> ModeShapes:

@@ -205,9 +205,7 @@ def build_equations(
         linear=ca.Function(
             "linear", [q, data], [stiffness, mass], ["q", "data"], ["stiffness", "mass"]
         ),
-        static_force=ca.Function(
-            "static_force", [q, data], [static_force], ["q", "data"], ["f"]
-        ),
+        static_force=ca.Function("static_force", [q, data], [static_force], ["q", "data"], ["f"]),
         static_jacobian=ca.Function(
             "static_jacobian", [q, data], [ca.jacobian(static_force, q)], ["q", "data"], ["j"]
         ),

@@ -179,7 +179,8 @@ def ritz_matrices(layout: Layout, p: dict, bubbles: int, order: int) -> dict:
             (span, span + 1), support_functions(xi, length), strict=True
         ):
             terms = {
-                "support_stiffness": w * (sec.bending_stiffness_n_m2 * eta_ss * d2 + n0 * eta_s * d1),
+                "support_stiffness": w
+                * (sec.bending_stiffness_n_m2 * eta_ss * d2 + n0 * eta_s * d1),
                 "support_slope_above" if i == span else "support_slope_below": w * eta_s * d1,
                 "support_torque": w * (eta_s * d2 - eta_ss * d1),
             }

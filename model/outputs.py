@@ -22,7 +22,9 @@ def _frequencies_hz(k: np.ndarray, m: np.ndarray) -> list[float]:
     return [float(np.sign(x) * np.sqrt(abs(x)) / (2 * np.pi)) for x in np.sort(lam)]
 
 
-def natural_frequencies(eq: Equations, data: np.ndarray, q_static: np.ndarray) -> NaturalFrequencies:
+def natural_frequencies(
+    eq: Equations, data: np.ndarray, q_static: np.ndarray
+) -> NaturalFrequencies:
     """Eigenfrequencies of the model linearized about the static state q_static (Hz): a
     station resting on the wall adds its Hertz tangent stiffness."""
     lin = eq.linear(q=q_static, data=data)
@@ -168,9 +170,18 @@ def bit_force(time_s, bit_displacement_m, rock_stiffness, wob, vard_hz, start_s)
     )
 
 
-def distinct_lateral(frequencies: NaturalFrequencies) -> list[float]:
-    """One lateral frequency per mode: the two planes give each one twice."""
-    return frequencies.lateral[0::2]
+def distinct_lateral(frequencies: NaturalFrequencies, tolerance: float = 1e-6) -> list[float]:
+    """One lateral frequency per mode: about the hole's axis the two planes give each one
+    twice (to round-off, or split slightly by the driving torque); about a state resting on
+    the wall the planes differ and each frequency is a mode of its own."""
+    out: list[float] = []
+    pending = list(frequencies.lateral)
+    while pending:
+        f = pending.pop(0)
+        if pending and abs(pending[0] - f) <= tolerance * abs(f):
+            pending.pop(0)  # its twin in the other plane
+        out.append(f)
+    return out
 
 
 def resonance(frequencies: NaturalFrequencies, settings, rpm: float, vard_hz: float | None):

@@ -147,6 +147,13 @@ class StaticState(_Document):
         float, _("Axial force at the top of the string: its weight along the hole less WOB, N.")
     ]
     newton_iterations: Annotated[int, _("Newton iterations of the static solve (count).")]
+    shape_heights_m: Annotated[
+        list[float], _("Heights of the supports and contact stations above the bit, m.")
+    ]
+    shape_high_side_m: Annotated[
+        list[float],
+        _("Static displacement v there, m, positive toward the high side (sag negative)."),
+    ]
 
 
 _SUCCESS = _("The analysis finished.")

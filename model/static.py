@@ -17,7 +17,7 @@ import scipy.linalg
 
 from model.build import BuiltModel
 from model.contact import hertz_force, radial_displacement
-from model.layout import G
+from model.layout import G, boundaries
 from model.parameters import unpack
 from model.results import SpanStatic, StaticState, SupportForce
 from model.schema import CaseError
@@ -64,9 +64,10 @@ def solve_static(model: BuiltModel, data: np.ndarray, inclination_deg: float) ->
             trial = q + length * step
             trial_force = _residual(eq, trial, data)
             simplified = scipy.linalg.lu_solve(lu, -trial_force)
-            if np.isfinite(trial_force).all() and np.linalg.norm(simplified) <= (
-                1 - length / 4
-            ) * size:
+            if (
+                np.isfinite(trial_force).all()
+                and np.linalg.norm(simplified) <= (1 - length / 4) * size
+            ):
                 break
             length /= 2
         else:
@@ -97,12 +98,16 @@ def static_state(
     q = equilibrium.q
     supports = eq.supports(q=q, data=data)
     heights = reduced["support_heights_m"].ravel()
+    side_forces = supports["side_force_n"].full().ravel()
     station_v, force = station_state(model, q, reduced, values["hertz_stiffness_n_m1_5"])
     spans = []
     for j in range(lay.span_count):
         mine = eq.station_span == j
         sag = float(max(0.0, -station_v[mine].min())) if mine.any() else 0.0
         spans.append(SpanStatic(j, sag, float(force[mine].sum())))
+    heights = np.concatenate([heights, station_heights(model, p)])
+    shape = np.concatenate([np.zeros(lay.span_count + 1), station_v])
+    order = np.argsort(heights, kind="stable")
     alpha = float(values["inclination_deg"][0])
     lengths = np.asarray(values["lengths_m"], dtype=float)
     rho_m = float(values["mud_density_kg_m3"][0])
@@ -114,13 +119,24 @@ def static_state(
         inclination_deg=alpha,
         supports=[
             SupportForce(float(h), float(f))
-            for h, f in zip(heights, supports["side_force_n"].full().ravel(), strict=True)
+            for h, f in zip(heights[: lay.span_count + 1], side_forces, strict=True)
         ],
         bit_tilt_rad=float(supports["bit_tilt_rad"]),
         spans=spans,
         resting_wall_force_n=float(sum(s.resting_wall_force_n for s in spans)),
         hook_load_n=float(weight * np.cos(np.radians(alpha)) - values["weight_on_bit_n"][0]),
         newton_iterations=equilibrium.iterations,
+        shape_heights_m=heights[order].tolist(),
+        shape_high_side_m=shape[order].tolist(),
+    )
+
+
+def station_heights(model: BuiltModel, p: np.ndarray) -> np.ndarray:
+    """Height above the bit (m) of every contact station."""
+    lengths = np.asarray(unpack(model.layout, p)["lengths_m"], dtype=float)
+    bounds = boundaries(lengths)
+    return np.array(
+        [bounds[s.component] + s.fraction * lengths[s.component] for s in model.layout.stations]
     )
 
 

@@ -15,7 +15,7 @@ import casadi as ca
 import numpy as np
 from scipy.stats import qmc
 
-from optimizer.problem import DesignProblem
+from optimizer.problem import DesignProblem, side_force_slack
 
 SCREEN_POINTS = 128  # Sobol points screened for start points (a power of 2), besides corners
 FEASIBLE = 1e-6  # largest scaled constraint violation of a feasible design
@@ -46,6 +46,9 @@ def standing(problem: DesignProblem, x: np.ndarray) -> tuple[float, np.ndarray]:
     if problem.amplitude_floor_n:
         g.append(modal["amplitude"].full().ravel() / problem.amplitude_floor_n - 1)
     g.append(modal["spacing"].full().ravel() / problem.spacing_m - 1)
+    if problem.side_force_window != (None, None):
+        for side in modal["bit_side_force"].full().ravel():  # one per stacked sample
+            g.append(side_force_slack(side, problem.side_force_window))
     g = np.concatenate(g)
     return (float(g.min()) if g.size else 0.0), np.where(gaps >= 0, 1.0, -1.0)
 
@@ -161,6 +164,23 @@ def diagnosis(problem: DesignProblem, x: np.ndarray, request) -> dict:
             "required": cons.min_stabilizer_spacing_m,
             "moved_by": [v.name for v in problem.variables if v.stabilizer is not None],
         }
+    elif problem.side_force_window != (None, None) and (
+        side_force_slack(float(modal["bit_side_force"][0]), problem.side_force_window).min() < 0
+    ):
+        xs = ca.MX.sym("x", len(x))
+        side = problem.modal(x=xs)["bit_side_force"][0]
+        slope = np.abs(ca.Function("dside", [xs], [ca.jacobian(side, xs)])(x).full().ravel())
+        spans = np.array([v.upper - v.lower for v in problem.variables])
+        out = {
+            "constraint": "bit_side_force_n",
+            "bit_side_force_n": float(modal["bit_side_force"][0]),
+            "required": {"min": problem.side_force_window[0], "max": problem.side_force_window[1]},
+            "moved_by": [
+                v.name
+                for v, s in zip(problem.variables, slope * spans, strict=True)
+                if s > UNMOVED * 1e3  # N over the variable's range
+            ],
+        }
     elif cons.min_bit_dynamic_amplitude_n:
         out = {
             "constraint": "min_bit_dynamic_amplitude_n",
@@ -185,6 +205,13 @@ def describe(diag: dict) -> str:
     if diag["constraint"] == "min_stabilizer_spacing_m":
         return (
             f"supports {diag['spacing_m']:.2f} m apart (required {diag['required']} m); "
+            f"moved by {moved}"
+        )
+    if diag["constraint"] == "bit_side_force_n":
+        low, high = diag["required"]["min"], diag["required"]["max"]
+        window = " to ".join("open" if b is None else f"{b:.0f} N" for b in (low, high))
+        return (
+            f"bit side force {diag['bit_side_force_n']:.0f} N outside its window ({window}); "
             f"moved by {moved}"
         )
     return (

@@ -1,4 +1,5 @@
-"""The design constraints in CasADi: resonance margins, bit-force floor, support spacing.
+"""The design constraints in CasADi: resonance margins, bit-force floor, support spacing,
+and the window of the static bit side force (the BHA's tendency in an inclined hole).
 
 Everything here comes from the reduced model alone, without time integration, with exact
 derivatives in the design (stabilizer positions through the mode shapes, by the
@@ -20,9 +21,10 @@ from dataclasses import dataclass, replace
 import casadi as ca
 import numpy as np
 
-from model.build import BuiltModel
+from model.build import BuiltModel, built_model
 from model.parameters import unpack
-from model.reduction import Reducer
+from model.reduction import Reducer, guess_vector, numeric_eigen, refined_eigenpairs
+from model.static import solve_static
 from optimizer.design import DesignVariable, parameters_at
 
 
@@ -71,6 +73,96 @@ class EigenGuess(ca.Callback):
         return ca.Function(name, ins, outs, inames, onames)
 
 
+class StaticGuess(ca.Callback):
+    """The numeric static state q* at p (model.static), and the lowest `count` lateral
+    eigenpairs of the model linearized there: the starts of Newton steps in MX.
+
+    As for `EigenGuess`, its Jacobian is declared zero: q* - J^-1 f(q*) has the exact
+    implicit-function derivative -J^-1 df/dp at a converged q*, and so have the refined
+    eigenpairs at a converged guess, whatever this claims.
+    """
+
+    def __init__(self, model: BuiltModel, size: int, inclination_deg: float, count: int):
+        ca.Callback.__init__(self)
+        self.model, self.size, self.inclination, self.count = model, size, inclination_deg, count
+        eq = model.equations
+        self.sizes = (eq.coordinate_count, count * (2 * eq.lateral_count + 1))
+        self.last = None  # (p, [q*, eigen guess]) of the latest call
+        self.construct("static_guess", {})
+
+    def get_n_in(self):
+        return 1
+
+    def get_n_out(self):
+        return 2
+
+    def get_sparsity_in(self, i):
+        return ca.Sparsity.dense(self.size, 1)
+
+    def get_sparsity_out(self, i):
+        return ca.Sparsity.dense(self.sizes[i], 1)
+
+    def eval(self, arg):
+        p = np.asarray(arg[0]).ravel()
+        if self.last is None or not np.array_equal(self.last[0], p):
+            eq = self.model.equations
+            data, _ = self.model.data(p)
+            q = solve_static(self.model, data, self.inclination).q
+            linear = eq.linear(q=q, data=data)
+            k, m = (
+                linear[name].full()[eq.axial_count :, eq.axial_count :]
+                for name in ("stiffness", "mass")
+            )
+            lam, phi = numeric_eigen(k, m, self.count)
+            self.last = (p.copy(), [q, guess_vector(lam, phi)])
+        return self.last[1]
+
+    def has_jacobian(self):
+        return True
+
+    def get_jacobian(self, name, inames, onames, opts):
+        ins = [ca.MX.sym("p", self.size)] + [
+            ca.MX.sym(f"o{i}", n) for i, n in enumerate(self.sizes)
+        ]
+        outs = [ca.MX(ca.Sparsity(n, self.size)) for n in self.sizes]
+        return ca.Function(name, ins, outs, inames, onames)
+
+
+@dataclass(frozen=True)
+class StaticExpressions:
+    """The static state of an inclined hole at the case's resolution, as expressions of p:
+    the bit side force (N) and the lateral natural frequencies about it (Hz, ascending)."""
+
+    bit_side_force: ca.MX
+    lateral_hz: ca.MX
+    keep: list
+
+
+def static_expressions(request, p, p0: np.ndarray, count: int) -> StaticExpressions:
+    """One Newton step of the static equilibrium from the numeric state q*, and one of
+    each of the `count` lowest lateral eigenpairs of the model linearized there, from the
+    numeric ones: their derivatives are the exact ones through the static solve. At the
+    case's own resolution (a second built model of the same structure, so the same p):
+    the figures its simulation reports."""
+    full = built_model(request.case)
+    eigen = EigenGuess(full.reducer, p0.size)
+    static = StaticGuess(full, p0.size, request.case.wellbore.inclination_deg, count)
+    g_l, g_a = eigen(p)
+    reduced = full.reducer.reduce(p=p, lateral_guess=g_l, axial_guess=g_a)
+    values = unpack(full.layout, p)
+    eq = full.equations
+    data = eq.pack_symbolic(reduced, {k: values[k] for k in eq.data_names if k in values})
+    start, lateral_guess = static(p)
+    force = eq.static_force(q=start, data=data)["f"]
+    state = start - ca.solve(eq.static_jacobian(q=start, data=data)["j"], force)
+    side = eq.supports(q=state, data=data)["side_force_n"][0]
+    linear = eq.linear(q=state, data=data)
+    na = eq.axial_count
+    k, m = linear["stiffness"][na:, na:], linear["mass"][na:, na:]
+    _, lam = refined_eigenpairs(k, m, lateral_guess, count)
+    return StaticExpressions(side, ca.sqrt(lam) / (2 * np.pi), [eigen, static])
+
+
 @dataclass(frozen=True)
 class Margin:
     """A resonance margin: natural frequency index into `frequencies`, excitation, factor."""
@@ -97,7 +189,8 @@ class DesignProblem:
     margin: float  # the required resonance margin (ratio)
     amplitude_floor_n: float | None  # the least bit dynamic amplitude, N
     spacing_m: float  # the least support spacing, m
-    keep: list  # the callback must outlive the functions that call it
+    side_force_window: tuple  # (least, largest) bit side force, N; None where open
+    keep: list  # the callbacks must outlive the functions that call them
 
 
 def _frequencies(reduced: dict, modes: int, axial_eigen: int):
@@ -105,6 +198,17 @@ def _frequencies(reduced: dict, modes: int, axial_eigen: int):
     ax = ca.sqrt(ca.diag(reduced["axial_stiffness"])[: min(modes, axial_eigen)]) / (2 * np.pi)
     lat = ca.sqrt(ca.diag(reduced["lateral_stiffness"])[:modes]) / (2 * np.pi)
     return ax, lat
+
+
+def _distinct(frequencies: np.ndarray, modes: int, tolerance: float = 1e-6) -> list[int]:
+    """Indices of the first `modes` distinct frequencies of an ascending list: one of each
+    pair the two planes give about the hole's axis (as `model.outputs.distinct_lateral`)."""
+    keep = []
+    for i, f in enumerate(frequencies):
+        if keep and abs(f - frequencies[keep[-1]]) <= tolerance * abs(f):
+            continue
+        keep.append(i)
+    return keep[:modes]
 
 
 def _margins(ax_count: int, lat_count: int, harmonics, has_vard: bool) -> list[Margin]:
@@ -148,6 +252,14 @@ def build_problem(model: BuiltModel, request, p0: np.ndarray, variables) -> Desi
     symbolic = unpack(model.layout, p)
 
     ax, lat = _frequencies(reduced, cons.resonance_modes, model.resolution.axial_modes)
+    inclined = request.case.wellbore.inclination_deg > 0
+    static = None
+    if inclined or cons.bit_side_force_n is not None:
+        static = static_expressions(request, p, p0, 2 * cons.resonance_modes)
+    if inclined:  # lateral frequencies about the state resting on the low side
+        baseline = np.array([v.baseline for v in variables])
+        at_baseline = ca.Function("lateral_hz", [x], [static.lateral_hz])(baseline)
+        lat = static.lateral_hz[_distinct(at_baseline.full().ravel(), cons.resonance_modes)]
     freqs = ca.vertcat(ax, lat)
     rpm = float(values["rotary_speed_rpm"][0])
     has_vard = model.layout.vard_tool is not None
@@ -169,13 +281,18 @@ def build_problem(model: BuiltModel, request, p0: np.ndarray, variables) -> Desi
     supports = reduced["support_heights_m"]
     spacing = supports[1:] - supports[:-1]
     g.append(spacing / cons.min_stabilizer_spacing_m - 1)
+    window, keep = (None, None), [guess] + ([] if static is None else static.keep)
+    side = ca.MX(0) if static is None else static.bit_side_force
+    if cons.bit_side_force_n is not None:
+        window = (cons.bit_side_force_n.min, cons.bit_side_force_n.max)
+        g.append(side_force_slack(side, window))
     constraints = ca.Function("constraints", [x, sides], [ca.vertcat(*g)], ["x", "sides"], ["g"])
     modal = ca.Function(
         "modal",
         [x],
-        [freqs, gaps, spacing, amplitude],
+        [freqs, gaps, spacing, amplitude, side],
         ["x"],
-        ["frequencies", "gaps", "spacing", "amplitude"],
+        MODAL_OUTPUTS,
     )
     return DesignProblem(
         variables,
@@ -185,8 +302,23 @@ def build_problem(model: BuiltModel, request, p0: np.ndarray, variables) -> Desi
         cons.resonance_margin,
         cons.min_bit_dynamic_amplitude_n,
         cons.min_stabilizer_spacing_m,
-        [guess],
+        window,
+        keep,
     )
+
+
+MODAL_OUTPUTS = ["frequencies", "gaps", "spacing", "amplitude", "bit_side_force"]
+
+
+def side_force_slack(side, window: tuple):
+    """Scaled slack of the bit side force in its window (>= 0 where met; numbers or MX):
+    per kN, or per the window's larger bound."""
+    low, high = window
+    scale = max(1e3, *(abs(b) for b in window if b is not None))
+    parts = ([(side - low) / scale] if low is not None else []) + (
+        [(high - side) / scale] if high is not None else []
+    )
+    return ca.vertcat(*parts) if isinstance(side, ca.MX) else np.array(parts)
 
 
 def stacked_problem(problems: list[DesignProblem]) -> DesignProblem:
@@ -195,7 +327,7 @@ def stacked_problem(problems: list[DesignProblem]) -> DesignProblem:
     first = problems[0]
     x = ca.MX.sym("x", len(first.variables))
     outs = [p.modal(x=x) for p in problems]
-    names = ["frequencies", "gaps", "spacing", "amplitude"]
+    names = MODAL_OUTPUTS
     modal = ca.Function(
         "modal", [x], [ca.vertcat(*[o[k] for o in outs]) for k in names], ["x"], names
     )
@@ -221,5 +353,6 @@ def stacked_problem(problems: list[DesignProblem]) -> DesignProblem:
         first.margin,
         first.amplitude_floor_n,
         first.spacing_m,
+        first.side_force_window,
         [k for p in problems for k in p.keep],
     )

@@ -35,6 +35,23 @@ class StabilizerBounds(Bounds):
     max: float = Field(gt=0, description="Highest centre height above the bit, m.")
 
 
+class SideForceWindow(_Strict):
+    min: float | None = Field(
+        default=None, description="Least bit side force, N (positive toward the high side)."
+    )
+    max: float | None = Field(
+        default=None, description="Largest bit side force, N (positive toward the high side)."
+    )
+
+    @model_validator(mode="after")
+    def _window(self):
+        if self.min is None and self.max is None:
+            raise ValueError("give min, max or both")
+        if self.min is not None and self.max is not None and not self.min < self.max:
+            raise ValueError(f"min must be below max ({self.min} >= {self.max})")
+        return self
+
+
 class Variables(_Strict):
     shock_sub_stiffness_n_m: PositiveBounds | None = Field(
         default=None, description="Shock-sub axial stiffness bounds, N/m."
@@ -67,6 +84,12 @@ class Constraints(_Strict):
     )
     min_stabilizer_spacing_m: float = Field(
         default=3.0, gt=0, description="Smallest distance between neighbouring supports, m."
+    )
+    bit_side_force_n: SideForceWindow | None = Field(
+        default=None,
+        description="Window of the static side force at the bit, N, positive toward the high "
+        "side: the BHA's tendency (positive builds angle, negative drops it; a window about "
+        "0 holds it).",
     )
 
 
@@ -109,8 +132,8 @@ class Uncertainty(_Strict):
     )
     statistic: Literal["mean", "p90"] = Field(
         default="p90",
-        description="What is minimised: the sample's mean or 90th percentile of the contact "
-        "severity (text).",
+        description="What is minimised: the sample's mean or 90th percentile of the "
+        "objective's severity (text).",
     )
     margins: Literal["every_sample", "nominal"] = Field(
         default="every_sample",
@@ -121,6 +144,12 @@ class Uncertainty(_Strict):
 
 class OptimizeRequest(_Strict):
     case: Case = Field(description="The baseline case document.")
+    objective: Literal["vibration_severity", "contact_severity"] = Field(
+        default="vibration_severity",
+        description="What is minimised: the full simulation's vibration severity (the wall "
+        "force that changes about the static state; in a vertical well the contact "
+        "severity) or its contact severity (the whole wall force, resting included) (text).",
+    )
     variables: Variables = Field(description="Design variables and their bounds.")
     constraints: Constraints = Field(default_factory=Constraints, description="Design constraints.")
     options: Options = Field(default_factory=Options, description="Solver options.")

@@ -1,7 +1,8 @@
 """Surrogate-guided search: full simulations, a GP of their severity, IPOPT on the GP.
 
-The objective is the user's: `contact_severity_n` of the full simulation at the case's own
-resolution (or, for a robust design, its mean or p90 over the request's uncertainty
+The objective is the user's: `vibration_severity_n` (the wall force that changes; in a
+vertical well the contact severity) or `contact_severity_n` of the full simulation at the
+case's own resolution (or, for a robust design, its mean or p90 over the request's uncertainty
 sample, `optimizer.robust`). Every design the search proposes is simulated in full (on the
 executor, two at a time on two cores); a Gaussian process of y = log(1 + S / 100 N) over
 the unit design box is refitted to all of them (`optimizer.surrogate`); each round IPOPT,
@@ -44,8 +45,8 @@ def to_severity(y: float) -> float:
     return float(SEVERITY_SCALE_N * np.expm1(max(y, 0.0)))
 
 
-def _severity(run) -> float | None:
-    return None if isinstance(run, str) else run.contact_severity_n
+def _severity(run, quantity: str) -> float | None:
+    return None if isinstance(run, str) else getattr(run, quantity)
 
 
 @dataclass
@@ -61,15 +62,16 @@ class Sample:
     in_box: bool = True  # z is x's unit coordinate (the baseline may lie outside the box)
     sample_runs: list = field(default_factory=list)  # one per uncertainty sample
     statistic: Callable[[np.ndarray], float] | None = None  # of the sample's severities
+    quantity: str = "vibration_severity_n"  # the severity minimised, a result field (N)
 
     @property
     def severity_n(self) -> float | None:
-        """Contact severity of the nominal case's full simulation, N."""
-        return _severity(self.run)
+        """The severity of the nominal case's full simulation, N."""
+        return _severity(self.run, self.quantity)
 
     @property
     def sample_severities_n(self) -> list[float | None]:
-        return [_severity(r) for r in self.sample_runs]
+        return [_severity(r, self.quantity) for r in self.sample_runs]
 
     @property
     def objective_n(self) -> float | None:
@@ -109,6 +111,7 @@ class Search:
     max_iter: int
     capacity: int  # the most designs the surrogate is fitted to (the evaluation budget)
     statistic: Callable[[np.ndarray], float] | None = None  # robust: of the sample's severities
+    quantity: str = "vibration_severity_n"  # the severity minimised, a result field (N)
     samples: list[Sample] = field(default_factory=list)
     ipopt_runs: int = 0
     ipopt_iterations: int = 0
@@ -158,6 +161,7 @@ class Search:
                     not outside,
                     mine[1:],
                     self.statistic,
+                    self.quantity,
                 )
             )
 

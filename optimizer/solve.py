@@ -1,6 +1,7 @@
 """The optimization: screening, the surrogate-guided search, and the result document.
 
-What is minimised is the full simulation's `contact_severity_n` (MODEL.md), through a
+What is minimised is the full simulation's `vibration_severity_n` (the request's default;
+the contact severity in a vertical well) or `contact_severity_n` (MODEL.md), through a
 Gaussian-process surrogate of it (`optimizer.search`); what is reported is always a full
 simulation at the case's own resolution. Statuses:
 - `optimal`: the design is free of wellbore contact with every constraint met (no design
@@ -34,7 +35,6 @@ from sweeps.executors import Executor, executor_from_env
 from sweeps.run import statistics
 
 DESIGN_AXIAL_MODES, DESIGN_LATERAL_MODES = 4, 8
-OBJECTIVE = "contact_severity_n"
 
 
 @dataclass(frozen=True)
@@ -43,7 +43,7 @@ class EvaluationRecord:
 
     design: dict
     source: str  # baseline, screened, surrogate minimum, exploration
-    severity_n: float | None  # contact severity of its nominal full simulation, N
+    severity_n: float | None  # the objective's severity of its nominal full simulation, N
     objective_n: float | None  # what is minimised: that, or the statistic over the sample, N
     sample: dict | None  # robust design: mean, p50, p90, worst severity of its sample (N)
     predicted_n: float | None  # the surrogate's objective there before it was simulated, N
@@ -137,7 +137,7 @@ def optimize(
     progress: Callable[[dict], None] | None = None,
     executor: Executor | None = None,
 ) -> OptimizationResult:
-    """Minimise the full-simulation contact severity over the request's variables.
+    """Minimise the full-simulation severity (the request's objective) over its variables.
 
     `progress`, when given, is called with a dict of the phase (screening, initial
     designs, search, confirming), the round, the evaluations done and allowed, the best
@@ -168,6 +168,7 @@ def optimize(
         opts.max_iterations,
         opts.max_evaluations,
         statistic,
+        f"{request.objective}_n",
     )
     with executor:
         x_base = np.array([v.baseline for v in variables])
@@ -260,10 +261,11 @@ def _objective(request, search: Search, chosen: Sample, fitted: bool, settled, v
     """What was minimised, its surrogate and simulated values at the design."""
     u = request.uncertainty
     over = "the nominal case" if u is None else f"the {u.statistic} over {u.count} samples"
+    words = request.objective.replace("_", " ")
     return {
-        "quantity": OBJECTIVE,
+        "quantity": f"{request.objective}_n",
         "statistic": "nominal" if u is None else u.statistic,
-        "minimised": f"Gaussian-process mean of the full-simulation contact severity of {over} "
+        "minimised": f"Gaussian-process mean of the full-simulation {words} of {over} "
         "(optimizer/surrogate.py); the design is the best fully simulated one",
         "surrogate_n": to_severity(search.surrogate().predict(chosen.z)[0]) if fitted else None,
         "full_simulation_n": chosen.objective_n,

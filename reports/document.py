@@ -40,6 +40,8 @@ def _missing(source: Source, needs: str) -> str | None:
         return None
     if needs == "contact" and any(r.contact for r in runs):
         return None
+    if needs == "static" and source.inclined:
+        return None
     failed = [r for r in runs if not r.success]
     if failed:
         return "; ".join(f"the {r.name} failed ({r.doc.get('message', '')})" for r in failed)
@@ -62,7 +64,7 @@ def _partial(source: Source, needs: str) -> str:
 def figure(source: Source, fig_id: str) -> str:
     """One figure as HTML, or its place saying why it cannot be drawn."""
     spec = SPECS[fig_id]
-    caption = spec.caption
+    caption = spec.caption + (spec.note(source) if spec.note else "")
     if source.kind == "optimization":
         caption += " Baseline grey or dashed, optimized blue or solid."
     reason = _missing(source, spec.needs)
@@ -105,6 +107,16 @@ def _inputs(source: Source) -> list[str]:
             )
         )
     out.append(figure(source, "fig-bha"))
+    return out
+
+
+def _static(source: Source) -> list[str]:
+    """The static state in the inclined hole: side forces, and a table per run."""
+    out = [figure(source, "fig-side-force")]
+    for run in source.runs:
+        if run.inclined:
+            out.append(html.table(tables.static_table(run, f"tab-static-{run.label}")))
+            out.append(html.table(tables.static_totals_table(run, f"tab-static-all-{run.label}")))
     return out
 
 
@@ -156,6 +168,10 @@ def render_document(source: Source) -> str:
             "sec-summary", "Summary", [html.tag("ul", points, class_="summary")], chapter=False
         ),
         html.section("sec-design", "Design and inputs", _inputs(source)),
+    ]
+    if source.inclined:
+        sections.append(html.section("sec-static", "Static state in the hole", _static(source)))
+    sections += [
         html.section("sec-resonance", "Natural frequencies and resonance", _resonance(source)),
         html.section(
             "sec-modes",

@@ -16,6 +16,8 @@ from numbers import Real
 from reports.units import label
 
 SIMULATION_KEYS = ("success", "status", "case", "input", "natural_frequencies_hz", "resonance")
+STATIC_NUMBERS = ("inclination_deg", "bit_tilt_rad", "resting_wall_force_n", "hook_load_n")
+HOLD_N = 500.0  # a bit side force smaller than this (N) holds the angle
 OPTIMIZATION_KEYS = ("success", "status", "design", "baseline_design", "baseline", "optimized")
 
 
@@ -63,6 +65,13 @@ def design_values(design: dict) -> dict[str, tuple[str, float, str]]:
     return out
 
 
+def tendency(bit_side_force_n: float) -> str:
+    """'build', 'hold' or 'drop' from the static bit side force (N, + toward the high side)."""
+    if abs(bit_side_force_n) < HOLD_N:
+        return "hold"
+    return "build" if bit_side_force_n > 0 else "drop"
+
+
 def components(case: dict) -> list[Component]:
     """The case's string with each component's bottom and top height above the bit (m)."""
     out, bottom = [], 0.0
@@ -102,6 +111,16 @@ class Run:
         return self.doc.get("contact") or []
 
     @property
+    def static(self) -> dict | None:
+        """The static state in the hole (None in documents from before inclined holes)."""
+        return self.doc.get("static")
+
+    @property
+    def inclined(self) -> bool:
+        """The hole is inclined and the document has its static state."""
+        return self.static is not None and float(self.static["inclination_deg"]) > 0
+
+    @property
     def components(self) -> list[Component]:
         return components(self.case)
 
@@ -139,13 +158,21 @@ class Run:
     def required_margin(self) -> float:
         return float(self.doc["resonance"].get("required_margin", 0.0))
 
+    def natural_hz(self, family: str, number: int) -> float | None:
+        """f_n (Hz) of mode `number` (from 1) of 'axial' or 'lateral': as this run's margins
+        state it (in an inclined hole the lateral planes differ), else from its list."""
+        for m in self.margins:
+            if m["mode"] == f"{family} {number}":
+                return float(m["natural_frequency_hz"])
+        freqs = self.axial_hz if family == "axial" else self.lateral_hz
+        return freqs[number - 1] if 0 < number <= len(freqs) else None
+
     def checked_modes(self, more: list[dict] | None = None) -> dict[str, list[tuple[int, float]]]:
         """The modes the resonance check held clear, per family: [(number, f_n in Hz)].
 
         The modes named by this run's margins and by `more` (e.g. an optimize request's),
-        or without any margin the case's count of modes; f_n from this run's frequencies.
+        or without any margin the case's count of modes; f_n of this run (`natural_hz`).
         """
-        freqs = {"axial": self.axial_hz, "lateral": self.lateral_hz}
         numbers: dict[str, set[int]] = {"axial": set(), "lateral": set()}
         for m in self.margins + list(more or []):
             family, _, number = str(m["mode"]).partition(" ")
@@ -154,10 +181,11 @@ class Run:
         if not any(numbers.values()):
             count = int(self.case.get("resonance", {}).get("modes", 4))
             numbers = {k: set(range(1, count + 1)) for k in numbers}
-        return {
-            k: [(n, freqs[k][n - 1]) for n in sorted(numbers[k]) if 0 < n <= len(freqs[k])]
-            for k in numbers
-        }
+        out: dict[str, list[tuple[int, float]]] = {}
+        for family, chosen in numbers.items():
+            found = [(n, self.natural_hz(family, n)) for n in sorted(chosen)]
+            out[family] = [(n, f) for n, f in found if f is not None]
+        return out
 
     def harmonics(self) -> list[int]:
         """Rotary harmonic orders k of the case's resonance settings and of its margins."""
@@ -190,6 +218,10 @@ class Source:
     def latest(self) -> Run:
         """The design the report recommends: the optimized one when there is one."""
         return self.runs[-1]
+
+    @property
+    def inclined(self) -> bool:
+        return any(r.inclined for r in self.runs)
 
 
 def field_path(where: str, path: str) -> str:
@@ -239,6 +271,14 @@ def _check_simulation(doc: dict, where: str = "") -> None:
     if doc.get("series") is not None:
         for key in ("time_s", "bit_force_n", "spans", "spectrum_frequency_hz"):
             need(doc, f"series.{key}", list, where)
+    if doc.get("static") is not None:  # optional: older documents have no static state
+        for key in STATIC_NUMBERS:
+            need(doc, f"static.{key}", Real, where)
+        for key in ("supports", "spans"):
+            need(doc, f"static.{key}", list, where)
+        for key in ("shape_heights_m", "shape_high_side_m"):
+            if key in doc["static"]:
+                need(doc, f"static.{key}", list, where)
     if not isinstance(doc.get("contact") or [], list):
         raise ReportError(f"{field_path(where, 'contact')}: must be a list")
 

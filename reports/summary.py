@@ -1,10 +1,11 @@
-"""The report's opening summary in plain words: outcome, contact, margins, bit force, change."""
+"""The report's opening summary in plain words: outcome, directional tendency, wall force,
+contact, margins, bit force, change."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
-from reports.source import Run, Source, design_values
+from reports.source import HOLD_N, Run, Source, design_values, tendency
 from reports.units import number, percent, shown
 
 
@@ -29,6 +30,47 @@ def _outcome(run: Run) -> Point:
         "Its natural frequencies, mode shapes and resonance margins are reported; its response "
         "(contact, bit force, time histories, spectra) is not available.",
         "bad",
+    )
+
+
+def _tendency(run: Run) -> Point | None:
+    """Build, hold or drop from the static bit side force (an inclined hole only)."""
+    if not run.inclined:
+        return None
+    static = run.static
+    force = float(static["supports"][0]["side_force_n"])
+    return Point(
+        f"{_who(run)}directional tendency at {number(float(static['inclination_deg']))}° "
+        f"inclination: {tendency(force)}. The static bit side force is "
+        f"{number(force / 1e3)} kN (positive toward the high side: build above "
+        f"{number(HOLD_N / 1e3)} kN, drop below {number(-HOLD_N / 1e3)} kN, hold between); "
+        f"the bit tilt is {shown('bit_tilt_rad', static['bit_tilt_rad'])} "
+        f"(positive toward the high side)."
+    )
+
+
+def _wall_force(run: Run) -> Point | None:
+    """The resting (static) wall force against the vibrating part (an inclined hole only)."""
+    contact = run.doc.get("contact_severity_n")
+    if not run.inclined or contact is None:
+        return None
+    static = run.static
+    resting = [str(s["span"]) for s in static["spans"] if s["resting_wall_force_n"] > 0]
+    text = f"{_who(run)}resting versus vibrating wall force: " + (
+        f"{number(static['resting_wall_force_n'] / 1e3)} kN rests statically on the low side "
+        f"(span{'s' if len(resting) > 1 else ''} {', '.join(resting)})"
+        if resting
+        else "no span rests on the wall statically"
+    )
+    vibration = run.doc.get("vibration_severity_n")
+    if vibration is not None:
+        text += (
+            f"; the vibration severity (window mean of |F − F_static|, the wall force that "
+            f"changes) is {number(vibration / 1e3)} kN"
+        )
+    total = number(contact / 1e3)
+    return Point(
+        f"{text}; the contact severity (window mean of the whole wall force) is {total} kN."
     )
 
 
@@ -164,7 +206,8 @@ def summary(source: Source) -> list[Point]:
     points = _optimization(source) if source.kind == "optimization" else []
     for run in source.runs:
         points.append(_outcome(run))
-        for part in (_contact(run), _margins(run), _bit_force(run)):
+        parts = (_tendency(run), _wall_force(run), _contact(run), _margins(run), _bit_force(run))
+        for part in parts:
             if part is not None:
                 points.append(part)
     return [Point(p.text[:1].upper() + p.text[1:], p.tone) for p in points]

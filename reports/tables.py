@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from reports.source import Run, Source, components, design_values
-from reports.units import kind_name, label, number, percent, shown
+from reports.units import axis_label, kind_name, label, number, percent, scale, shown
 
 COMPONENT_FIELDS = ("length_m", "outer_diameter_m", "inner_diameter_m", "mass_eccentricity_m")
 KIND_FIELDS = {
@@ -83,12 +83,16 @@ def frequencies_table(source: Source) -> Table:
         count = max(len(r.checked_modes()[family]) for r in runs)
         keys += [(family, i) for i in range(count)]
     for family, i in keys:
-        values = [(r.axial_hz if family == "axial" else r.lateral_hz) for r in runs]
-        rows.append((f"{family} {i + 1}", *(number(v[i]) if i < len(v) else "–" for v in values)))
+        rows.append((f"{family} {i + 1}", *(number(r.natural_hz(family, i + 1)) for r in runs)))
     head = ("mode", *(f"{r.label} f_n (Hz)" for r in runs))
+    planes = (
+        "numbered as the resonance check numbers them; in the inclined hole the planes differ"
+        if source.inclined
+        else "both planes alike"
+    )
     return Table(
         "tab-frequencies",
-        "Natural frequencies of the checked modes (lateral: one per mode; both planes alike)",
+        f"Natural frequencies of the checked modes (lateral: one per mode; {planes})",
         head,
         rows,
     )
@@ -157,10 +161,12 @@ def request_margins_table(opt: dict) -> Table:
 
 
 def contact_table(run: Run, table_id: str) -> Table:
-    """Wellbore contact of each span over the analysis window."""
-    rows = []
+    """Wellbore contact of each span over the analysis window; in an inclined hole also its
+    resting (static) force and vibration severity (the window mean of |F - F_static|)."""
+    rows, inclined = [], run.inclined
     for c in run.contact:
         clearance = c.get("clearance_m")
+        split = (number(c.get("static_force_n")), number(c.get("vibration_severity_n")))
         rows.append(
             (
                 str(c["span"]),
@@ -177,10 +183,15 @@ def contact_table(run: Run, table_id: str) -> Table:
                 number(c["peak_force_n"]),
                 number(c["impulse_n_s"]),
             )
+            + (split if inclined else ())
         )
+    caption = f"{run.label.capitalize()}: wellbore contact of each span over the analysis window"
+    if inclined:
+        caption += "; resting force: the static Hertz force, vibration severity: the window "
+        caption += "mean of |F − F_static|"
     return Table(
         table_id,
-        f"{run.label.capitalize()}: wellbore contact of each span over the analysis window",
+        caption,
         (
             "span",
             "from–to (m)",
@@ -191,7 +202,56 @@ def contact_table(run: Run, table_id: str) -> Table:
             "mean force (N)",
             "peak force (N)",
             "impulse (N s)",
+        )
+        + (("resting force (N)", "vibration severity (N)") if inclined else ()),
+        rows,
+    )
+
+
+def _in(key: str, value) -> str:
+    """A field's value in its display unit, the unit in the column head ('–' for none)."""
+    return "–" if value is None else number(float(value) * scale(key))
+
+
+def static_table(run: Run, table_id: str) -> Table:
+    """The static state from the bit up: each support's side force, then the span above it
+    with its largest sag and resting wall force."""
+    static = run.static
+    supports, spans = static["supports"], {s["span"]: s for s in static["spans"]}
+    rows = []
+    for i, support in enumerate(supports):
+        name = "bit" if i == 0 else f"stabilizer {i - 1}"
+        force = _in("side_force_n", support["side_force_n"])
+        rows.append((name, f"{support['height_m']:.2f}", force, "–", "–"))
+        if i in spans and i + 1 < len(supports):
+            where = f"{support['height_m']:.2f}–{supports[i + 1]['height_m']:.2f}"
+            sag = _in("max_sag_m", spans[i]["max_sag_m"])
+            resting = _in("resting_wall_force_n", spans[i]["resting_wall_force_n"])
+            rows.append((f"span {i}", where, "–", sag, resting))
+    return Table(
+        table_id,
+        f"{run.label.capitalize()}: static state in the hole from the bit up (side force on "
+        "the wall positive toward the high side; sag toward the low side)",
+        (
+            "where",
+            "height (m above bit)",
+            axis_label("side_force_n"),
+            axis_label("max_sag_m"),
+            axis_label("resting_wall_force_n"),
         ),
+        rows,
+    )
+
+
+def static_totals_table(run: Run, table_id: str) -> Table:
+    """The static state of the whole string: inclination, bit tilt, resting force, hook load."""
+    keys = ("inclination_deg", "bit_tilt_rad", "resting_wall_force_n", "hook_load_n")
+    rows = [(label(k), shown(k, run.static[k])) for k in keys]
+    rows.append((label("newton_iterations"), number(run.static.get("newton_iterations"))))
+    return Table(
+        table_id,
+        f"{run.label.capitalize()}: static state of the string (resting wall force: all spans)",
+        ("quantity", "value"),
         rows,
     )
 

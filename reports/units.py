@@ -35,6 +35,7 @@ FIELDS: dict[str, Quantity] = {
     "hertz_stiffness_n_m1_5": Quantity(
         "Hertz contact constant", "N/m^1.5", none="from the formation's elastic constants"
     ),
+    "inclination_deg": Quantity("hole inclination", "°"),
     # operation
     "weight_on_bit_n": Quantity("weight on bit", "kN", 1e-3),
     "rotary_speed_rpm": Quantity("rotary speed", "rpm"),
@@ -71,8 +72,16 @@ FIELDS: dict[str, Quantity] = {
     "vard_frequency_hz": Quantity("VARD frequency", "Hz"),
     "vard_force_amplitude_n": Quantity("VARD force amplitude", "kN", 1e-3),
     "position_m": Quantity("stabilizer centre height", "m"),
+    # static state in the hole
+    "side_force_n": Quantity("side force", "kN", 1e-3),
+    "bit_tilt_rad": Quantity("bit tilt (+ toward the high side)", "mrad", 1e3),
+    "max_sag_m": Quantity("largest sag", "mm", 1e3),
+    "resting_wall_force_n": Quantity("resting wall force", "kN", 1e-3),
+    "hook_load_n": Quantity("hook load", "kN", 1e-3),
+    "newton_iterations": Quantity("Newton iterations of the static solve"),
     # solver statistics
     "build_s": Quantity("model build", "s"),
+    "static_s": Quantity("static solve", "s"),
     "reduce_s": Quantity("modal reduction", "s"),
     "integrate_s": Quantity("time integration", "s"),
     "steps": Quantity("integrator steps"),

@@ -5,12 +5,14 @@ from __future__ import annotations
 from threadpoolctl import threadpool_limits
 
 from model.analysis import run_simulation
+from model.outputs import distinct_lateral
 from model.schema import CaseError, parse_case
 from sweeps.points import point_case
 
 
 def evaluate(case: dict, inputs: dict[str, float]) -> dict:
-    """The summary of one point: contact severity (N), per-span contact, bit force, the
+    """The summary of one point: contact and vibration severity and bit side force (N),
+    per-span contact, bit force, the
     checked natural frequencies (Hz) and the binding resonance margin; an invalid point
     (e.g. a WOB that buckles) says why.
 
@@ -33,10 +35,14 @@ def evaluate(case: dict, inputs: dict[str, float]) -> dict:
         "status": result.status,
         "error": None if result.success else result.message,
         "contact_severity_n": result.contact_severity_n,
+        "vibration_severity_n": result.vibration_severity_n,
+        "bit_side_force_n": result.static.supports[0].side_force_n,
         "contact": [
             {
                 "span": c.span,
                 "mean_force_n": c.mean_force_n,
+                "static_force_n": c.static_force_n,
+                "vibration_severity_n": c.vibration_severity_n,
                 "peak_force_n": c.peak_force_n,
                 "contact_time_fraction": c.contact_time_fraction,
             }
@@ -45,7 +51,7 @@ def evaluate(case: dict, inputs: dict[str, float]) -> dict:
         "bit_force": None if result.bit_force is None else result.bit_force.to_dict(),
         "natural_frequencies_hz": {  # the modes the resonance check covers
             "axial": frequencies.axial[:modes],
-            "lateral": frequencies.lateral[0::2][:modes],  # listed once per plane
+            "lateral": distinct_lateral(frequencies)[:modes],  # a mode once, not per plane
         },
         "resonance_satisfied": result.resonance.satisfied,
         "binding_margin": None if binding is None else binding.to_dict(),

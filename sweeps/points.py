@@ -14,6 +14,7 @@ from sweeps.request import Samples, SweepRequest
 # where each swept or sampled input lives in the case document
 OPERATION = ("rotary_speed_rpm", "weight_on_bit_n")
 WELLBORE = (
+    "inclination_deg",
     "formation_axial_stiffness_n_m",
     "formation_youngs_modulus_pa",
     "viscous_damping_n_s_m2",

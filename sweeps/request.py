@@ -31,6 +31,11 @@ class Grid(_Strict):
     shock_sub_stiffness_n_m: Values | None = Field(
         default=None, description="Shock-sub axial stiffnesses, N/m."
     )
+    inclination_deg: Values | None = Field(
+        default=None,
+        description="Hole inclinations from vertical, degrees (0 to 90): a map of vibration "
+        "against inclination and rpm is what a planner reads before a build section.",
+    )
 
 
 class Distribution(_Strict):

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 from matplotlib.figure import Figure
 
-from reports.figures.bha import bha_figure
+from reports.figures.bha import bha_figure, bha_note
 from reports.figures.frequency import (
     axial_modes_figure,
     critical_speed_figure,
@@ -25,7 +25,9 @@ from reports.figures.response import (
     orbits_figure,
 )
 from reports.figures.spectra import spectrum_figure
+from reports.figures.static import side_force_figure
 from reports.figures.style import STYLE
+from reports.source import HOLD_N, Source
 
 
 @dataclass(frozen=True)
@@ -33,13 +35,15 @@ class FigureSpec:
     """One figure: its HTML id, caption, builder, and the data it needs.
 
     `needs`: "case" (always there), "modes" (mode shapes), "series" (time series of a
-    finished integration) or "contact" (per-span contact statistics).
+    finished integration), "contact" (per-span contact statistics) or "static" (the static
+    state in an inclined hole). `note`, if any, gives a caption sentence of the document's own.
     """
 
     id: str
     caption: str
     build: Callable[..., Figure]
     needs: str
+    note: Callable[[Source], str] | None = None
 
 
 SPECS = {
@@ -52,6 +56,16 @@ SPECS = {
             "above the bit (stabilizers counted from the bit, from 0).",
             bha_figure,
             "case",
+            bha_note,
+        ),
+        FigureSpec(
+            "fig-side-force",
+            "Static side forces the string exerts on the wall at the bit and at each stabilizer "
+            "(narrow bars, kN), positive toward the high side: at the bit + builds angle, − "
+            f"drops it (hold below {HOLD_N / 1e3:g} kN in size); and the resting wall force of "
+            "each span (wide shaded bars), which presses on the low side and is drawn negative.",
+            side_force_figure,
+            "static",
         ),
         FigureSpec(
             "fig-critical-speed",

@@ -1,4 +1,8 @@
-"""The BHA drawn to scale from the bit up, in the hole (baseline and optimized side by side)."""
+"""The BHA drawn to scale from the bit up, in the hole (baseline and optimized side by side).
+
+In an inclined hole the static shape is drawn over it: the sagged centreline and outline,
+v (positive toward the high side, on the right) at the same exaggerated radial scale.
+"""
 
 from __future__ import annotations
 
@@ -10,10 +14,11 @@ from matplotlib.transforms import blended_transform_factory
 from reports.figures.style import (
     BLADE_COLOUR,
     KIND_COLOURS,
+    STATIC_COLOUR,
     WALL_COLOUR,
     new_figure,
 )
-from reports.source import Component, Source, components
+from reports.source import Component, Run, Source, components
 from reports.units import kind_name
 
 BLADE_FRACTION = 0.6  # share of a stabilizer's length drawn as blades
@@ -57,6 +62,64 @@ def _ghost(ax, comp: Component, centre_m: float) -> None:
             linestyle="--",
             linewidth=0.7,
         )
+    )
+
+
+def _outer_radius_mm(parts: list[Component], height_m: float) -> float:
+    """The body radius (mm) of the component at a height above the bit (m)."""
+    comp = next((c for c in parts if c.bottom_m <= height_m < c.top_m), parts[-1])
+    return 500.0 * float(comp.doc["outer_diameter_m"])
+
+
+def draw_static(ax, case: dict, static: dict, half_width_mm: float) -> None:
+    """The sagged static centreline and outline (mm across, m up), and which side is low."""
+    parts = components(case)
+    heights = [float(h) for h in static["shape_heights_m"]]
+    centre = [1e3 * float(v) for v in static["shape_high_side_m"]]
+    radius = [_outer_radius_mm(parts, h) for h in heights]
+    style = {"color": STATIC_COLOUR, "linewidth": 0.6, "linestyle": "--"}
+    for side in (-1, 1):
+        ax.plot([c + side * r for c, r in zip(centre, radius, strict=True)], heights, **style)
+    ax.plot(centre, heights, color=STATIC_COLOUR, linewidth=1.0)
+    hole_r = 500.0 * float(case["wellbore"]["hole_diameter_m"])
+    band = blended_transform_factory(ax.transData, ax.transAxes)
+    for x, words in ((-1, "low side"), (1, "high side")):
+        ax.text(
+            x * 0.5 * (hole_r + half_width_mm),
+            0.5,
+            words,
+            transform=band,
+            rotation=90,
+            ha="center",
+            va="center",
+            fontsize=7,
+            color=WALL_COLOUR,
+        )
+
+
+def _shape(run: Run | None) -> dict | None:
+    """A run's static state if it has a shape to draw in an inclined hole."""
+    if run is None or not run.inclined or "shape_heights_m" not in run.static:
+        return None
+    return run.static
+
+
+def _shapes(source: Source) -> list[dict | None]:
+    """The static state to draw in each panel (baseline, and optimized if drawn)."""
+    shapes = [_shape(source.baseline)]
+    if source.optimized_case is not None:
+        shapes.append(_shape(source.optimized))
+    return shapes
+
+
+def bha_note(source: Source) -> str:
+    """The caption's sentence on the static shape, if one is drawn ('' if not)."""
+    if not any(_shapes(source)):
+        return ""
+    return (
+        " In the inclined hole, the string's static shape at the same exaggerated radial scale: "
+        "its centreline (solid) and outline (dashed) sag toward the low side (left); where the "
+        "outline meets the wall, the span rests on it."
     )
 
 
@@ -138,6 +201,7 @@ def bha_figure(source: Source) -> Figure:
     cases = [("baseline" if source.optimized_case else source.name, source.baseline.case)]
     if source.optimized_case is not None:
         cases.append(("optimized", source.optimized_case))
+    shapes = _shapes(source)
     hole_r = max(500.0 * float(c["wellbore"]["hole_diameter_m"]) for _, c in cases)
     half_width = 1.3 * hole_r
     top = max(drawn_height_m(components(c)) for _, c in cases)
@@ -146,12 +210,16 @@ def bha_figure(source: Source) -> Figure:
     fig = new_figure(height_in)
     axes = fig.subplots(1, len(cases), sharey=True, squeeze=False)[0]
     kinds: set[str] = set()
-    for ax, (title, case) in zip(axes, cases, strict=True):
+    for ax, (title, case), static in zip(axes, cases, shapes, strict=True):
         baseline = source.baseline.case if title == "optimized" else None
         kinds |= draw_string(ax, case, top, half_width, gap, baseline)
+        if static is not None:
+            draw_static(ax, case, static, half_width)
         ax.set_title(title)
     axes[0].set_ylabel("height above bit (m)")
-    fig.suptitle("BHA to scale, from the bit up, in the hole")
+    drawn = [s for s in shapes if s is not None]
+    where = f" inclined {drawn[0]['inclination_deg']:g}°, with its static sag" if drawn else ""
+    fig.suptitle(f"BHA to scale, from the bit up, in the hole{where}")
     handles = [
         Patch(facecolor=KIND_COLOURS[k], edgecolor="#333333", label=kind_name(k))
         for k in KIND_COLOURS
@@ -166,6 +234,13 @@ def bha_figure(source: Source) -> Figure:
         handles.append(
             Patch(fill=False, edgecolor=BLADE_COLOUR, linestyle="--", label="baseline place")
         )
+    if drawn:
+        handles += [
+            Line2D([], [], color=STATIC_COLOUR, linewidth=1.0, label="static centreline"),
+            Line2D(
+                [], [], color=STATIC_COLOUR, linewidth=0.6, linestyle="--", label="static outline"
+            ),
+        ]
     fig.legend(handles=handles, loc="outside lower center", ncols=4)
     fig.draw_without_rendering()  # the layout, to state the true exaggeration
     box = axes[0].get_position()

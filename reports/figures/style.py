@@ -33,6 +33,7 @@ KIND_COLOURS = {
 BLADE_COLOUR = "#1b4f72"
 WALL_COLOUR = "#6e4b2a"
 CLEARANCE_COLOUR = "#c0392b"
+STATIC_COLOUR = "#d35400"  # the static (resting) state in an inclined hole
 AXIAL_COLOUR = "#1f77b4"
 LATERAL_COLOUR = "#2ca02c"
 VARD_COLOUR = "#8e44ad"

@@ -12,7 +12,7 @@ from model.examples import CASES_DIR, example_case, example_names, with_simulati
 from model.schema import parse_case
 from tests import fe_reference as fe
 
-CASES = example_names()
+CASES = [name for name in example_names() if name.startswith("vertical-")]  # FE: vertical
 
 
 def _document(name: str) -> dict:
@@ -57,7 +57,11 @@ def test_bit_force_amplitude_within_5_percent_of_frequency_response(name):
     assert result.bit_force.dynamic_amplitude_n == pytest.approx(theirs, rel=0.05)
 
 
-INCLINED = [("vertical-12in-vard", 10.0), ("vertical-12in-vard", 30.0), ("vertical-12in-vard", 60.0)]
+INCLINED = [
+    ("vertical-12in-vard", 10.0),
+    ("vertical-12in-vard", 30.0),
+    ("vertical-12in-vard", 60.0),
+]
 INCLINED += [(name, 30.0) for name in CASES if name != "vertical-12in-vard"]
 
 
@@ -96,9 +100,7 @@ def test_frequencies_about_the_resting_state_against_fe():
     lowest four of each plane within 1 % of the FE model's, at 32 lateral modes and 96
     contact stations per span. (At the defaults, 16 and 24, the high-side plane's are
     up to 14 % off: see the README, 'Directional wells'.)"""
-    doc = _inclined(
-        "vertical-12in-vard", 30.0, lateral_modes=32, contact_stations_per_span=96
-    )
+    doc = _inclined("vertical-12in-vard", 30.0, lateral_modes=32, contact_stations_per_span=96)
     doc["operation"]["torque_on_bit_n_m"] = 0.0
     ours = np.array(run_modes(parse_case(doc)).natural_frequencies_hz.lateral)
     for plane in ("v", "w"):

@@ -78,8 +78,12 @@ def test_gravity_along_and_across_the_hole():
     top = inclined.static.supports[-1].height_m
     weight, below = 0.0, 0.0
     for c in case.string:
-        w_b = (c.density_kg_m3 - case.wellbore.mud_density_kg_m3) * G * np.pi / 4 * (
-            c.outer_diameter_m**2 - c.inner_diameter_m**2
+        w_b = (
+            (c.density_kg_m3 - case.wellbore.mud_density_kg_m3)
+            * G
+            * np.pi
+            / 4
+            * (c.outer_diameter_m**2 - c.inner_diameter_m**2)
         )
         weight += w_b * max(0.0, min(c.length_m, top - below))
         below += c.length_m

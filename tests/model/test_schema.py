@@ -160,7 +160,9 @@ def test_inner_diameter_not_below_outer(doc: dict[str, Any]) -> None:
     assert "(0.25 m >= 0.2032 m)" in message
 
 
-@pytest.mark.parametrize(("value", "bound"), [(-1.0, "greater than or equal to 0"), (90.5, "less than or equal to 90")])
+@pytest.mark.parametrize(
+    ("value", "bound"), [(-1.0, "greater than or equal to 0"), (90.5, "less than or equal to 90")]
+)
 def test_inclination_outside_0_to_90_degrees(doc: dict[str, Any], value: float, bound: str) -> None:
     doc["wellbore"]["inclination_deg"] = value
     assert rejection(doc) == f"wellbore.inclination_deg: must be {bound} (got {value:g})"

@@ -33,10 +33,17 @@ def failed() -> dict:
 
 
 @pytest.fixture(scope="session")
-def pages(simulation, optimization, failed) -> dict[str, str]:
+def inclined() -> dict:
+    """The shared case in a hole inclined 30 degrees: a static state that drops angle."""
+    return documents.simulate(documents.inclined_case_doc())
+
+
+@pytest.fixture(scope="session")
+def pages(simulation, optimization, failed, inclined) -> dict[str, str]:
     """The HTML report of each test document (rendered once, for the HTML and PDF tests)."""
     return {
         "simulation": render_html(simulation),
         "optimization": render_html(optimization),
         "failed": render_html(failed),
+        "inclined": render_html(inclined),
     }

@@ -1,7 +1,8 @@
 """Result documents for the report tests, from real short simulations of the shared case.
 
 A simulation result, a design of it simulated the same way, an optimization-shaped
-document assembled from the two, and a failed simulation (IDAS stopped by its step limit).
+document assembled from the two, a failed simulation (IDAS stopped by its step limit), and
+the shared case in a hole inclined 30 degrees.
 Each is the JSON round trip of the result, as `bha simulate` / `bha optimize` write it.
 """
 
@@ -16,6 +17,7 @@ from model.schema import parse_case
 SHORT = {"duration_s": 1.0, "axial_modes": 6, "lateral_modes": 6}
 MOVE_M = 3.0  # the optimized design moves stabilizer 1 up by this much
 STIFFNESS_N_M, VARD_HZ = 3.0e6, 18.0
+INCLINATION_DEG = 30.0  # MODEL.md 'Directional wells': the bit side force is about -3.5 kN
 
 
 def _json(doc: dict) -> dict:
@@ -26,6 +28,13 @@ def short_case_doc(**simulation) -> dict:
     """The shared case as a document, simulated briefly (1 s, 6 + 6 modes)."""
     doc = example_case().model_dump(mode="json")
     doc["simulation"].update(SHORT, **simulation)
+    return doc
+
+
+def inclined_case_doc(degrees: float = INCLINATION_DEG) -> dict:
+    """The shared case, simulated briefly, in a hole inclined `degrees` from vertical."""
+    doc = short_case_doc()
+    doc["wellbore"]["inclination_deg"] = degrees
     return doc
 
 

@@ -31,7 +31,9 @@ LABELS = {
         ["frequency (Hz)", "bit force amplitude (kN)", "lateral v amplitude (mm)"],
     ),
     "fig-contact-severity": ("Contact severity by span", ["mean contact force (N)", "span"]),
+    "fig-side-force": ("Static side forces", ["height above bit (m)", "side force (kN)"]),
 }
+INCLINED_FIGURES = {"fig-side-force"}  # drawn only for a hole inclined from vertical
 SERIES_FIGURES = {"fig-bit-force", "fig-displacement", "fig-contact-force", "fig-orbits"}
 SERIES_FIGURES |= {"fig-spectrum", "fig-contact-severity"}
 EXTERNAL_TAGS = {"link", "script", "img", "iframe", "object", "embed", "base", "image", "audio"}
@@ -93,11 +95,13 @@ def _figure_texts(report: Report, fig_id: str) -> list[str]:
     return [" ".join(t.split()) for t in report.figures[fig_id]["texts"]]
 
 
-@pytest.mark.parametrize("kind", ["simulation", "optimization"])
+@pytest.mark.parametrize("kind", ["simulation", "optimization", "inclined"])
 def test_every_figure_has_its_title_and_axis_labels_as_text(pages, kind):
     report = Report(pages[kind])
-    assert set(report.figures) == set(SPECS)
-    for fig_id, (title, labels) in LABELS.items():
+    expected = set(SPECS) if kind == "inclined" else set(SPECS) - INCLINED_FIGURES
+    assert set(report.figures) == expected
+    for fig_id in sorted(expected):
+        title, labels = LABELS[fig_id]
         figure = report.figures[fig_id]
         assert figure["svg"] and figure["class"] is None, fig_id
         assert figure["caption"].strip(), fig_id
@@ -151,7 +155,7 @@ def test_unmet_margins_are_highlighted_and_summarised(pages, simulation):
 
 def test_a_failed_simulation_says_so_and_draws_what_it_has(pages, failed):
     report = Report(pages["failed"])
-    assert set(report.figures) == set(SPECS)
+    assert set(report.figures) == set(SPECS) - INCLINED_FIGURES
     for fig_id in SERIES_FIGURES:
         assert report.figures[fig_id]["class"] == "missing", fig_id
         assert not report.figures[fig_id]["svg"]

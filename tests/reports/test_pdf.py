@@ -44,3 +44,9 @@ def test_failed_simulation_pdf_says_so(failed):
     for heading in HEADINGS:
         assert heading in text, heading
     assert "rotary speed (rpm)" in text  # the frequency figures need no time series
+
+
+def test_inclined_pdf_has_the_static_section(pages):
+    _, text = _read(html_to_pdf(pages["inclined"]))
+    for words in ("Static state in the hole", "Static side forces", "side force (kN)"):
+        assert words in text, words

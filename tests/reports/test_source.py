@@ -42,6 +42,8 @@ def _modes_result(simulation: dict) -> dict:
         (lambda s: _without(s, "resonance"), "not a simulation, optimization or sweep result"),
         (lambda s: _without(s, "input", "wellbore", "hole_diameter_m"), "hole_diameter_m"),
         (lambda s: {**s, "natural_frequencies_hz": {"axial": 3}}, "axial: must be a list"),
+        (lambda s: {**s, "static": {**s["static"], "supports": 3}}, "static.supports: must be"),
+        (lambda s: _without(s, "static", "hook_load_n"), "static.hook_load_n: missing"),
     ],
 )
 def test_anything_else_is_a_one_line_report_error(simulation, make, words):

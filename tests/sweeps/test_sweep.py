@@ -140,3 +140,18 @@ def test_cli_sweep_prints_json_and_refuses_bad_requests(tmp_path):
     path.write_text(json.dumps({"case": short_case(0.5), "grid": {"rotary_speed_rpm": []}}))
     run = bha("sweep", str(path))
     assert run.returncode == 2 and "grid.rotary_speed_rpm" in run.stderr
+
+
+def test_a_map_over_the_inclination():
+    """Inclination as a grid input: each point is its own hole (vertical: no side force, the
+    vibration severity is the contact severity; 30 degrees: the BHA drops angle and rests)."""
+    result = run_sweep(_request(grid={"inclination_deg": [0.0, 30.0]}), Serial())
+    vertical, inclined = result["points"]
+    assert [p["inputs"] for p in result["points"]] == [
+        {"inclination_deg": 0.0},
+        {"inclination_deg": 30.0},
+    ]
+    assert vertical["bit_side_force_n"] == 0.0
+    assert vertical["vibration_severity_n"] == vertical["contact_severity_n"]
+    assert inclined["bit_side_force_n"] < -1e3
+    assert sum(c["static_force_n"] for c in inclined["contact"]) > 1e3

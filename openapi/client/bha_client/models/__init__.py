@@ -31,6 +31,7 @@ from .modes_result_stats import ModesResultStats
 from .natural_frequencies import NaturalFrequencies
 from .operation import Operation
 from .optimize_request import OptimizeRequest
+from .optimize_request_objective import OptimizeRequestObjective
 from .options import Options
 from .positive_bounds import PositiveBounds
 from .progress import Progress
@@ -40,6 +41,7 @@ from .resonance_check import ResonanceCheck
 from .resonance_margin import ResonanceMargin
 from .samples import Samples
 from .shock_sub import ShockSub
+from .side_force_window import SideForceWindow
 from .simulation import Simulation
 from .simulation_result import SimulationResult
 from .simulation_result_input import SimulationResultInput
@@ -92,6 +94,7 @@ __all__ = (
     "NaturalFrequencies",
     "Operation",
     "OptimizeRequest",
+    "OptimizeRequestObjective",
     "Options",
     "PositiveBounds",
     "Progress",
@@ -101,6 +104,7 @@ __all__ = (
     "ResonanceMargin",
     "Samples",
     "ShockSub",
+    "SideForceWindow",
     "Simulation",
     "SimulationResult",
     "SimulationResultInput",

@@ -1,11 +1,15 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any, TypeVar, cast
+from typing import TYPE_CHECKING, Any, TypeVar, cast
 
 from attrs import define as _attrs_define
 
 from ..types import UNSET, Unset
+
+if TYPE_CHECKING:
+    from ..models.side_force_window import SideForceWindow
+
 
 T = TypeVar("T", bound="Constraints")
 
@@ -14,6 +18,8 @@ T = TypeVar("T", bound="Constraints")
 class Constraints:
     """
     Attributes:
+        bit_side_force_n (None | SideForceWindow | Unset): Window of the static side force at the bit, N, positive
+            toward the high side: the BHA's tendency (positive builds angle, negative drops it; a window about 0 holds it).
         min_bit_dynamic_amplitude_n (float | None | Unset): Smallest VARD harmonic amplitude of the bit force, N.
         min_stabilizer_spacing_m (float | Unset): Smallest distance between neighbouring supports, m. Default: 3.0.
         resonance_margin (float | Unset): Relative distance from every excitation (ratio). Default: 0.1.
@@ -21,6 +27,7 @@ class Constraints:
         rotary_harmonics (list[int] | Unset): Multiples k of the rotary speed that excite (1 to 50, count).
     """
 
+    bit_side_force_n: None | SideForceWindow | Unset = UNSET
     min_bit_dynamic_amplitude_n: float | None | Unset = UNSET
     min_stabilizer_spacing_m: float | Unset = 3.0
     resonance_margin: float | Unset = 0.1
@@ -28,6 +35,16 @@ class Constraints:
     rotary_harmonics: list[int] | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.side_force_window import SideForceWindow  # noqa: PLC0415
+
+        bit_side_force_n: dict[str, Any] | None | Unset
+        if isinstance(self.bit_side_force_n, Unset):
+            bit_side_force_n = UNSET
+        elif isinstance(self.bit_side_force_n, SideForceWindow):
+            bit_side_force_n = self.bit_side_force_n.to_dict()
+        else:
+            bit_side_force_n = self.bit_side_force_n
+
         min_bit_dynamic_amplitude_n: float | None | Unset
         if isinstance(self.min_bit_dynamic_amplitude_n, Unset):
             min_bit_dynamic_amplitude_n = UNSET
@@ -47,6 +64,8 @@ class Constraints:
         field_dict: dict[str, Any] = {}
 
         field_dict.update({})
+        if bit_side_force_n is not UNSET:
+            field_dict["bit_side_force_n"] = bit_side_force_n
         if min_bit_dynamic_amplitude_n is not UNSET:
             field_dict["min_bit_dynamic_amplitude_n"] = min_bit_dynamic_amplitude_n
         if min_stabilizer_spacing_m is not UNSET:
@@ -62,7 +81,26 @@ class Constraints:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.side_force_window import SideForceWindow  # noqa: PLC0415
+
         d = dict(src_dict)
+
+        def _parse_bit_side_force_n(data: object) -> None | SideForceWindow | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                bit_side_force_n_type_0 = SideForceWindow.from_dict(data)
+
+                return bit_side_force_n_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | SideForceWindow | Unset, data)
+
+        bit_side_force_n = _parse_bit_side_force_n(d.pop("bit_side_force_n", UNSET))
 
         def _parse_min_bit_dynamic_amplitude_n(data: object) -> float | None | Unset:
             if data is None:
@@ -82,6 +120,7 @@ class Constraints:
         rotary_harmonics = cast(list[int], d.pop("rotary_harmonics", UNSET))
 
         constraints = cls(
+            bit_side_force_n=bit_side_force_n,
             min_bit_dynamic_amplitude_n=min_bit_dynamic_amplitude_n,
             min_stabilizer_spacing_m=min_stabilizer_spacing_m,
             resonance_margin=resonance_margin,

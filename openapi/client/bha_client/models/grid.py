@@ -15,6 +15,8 @@ class Grid:
     """Values of each swept input; the full product is evaluated.
 
     Attributes:
+        inclination_deg (list[float] | None | Unset): Hole inclinations from vertical, degrees (0 to 90): a map of
+            vibration against inclination and rpm is what a planner reads before a build section.
         rotary_speed_rpm (list[float] | None | Unset): Rotary speeds, rpm.
         shock_sub_stiffness_n_m (list[float] | None | Unset): Shock-sub axial stiffnesses, N/m.
         vard_force_amplitude_n (list[float] | None | Unset): VARD force amplitudes, N.
@@ -22,6 +24,7 @@ class Grid:
         weight_on_bit_n (list[float] | None | Unset): Weights on bit, N.
     """
 
+    inclination_deg: list[float] | None | Unset = UNSET
     rotary_speed_rpm: list[float] | None | Unset = UNSET
     shock_sub_stiffness_n_m: list[float] | None | Unset = UNSET
     vard_force_amplitude_n: list[float] | None | Unset = UNSET
@@ -29,6 +32,15 @@ class Grid:
     weight_on_bit_n: list[float] | None | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
+        inclination_deg: list[float] | None | Unset
+        if isinstance(self.inclination_deg, Unset):
+            inclination_deg = UNSET
+        elif isinstance(self.inclination_deg, list):
+            inclination_deg = self.inclination_deg
+
+        else:
+            inclination_deg = self.inclination_deg
+
         rotary_speed_rpm: list[float] | None | Unset
         if isinstance(self.rotary_speed_rpm, Unset):
             rotary_speed_rpm = UNSET
@@ -77,6 +89,8 @@ class Grid:
         field_dict: dict[str, Any] = {}
 
         field_dict.update({})
+        if inclination_deg is not UNSET:
+            field_dict["inclination_deg"] = inclination_deg
         if rotary_speed_rpm is not UNSET:
             field_dict["rotary_speed_rpm"] = rotary_speed_rpm
         if shock_sub_stiffness_n_m is not UNSET:
@@ -93,6 +107,23 @@ class Grid:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         d = dict(src_dict)
+
+        def _parse_inclination_deg(data: object) -> list[float] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                inclination_deg_type_0 = cast(list[float], data)
+
+                return inclination_deg_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(list[float] | None | Unset, data)
+
+        inclination_deg = _parse_inclination_deg(d.pop("inclination_deg", UNSET))
 
         def _parse_rotary_speed_rpm(data: object) -> list[float] | None | Unset:
             if data is None:
@@ -180,6 +211,7 @@ class Grid:
         weight_on_bit_n = _parse_weight_on_bit_n(d.pop("weight_on_bit_n", UNSET))
 
         grid = cls(
+            inclination_deg=inclination_deg,
             rotary_speed_rpm=rotary_speed_rpm,
             shock_sub_stiffness_n_m=shock_sub_stiffness_n_m,
             vard_force_amplitude_n=vard_force_amplitude_n,

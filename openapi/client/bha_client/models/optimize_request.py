@@ -5,6 +5,7 @@ from typing import TYPE_CHECKING, Any, TypeVar, cast
 
 from attrs import define as _attrs_define
 
+from ..models.optimize_request_objective import OptimizeRequestObjective, check_optimize_request_objective
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
@@ -25,6 +26,9 @@ class OptimizeRequest:
         case (Case): A drillstring case: wellbore, string from the bit upward, operation and settings.
         variables (Variables):
         constraints (Constraints | Unset):
+        objective (OptimizeRequestObjective | Unset): What is minimised: the full simulation's vibration severity (the
+            wall force that changes about the static state; in a vertical well the contact severity) or its contact severity
+            (the whole wall force, resting included) (text). Default: 'vibration_severity'.
         options (Options | Unset):
         uncertainty (None | Uncertainty | Unset): Robust design: minimise a statistic of the severity over a sample
             (null: the nominal case's severity).
@@ -33,6 +37,7 @@ class OptimizeRequest:
     case: Case
     variables: Variables
     constraints: Constraints | Unset = UNSET
+    objective: OptimizeRequestObjective | Unset = "vibration_severity"
     options: Options | Unset = UNSET
     uncertainty: None | Uncertainty | Unset = UNSET
 
@@ -46,6 +51,10 @@ class OptimizeRequest:
         constraints: dict[str, Any] | Unset = UNSET
         if not isinstance(self.constraints, Unset):
             constraints = self.constraints.to_dict()
+
+        objective: str | Unset = UNSET
+        if not isinstance(self.objective, Unset):
+            objective = self.objective
 
         options: dict[str, Any] | Unset = UNSET
         if not isinstance(self.options, Unset):
@@ -69,6 +78,8 @@ class OptimizeRequest:
         )
         if constraints is not UNSET:
             field_dict["constraints"] = constraints
+        if objective is not UNSET:
+            field_dict["objective"] = objective
         if options is not UNSET:
             field_dict["options"] = options
         if uncertainty is not UNSET:
@@ -95,6 +106,13 @@ class OptimizeRequest:
             constraints = UNSET
         else:
             constraints = Constraints.from_dict(_constraints)
+
+        _objective = d.pop("objective", UNSET)
+        objective: OptimizeRequestObjective | Unset
+        if isinstance(_objective, Unset):
+            objective = UNSET
+        else:
+            objective = check_optimize_request_objective(_objective)
 
         _options = d.pop("options", UNSET)
         options: Options | Unset
@@ -124,6 +142,7 @@ class OptimizeRequest:
             case=case,
             variables=variables,
             constraints=constraints,
+            objective=objective,
             options=options,
             uncertainty=uncertainty,
         )

@@ -1,7 +1,7 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import TYPE_CHECKING, Any, TypeVar
+from typing import TYPE_CHECKING, Any, TypeVar, cast
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
@@ -24,6 +24,8 @@ class StaticState:
         inclination_deg (float): Inclination of the hole from vertical, degrees.
         newton_iterations (int): Newton iterations of the static solve (count).
         resting_wall_force_n (float): Sum of the spans' resting wall force, N.
+        shape_heights_m (list[float]): Heights of the supports and contact stations above the bit, m.
+        shape_high_side_m (list[float]): Static displacement v there, m, positive toward the high side (sag negative).
         spans (list[SpanStatic]): Sag and resting wall force of each span.
         supports (list[SupportForce]): Bit first, then every stabilizer upward.
     """
@@ -33,6 +35,8 @@ class StaticState:
     inclination_deg: float
     newton_iterations: int
     resting_wall_force_n: float
+    shape_heights_m: list[float]
+    shape_high_side_m: list[float]
     spans: list[SpanStatic]
     supports: list[SupportForce]
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
@@ -47,6 +51,10 @@ class StaticState:
         newton_iterations = self.newton_iterations
 
         resting_wall_force_n = self.resting_wall_force_n
+
+        shape_heights_m = self.shape_heights_m
+
+        shape_high_side_m = self.shape_high_side_m
 
         spans = []
         for spans_item_data in self.spans:
@@ -67,6 +75,8 @@ class StaticState:
                 "inclination_deg": inclination_deg,
                 "newton_iterations": newton_iterations,
                 "resting_wall_force_n": resting_wall_force_n,
+                "shape_heights_m": shape_heights_m,
+                "shape_high_side_m": shape_high_side_m,
                 "spans": spans,
                 "supports": supports,
             }
@@ -90,6 +100,10 @@ class StaticState:
 
         resting_wall_force_n = d.pop("resting_wall_force_n")
 
+        shape_heights_m = cast(list[float], d.pop("shape_heights_m"))
+
+        shape_high_side_m = cast(list[float], d.pop("shape_high_side_m"))
+
         spans = []
         _spans = d.pop("spans")
         for spans_item_data in _spans:
@@ -110,6 +124,8 @@ class StaticState:
             inclination_deg=inclination_deg,
             newton_iterations=newton_iterations,
             resting_wall_force_n=resting_wall_force_n,
+            shape_heights_m=shape_heights_m,
+            shape_high_side_m=shape_high_side_m,
             spans=spans,
             supports=supports,
         )

@@ -31,8 +31,8 @@ class Uncertainty:
             seed (int | Unset): Seed of the sample (>= 0). Default: 0.
             stabilizer_placement_m (Distribution | None | Unset): Offset of each moved stabilizer's centre from its design
                 height, m, drawn for each stabilizer apart (e.g. uniform -0.3 to 0.3).
-            statistic (UncertaintyStatistic | Unset): What is minimised: the sample's mean or 90th percentile of the contact
-                severity (text). Default: 'p90'.
+            statistic (UncertaintyStatistic | Unset): What is minimised: the sample's mean or 90th percentile of the
+                objective's severity (text). Default: 'p90'.
     """
 
     count: int | Unset = 8
