@@ -1,27 +1,40 @@
 """Independent nonlinear lateral transient of a case with the FE beam reference model.
 
-An independent check of MODEL.md's "Reference figures for the shared case" (transient, 10 s):
-both lateral planes ``v`` and ``w`` of the BHA from the bit to the top stabilizer's centre,
-Hermite beam elements from ``tests.fe_reference`` (consistent mass ``m_lat``, ``EI``,
-geometric stiffness from ``N0``; pinned at the bit and at every stabilizer centre), and
+An independent check of MODEL.md's "Reference figures for the shared case" (transient, 10 s)
+and, in an inclined hole, of "Directional wells" (the 10 s transient at 30 degrees from the
+resting state): both lateral planes ``v`` (toward the high side) and ``w`` of the BHA from
+the bit to the top stabilizer's centre, Hermite beam elements from ``tests.fe_reference``
+(consistent mass ``m_lat``, ``EI``, geometric stiffness from ``N0`` = int w_b cos(alpha) -
+WOB; pinned at the bit and at every stabilizer centre), and
 
 - mud damping ``C = c int N^T N ds`` per plane (``c = viscous_damping_n_s_m2``);
 - the eccentric rotating load ``q = rho_s A_s e Omega^2`` per length on components with
   ``mass_eccentricity_m`` (consistent nodal loads), ``F_v = q cos(Omega t)``,
   ``F_w = q sin(Omega t)``;
-- initial state at rest, ``v = A sin(pi xi)`` in every span (``A`` =
-  ``simulation.initial_lateral_displacement_m``, default 1 mm), taken into the FE space by
-  the L2 projection with ``int N^T N ds``; ``w = 0``;
-- Hertzian wall contact ``F = k_H delta^1.5`` (``delta = r - c`` > 0, toward the axis) at
-  contact stations: by default every FE node on a component other than the bit and the
-  stabilizers; optionally ``n`` stations per span spread over the touchable components
-  (midpoints of equal sub-intervals, proportional to component length);
+- the lateral gravity load ``w_b sin(alpha)`` per length toward the low side (``-v``),
+  consistent nodal loads ``-sin(alpha) FW`` (``FW = int w_b N ds`` of
+  ``tests.fe_reference._beam_system``); alpha = ``wellbore.inclination_deg`` (default 0);
+- Hertzian wall contact ``F = k_H delta^1.5`` (``delta = r - c`` > 0, toward the axis,
+  ``r`` the total radial displacement from the hole axis) at contact stations: by default
+  every FE node on a component other than the bit and the stabilizers (the station set of
+  ``tests.fe_reference.static_state``); optionally ``n`` stations per span spread over the
+  touchable components (count per component round(n len / total), at least 1, at the
+  midpoints of equal sub-intervals of its part of the span: the project's placement of
+  ``simulation.contact_stations_per_span``);
+- the static state of this same model and station set (``static_state``: Newton with the
+  exact tangent, Armijo line search on the potential energy, load ramp; with every node as
+  stations it reproduces ``tests.fe_reference.static_state`` to round-off), and the
+  initial state: static state plus ``v = A sin(pi xi)`` in every span (``A`` =
+  ``simulation.initial_lateral_displacement_m``, default 1 mm, taken into the FE space by
+  the L2 projection with ``int N^T N ds``), ``w`` static, at rest. A vertical well has a
+  zero static state and gives exactly the numbers of the vertical-only bench;
 - implicit Newmark, average acceleration (beta = 1/4, gamma = 1/2).
 
 Left out: the axial-lateral coupling (axial stiffening, foreshortening, the VARD force's
-parametric action), so the lateral model is linear apart from the contact; the driving
-torque coupling of the planes is off by default (``--torque`` adds it, K_vw from
-``tests.fe_reference``).
+parametric action), so the lateral model is linear apart from the contact (and a case's
+VARD force has no effect here); the driving torque coupling of the planes is off by
+default (``--torque`` adds it, K_vw from ``tests.fe_reference``; the static state then
+includes it too).
 
 Solver: the Newmark effective matrix ``A = K + 4/dt^2 M + 2/dt C`` is constant, factorized
 once (``scipy.sparse.linalg.splu``). Each step solves the linear predictor ``x_lin =
@@ -29,22 +42,35 @@ A^-1 rhs``; if stations penetrate, the step equation ``A x + U f(U^T x) = rhs`` 
 exactly onto the active stations: with ``Z = A^-1 U`` (cached per station, computed once),
 ``G = U^T Z``, the station displacements ``y`` solve ``y + G f(y) = U^T x_lin`` by Newton
 iterations (with a backtracking line search), then ``x = x_lin - Z f(y)``; the active set
-grows until no other station penetrates.
+(started from the stations in static contact) grows until no other station penetrates.
 
 Outputs per span over the analysis window (default: second half of the duration), sampled
-every step: largest radial displacement over all FE nodes of the span; the span force
+every step: largest radial displacement over all FE nodes of the span (total, from the
+hole axis: ``max_r_m``; about the static state: ``max_r_dynamic_m``); the span force
 ``F(t)`` = sum of its stations' Hertz forces; impulse (trapezoid of ``F``), mean force =
 impulse / window, peak of ``F`` (and of its 10 ms moving mean, i.e. without the contact
 chatter), largest single-station force, contact time fraction (share of samples with
-``F > 0``), impact count (contact onsets); ``contact_severity_n`` = sum of span means.
-Also: the one-plane natural frequencies, mud-only modal damping ratios and the steady
-linear (no contact) frequency response radius per span at the rotary speed.
+``F > 0``), impact count (contact onsets, a contact held at the window's first sample
+counting as one; ``impacts_after_window_start`` leaves that one out, as the project
+does); ``static_force_n`` (sum of its stations' static Hertz forces), ``static_max_sag_m``
+and ``vibration_severity_n`` (MODEL.md: the window mean, trapezoid / window, of sum over
+its stations of ``|F_i(t) - F_i,static|``). Overall ``contact_severity_n`` = sum of span
+means, ``static_force_n`` and ``vibration_severity_n`` = sums over the spans (in a vertical
+well vibration severity equals contact severity exactly). Also: the one-plane natural
+frequencies without wall contact, mud-only modal damping ratios and the steady linear (no
+contact) frequency response radius per span at the rotary speed (about the static state);
+in an inclined hole, the static state against ``tests.fe_reference.static_state``.
 
 Runs (``--runs``): base (0.1 m, 1 ms, every node), dt0.5ms, mesh0.2, st24 (24 stations per
-span), linear (contact off), linear40 (contact off, 40 s, window 30-40 s: compare with the
-frequency response), long40 (contact on, 40 s, window 20-40 s; not in the default set).
+span), linear (contact off, from the contact-free static state), linear40 (contact off,
+40 s, window 30-40 s: compare with the frequency response), long40 (contact on, 40 s,
+window 20-40 s; not in the default set); ``--stations N ...`` adds runs stN (0.1 m, 1 ms,
+N stations per span). ``--inclination DEG`` overrides the case's inclination;
+``--unexcited`` removes every excitation (VARD force 0, no mass eccentricity, no initial
+displacement: the state must then stay static to round-off).
 
-Run from the repository root: ``.venv/bin/python bench/fe_transient.py`` (``--help``).
+Run from the repository root: ``.venv/bin/python bench/fe_transient.py`` (``--help``), e.g.
+``--runs base st24 --inclination 30``.
 """
 
 from __future__ import annotations
@@ -75,9 +101,12 @@ from tests.fe_reference import (  # noqa: E402
     _lowest_eigs,
     _to_hz,
     _wellbore,
+    inclination,
     layout,
     stabilizer_centres,
+    static_lateral_frequencies,
 )
+from tests.fe_reference import static_state as reference_static_state  # noqa: E402
 
 CASE = ROOT / "examples" / "cases" / "vertical-12in-vard.json"
 NU_STEEL = 0.3
@@ -88,6 +117,30 @@ MODEL_MD = {
     "max_r_mm": [1.6, 6.4, None, 39.0],
     "span2": {"fraction": 0.39, "mean_n": 1500.0, "peak_n": (8000.0, 9000.0)},
 }
+# MODEL.md "Directional wells", the shared case at 30 degrees (static, and a 10 s transient).
+MODEL_MD_30DEG = {
+    "resting_spans": [2, 3],
+    "resting_wall_force_n": 18.1e3,
+    "mean_force_n": {2: 7.8e3, 3: 10.6e3},
+    "contact_severity_n": 18.4e3,
+    "lateral_hz_static": [2.41, 3.31, 3.73, 4.10],
+}
+
+
+def prepare_case(case: dict, inclination_deg: float | None = None, unexcited: bool = False) -> dict:
+    """A copy of ``case``: ``wellbore.inclination_deg`` set if given; ``unexcited`` removes
+    every excitation (VARD force amplitude 0, no ``mass_eccentricity_m``, initial lateral
+    displacement 0), after which the lateral state must stay static."""
+    out = json.loads(json.dumps(case))
+    if inclination_deg is not None:
+        out.setdefault("wellbore", {})["inclination_deg"] = float(inclination_deg)
+    if unexcited:
+        out.setdefault("simulation", {})["initial_lateral_displacement_m"] = 0.0
+        for comp in out["string"]:
+            comp.pop("mass_eccentricity_m", None)
+            if comp["kind"] == "vard_tool":
+                comp["force_amplitude_n"] = 0.0
+    return out
 
 
 # --------------------------------------------------------------------------- model
@@ -196,6 +249,12 @@ def build(
     c_mud = _wellbore(case)["c"]
     c = sp.block_diag([c_mud * n1, c_mud * n1], format="csr")
 
+    # lateral gravity w_b sin(alpha) per length toward the low side (-v): consistent nodal
+    # loads -sin(alpha) int w_b N ds (FW of tests.fe_reference, N and N m); w gets none
+    alpha = inclination(case)
+    fg = np.zeros(2 * nf)
+    fg[:nf] = -np.sin(alpha) * sysm["FW"][free]
+
     st_pos, st_span = _stations(case, lay, pins, nodes, stations_per_span)
     b = _shape_rows(nodes, st_pos)[:, free].tocsr()
     hole = float(case["wellbore"]["hole_diameter_m"])
@@ -226,6 +285,10 @@ def build(
         "C": c,
         "N1": n1,
         "f1": f1[free],
+        "alpha": alpha,
+        "fg": fg,
+        "lateral_load_n": float(np.sin(alpha) * sysm["FW"][0::2].sum()),
+        "slope_dof": np.concatenate([free % 2 == 1, free % 2 == 1]),
         "omega": omega,
         "x0": np.concatenate([x0v, np.zeros(nf)]),
         "B": b,
@@ -291,6 +354,97 @@ def _solve_stations(g: np.ndarray, y_lin: np.ndarray, clear, kh, tol=1e-11, maxi
     return y, f, mag, it, converged
 
 
+# --------------------------------------------------------------------------- static state
+
+
+def _hertz_energy(y: np.ndarray, clear: np.ndarray, kh: np.ndarray) -> float:
+    """Hertz potential sum 2/5 k_H delta^2.5 (J) of the stations at y = [y_v, y_w]."""
+    n = len(clear)
+    delta = np.maximum(np.hypot(y[:n], y[n:]) - clear, 0.0)
+    return float(np.sum(0.4 * kh * delta**2.5))
+
+
+def static_state(model: dict, contact: bool = True, steps: int = 10) -> dict:
+    """Static equilibrium K x + U^T f(U x) = f_g of the model with ITS contact stations.
+
+    f_g is the lateral gravity load (``build``: -sin(alpha) FW in v), K the model's own
+    stiffness (KE + KG(N0), with the torque coupling if built so), f the Hertz force at the
+    model's stations (every node or ``n`` per span), so the transient starts in equilibrium.
+    The load is ramped in ``steps`` equal steps; each is solved by Newton with the exact
+    tangent K + U^T D U and a backtracking (Armijo) line search on the total potential
+    energy (convex below buckling), until no force residual (moment residuals divided by
+    the mesh size) exceeds 1e-9 of the total lateral load (1e-7 accepted as round-off
+    stagnation; the round-off floor is ~1e-5 N for the shared case at 30 degrees: eps times
+    |K| |x|, which reaches 4.5e10 N). contact=False: the linear solve K x = f_g (the
+    contact-off runs). A vertical well (no lateral load) gives x = 0 without any solve.
+
+    Returns x (free DOFs, [v, w], m), the station forces ``F`` (N, |F| per station), the
+    residual max-norm (N), the Newton iteration count and the stations in contact; cached
+    in the model per (contact, steps).
+    """
+    cache = model.setdefault("static_cache", {})
+    if (contact, steps) not in cache:
+        cache[contact, steps] = _static_solve(model, contact, steps)
+    return cache[contact, steps]
+
+
+def _static_solve(model: dict, contact: bool, steps: int) -> dict:
+    """``static_state`` without the cache."""
+    fg, k, nf = model["fg"], model["K"], model["nf"]
+    clear, kh = model["st_clear"], model["st_kh"]
+    n_st = len(clear)
+    x = np.zeros(2 * nf)
+    total = abs(model["lateral_load_n"])
+    out = {"x": x, "F": np.zeros(n_st), "residual_n": 0.0, "iterations": 0}
+    if total == 0.0:
+        out["active"] = np.zeros(0, dtype=int)
+        return out
+    if not contact:
+        x = spla.spsolve(k.tocsc(), fg)
+        res = k @ x - fg
+        scale = np.where(model["slope_dof"], 1.0 / model["mesh_m"], 1.0)
+        out.update(x=x, residual_n=float(np.abs(res * scale).max()), iterations=1)
+        out["active"] = np.zeros(0, dtype=int)
+        return out
+    b2 = sp.block_diag([model["B"], model["B"]], format="csr")
+    b2t = b2.T.tocsr()
+    scale = np.where(model["slope_dof"], 1.0 / model["mesh_m"], 1.0)
+    iterations = 0
+    for lam in np.linspace(0.0, 1.0, steps + 1)[1:]:
+        load = lam * fg
+
+        def energy(z: np.ndarray, load: np.ndarray = load) -> float:
+            return 0.5 * z @ (k @ z) - load @ z + _hertz_energy(b2 @ z, clear, kh)
+
+        for _ in range(60):
+            f, d, _ = _contact(b2 @ x, clear, kh)
+            res = k @ x + b2t @ f - load
+            err = float(np.abs(res * scale).max())
+            if err <= 1e-9 * total:
+                break
+            kt = (k + b2t @ sp.csr_matrix(d) @ b2).tocsc()
+            dx = -spla.spsolve(kt, res)
+            e0, slope, t = energy(x), float(res @ dx), 1.0
+            if -slope > 1e-9 * (abs(e0) + 1e-30):  # else the energy is flat to round-off
+                while t > 1e-10 and energy(x + t * dx) > e0 + 1e-4 * t * slope:
+                    t *= 0.5
+            x = x + t * dx
+            iterations += 1
+        else:
+            if err > 1e-7 * total:
+                raise RuntimeError("static state: Newton did not converge")
+    f, _, mag = _contact(b2 @ x, clear, kh, jac=False)
+    res = k @ x + b2t @ f - fg
+    out.update(
+        x=x,
+        F=mag,
+        residual_n=float(np.abs(res * scale).max()),
+        iterations=iterations,
+        active=np.flatnonzero(mag > 0),
+    )
+    return out
+
+
 # --------------------------------------------------------------------------- transient
 
 
@@ -301,7 +455,12 @@ def simulate(
     window_start: float | None = None,
     contact: bool = True,
 ) -> dict:
-    """Newmark average-acceleration transient; per-span window statistics."""
+    """Newmark average-acceleration transient from the static state; per-span window statistics.
+
+    The state x is the total displacement from the hole axis: the static state of this
+    model and station set (``static_state``; contact off: the linear one) plus the initial
+    displacement ``model["x0"]``, at rest. The load is f_g + the eccentric rotating load.
+    """
     sim = model["case"].get("simulation", {})
     duration = float(sim.get("duration_s", 10.0)) if duration is None else duration
     if window_start is None:
@@ -316,12 +475,19 @@ def simulate(
 
     a_eff = (k + 4 / dt**2 * m + 2 / dt * c).tocsc()
     lu = spla.splu(a_eff)
+    st0 = static_state(model, contact)
+    xs = st0["x"]
+    fs = st0["F"] if contact else np.zeros(n_st)  # static station forces (N)
+    fs_span = np.zeros(n_span)
+    np.add.at(fs_span, st_span, fs)
+    fg = model["fg"] if model["alpha"] != 0.0 else None
     zv = np.zeros((2 * nf, n_st))  # A^-1 U columns per station, v and w directions
     zw = np.zeros((2 * nf, n_st))
     have = np.zeros(n_st, dtype=bool)
 
     def load(t: float) -> np.ndarray:
-        return np.concatenate([f1 * np.cos(om * t), f1 * np.sin(om * t)])
+        ecc = np.concatenate([f1 * np.cos(om * t), f1 * np.sin(om * t)])
+        return ecc if fg is None else ecc + fg
 
     def stations_y(x: np.ndarray) -> np.ndarray:
         return np.concatenate([b @ x[:nf], b @ x[nf:]])
@@ -331,26 +497,35 @@ def simulate(
         bs = b[s]
         return np.concatenate([bs.T @ f[:ns], bs.T @ f[ns:]])
 
-    x = model["x0"].copy()
+    x = model["x0"] + xs
     v = np.zeros_like(x)
     fc0 = np.zeros_like(x)
-    if contact:
-        y0 = stations_y(x)
-        f0, _, _ = _contact(y0, clear, kh, jac=False)
-        fc0 = np.concatenate([b.T @ f0[:n_st], b.T @ f0[n_st:]])
-    a = spla.splu(m.tocsc()).solve(load(0.0) - k @ x - fc0)
-
     n_steps = int(round(duration / dt))
     times = dt * np.arange(n_steps + 1)
     span_force = np.zeros((n_steps + 1, n_span))
+    span_vib = np.tile(fs_span, (n_steps + 1, 1))  # sum |F - F_static|: stations off = F_s
     span_rmax = np.zeros((n_steps + 1, n_span))
+    span_rdyn = np.zeros((n_steps + 1, n_span))
     st_peak = np.zeros(n_st)
+    if contact:
+        y0 = stations_y(x)
+        f0, _, mag0 = _contact(y0, clear, kh, jac=False)
+        fc0 = np.concatenate([b.T @ f0[:n_st], b.T @ f0[n_st:]])
+        np.add.at(span_force[0], st_span, mag0)
+        span_vib[0] = 0.0
+        np.add.at(span_vib[0], st_span, np.abs(mag0 - fs))
+        np.maximum(st_peak, mag0, out=st_peak)
+    a = spla.splu(m.tocsc()).solve(load(0.0) - k @ x - fc0)
+
     newton_its, newton_fail, max_active, n_contact_steps = 0, 0, 0, 0
-    prev = np.zeros(0, dtype=int)
+    prev = st0["active"] if contact else np.zeros(0, dtype=int)
 
     def record(i: int, x: np.ndarray) -> None:
         r = np.hypot(nrows @ x[:nf], nrows @ x[nf:])
         np.maximum.at(span_rmax[i], nspan, r)
+        xd = x - xs
+        r = np.hypot(nrows @ xd[:nf], nrows @ xd[nf:])
+        np.maximum.at(span_rdyn[i], nspan, r)
 
     record(0, x)
     for i in range(1, n_steps + 1):
@@ -393,6 +568,7 @@ def simulate(
                     n_contact_steps += 1
                     max_active = max(max_active, int(on.sum()))
                     np.add.at(span_force[i], st_span[active], mag)
+                    np.add.at(span_vib[i], st_span[active], np.abs(mag - fs[active]) - fs[active])
                     np.maximum.at(st_peak, active, mag)
             else:
                 prev = active
@@ -416,12 +592,18 @@ def simulate(
         fj = span_force[win, j]
         touching = fj > 0
         impulse = float(np.trapezoid(fj, tw))
+        mine = st_span == j
         spans.append(
             {
                 "span": j,
                 "s0_m": float(model["pins"][j]),
                 "s1_m": float(model["pins"][j + 1]),
                 "max_r_m": float(span_rmax[win, j].max()),
+                "max_r_dynamic_m": float(span_rdyn[win, j].max()),
+                "static_max_sag_m": float(max(0.0, -(nrows @ xs[:nf])[nspan == j].min())),
+                "static_force_n": float(fs_span[j]),
+                "static_stations_in_contact": int(np.count_nonzero(fs[mine] > 0)),
+                "vibration_severity_n": float(np.trapezoid(span_vib[win, j], tw)) / length,
                 "clearance_m": float(clear[st_span == j].min()) if (st_span == j).any() else None,
                 "impulse_n_s": impulse,
                 "mean_force_n": impulse / length,
@@ -430,9 +612,11 @@ def simulate(
                 "peak_station_force_n": float(st_peak[st_span == j].max(initial=0.0)),
                 "contact_time_fraction": float(touching.mean()),
                 "impact_count": int(np.sum(touching[1:] & ~touching[:-1]) + touching[0]),
+                "impacts_after_window_start": int(np.sum(touching[1:] & ~touching[:-1])),
             }
         )
     return {
+        "inclination_deg": float(np.degrees(model["alpha"])),
         "dt_s": dt,
         "mesh_m": model["mesh_m"],
         "stations": n_st,
@@ -445,7 +629,17 @@ def simulate(
         "max_active_stations": max_active,
         "spans": spans,
         "contact_severity_n": float(sum(s["mean_force_n"] for s in spans)),
-        "series": {"t_s": times, "span_force_n": span_force, "span_max_r_m": span_rmax},
+        "static_force_n": float(fs_span.sum()),
+        "vibration_severity_n": float(sum(s["vibration_severity_n"] for s in spans)),
+        "static_newton_iterations": st0["iterations"],
+        "static_residual_n": st0["residual_n"],
+        "series": {
+            "t_s": times,
+            "span_force_n": span_force,
+            "span_vibration_n": span_vib,
+            "span_max_r_m": span_rmax,
+            "span_max_r_dynamic_m": span_rdyn,
+        },
     }
 
 
@@ -482,9 +676,47 @@ def linear_checks(model: dict) -> dict:
 # --------------------------------------------------------------------------- report
 
 
+def _static_check(case: dict, model: dict) -> list[str]:
+    """The bench's static state (every-node stations) against tests.fe_reference's."""
+    mine = static_state(model)
+    ref = reference_static_state(case, model["mesh_m"], planes=2)
+    nf = model["nf"]
+    sag = -(model["node_rows"] @ mine["x"][:nf])
+    out = [
+        f"static state (bench, {len(model['st_clear'])} stations, "
+        f"{mine['iterations']} Newton its) vs tests.fe_reference.static_state:"
+    ]
+    for j, sp_ref in enumerate(ref["spans"]):
+        in_j = model["node_span"] == j
+        force = float(mine["F"][model["st_span"] == j].sum())
+        out.append(
+            f"  span {j}: sag {max(0.0, sag[in_j].max()) * 1e3:.3f} mm "
+            f"(ref {sp_ref['max_sag_m'] * 1e3:.3f}), resting force {force:.1f} N "
+            f"(ref {sp_ref['resting_wall_force_n']:.1f})"
+        )
+    out.append(
+        f"  resting wall force {float(mine['F'].sum()):.1f} N (ref "
+        f"{ref['resting_wall_force_n']:.1f}); tests.fe_reference lateral f about the "
+        "resting state (Hz): v plane "
+        + ", ".join(f"{f:.3f}" for f in static_lateral_frequencies(case, 0.1, 4, "v"))
+        + "; w plane "
+        + ", ".join(f"{f:.3f}" for f in static_lateral_frequencies(case, 0.1, 4, "w"))
+    )
+    if float(case["wellbore"].get("inclination_deg", 0.0)) == 30.0:
+        r30 = MODEL_MD_30DEG
+        out.append(
+            f"  MODEL.md at 30 deg: spans {r30['resting_spans']} rest, "
+            f"{r30['resting_wall_force_n'] / 1e3:.1f} kN in all; lowest lateral f about the "
+            "resting state " + ", ".join(f"{f:.2f}" for f in r30["lateral_hz_static"]) + " Hz "
+            "(the v plane's, at a 0.2 m mesh: tests/model/test_fe_reference.py)"
+        )
+    return out
+
+
 def _fmt_run(name: str, res: dict) -> list[str]:
     out = [
-        f"{name}: mesh {res['mesh_m']} m, dt {res['dt_s'] * 1e3:g} ms, {res['stations']} "
+        f"{name}: inclination {res['inclination_deg']:g} deg, "
+        f"mesh {res['mesh_m']} m, dt {res['dt_s'] * 1e3:g} ms, {res['stations']} "
         f"stations, {res['dofs']} DOFs, {res['wall_s']:.1f} s wall, "
         f"window {res['window_s'][0]:g}-{res['window_s'][1]:g} s, "
         f"{res['contact_steps']} contact steps, {res['newton_iterations']} Newton its "
@@ -504,6 +736,26 @@ def _fmt_run(name: str, res: dict) -> list[str]:
             f"{s['impact_count']:7d}"
         )
     out.append(f"  contact_severity_n = {res['contact_severity_n']:.1f}")
+    if res["inclination_deg"] != 0.0:
+        out.append(
+            f"  static state: {res['static_newton_iterations']} Newton its, residual "
+            f"{res['static_residual_n']:.2e} N"
+        )
+        out.append(
+            "  span  static sag (mm)  stations on  static F (N)  vib. severity (N)  "
+            "max dyn. r (mm)  impacts after start"
+        )
+        for s in res["spans"]:
+            out.append(
+                f"  {s['span']:>4}  {s['static_max_sag_m'] * 1e3:15.2f}  "
+                f"{s['static_stations_in_contact']:11d}  {s['static_force_n']:12.1f}  "
+                f"{s['vibration_severity_n']:17.1f}  {s['max_r_dynamic_m'] * 1e3:15.2f}  "
+                f"{s['impacts_after_window_start']:19d}"
+            )
+    out.append(
+        f"  static_force_n = {res['static_force_n']:.1f}, "
+        f"vibration_severity_n = {res['vibration_severity_n']:.1f}"
+    )
     return out
 
 
@@ -527,20 +779,53 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--torque", action="store_true", help="couple the planes by T_b")
     parser.add_argument("--duration", type=float, default=None, help="override every run's")
     parser.add_argument("--json", type=Path, default=None, help="write all results here")
+    parser.add_argument(
+        "--inclination",
+        type=float,
+        default=None,
+        metavar="DEG",
+        help="hole inclination (deg), overriding the case's wellbore.inclination_deg",
+    )
+    parser.add_argument(
+        "--unexcited",
+        action="store_true",
+        help="no excitation: VARD force 0, no mass eccentricity, no initial displacement",
+    )
+    parser.add_argument(
+        "--stations",
+        type=int,
+        nargs="*",
+        default=[],
+        metavar="N",
+        help="extra runs stN: mesh 0.1 m, 1 ms, N contact stations per span",
+    )
     args = parser.parse_args(argv)
-    case = json.loads(args.case.read_text())
+    case = prepare_case(json.loads(args.case.read_text()), args.inclination, args.unexcited)
+    alpha_deg = float(case["wellbore"].get("inclination_deg", 0.0))
+    runs = dict(RUNS)
+    for n in args.stations:
+        runs[f"st{n}"] = (0.1, 1e-3, n, True, None, None)
 
     models: dict[tuple, dict] = {}
     results: dict[str, dict] = {}
-    lines: list[str] = [f"case {case['name']}, torque coupling {'on' if args.torque else 'off'}"]
+    lines: list[str] = [
+        f"case {case['name']}, inclination {alpha_deg:g} deg, "
+        f"torque coupling {'on' if args.torque else 'off'}"
+        + (
+            ", unexcited (no VARD force, eccentricity, initial displacement)"
+            if args.unexcited
+            else ""
+        )
+    ]
 
     base = build(case, 0.1, args.torque)
     chk = linear_checks(base)
     lines.append(
         "lateral f (Hz, one plane, torque off, mesh 0.1 m): "
         + ", ".join(f"{f:.4f}" for f in chk["lateral_hz"])
-        + "   MODEL.md: "
+        + ("   MODEL.md: " if alpha_deg == 0.0 else "   (no wall contact; MODEL.md vertical: ")
         + ", ".join(f"{f:.4f}" for f in MODEL_MD["lateral_hz"])
+        + ("" if alpha_deg == 0.0 else ")")
     )
     lines.append("modal damping ratio (mud c only): " + ", ".join(f"{z:.4f}" for z in chk["zeta"]))
     lines.append(
@@ -548,9 +833,11 @@ def main(argv: list[str] | None = None) -> int:
         "max radius per span (mm): " + ", ".join(f"{a * 1e3:.2f}" for a in chk["frf_amp_m"])
     )
     results["linear_checks"] = {k: np.asarray(v).tolist() for k, v in chk.items()}
+    if alpha_deg != 0.0:
+        lines.extend(_static_check(case, base))
 
-    for name in args.runs:
-        mesh, dt, per_span, contact, duration, start = RUNS[name]
+    for name in list(args.runs) + [f"st{n}" for n in args.stations]:
+        mesh, dt, per_span, contact, duration, start = runs[name]
         duration = args.duration if args.duration is not None else duration
         key = (mesh, per_span)
         if key not in models:
@@ -563,12 +850,21 @@ def main(argv: list[str] | None = None) -> int:
     if lines:
         print("\n".join(lines))
     ref = MODEL_MD["span2"]
-    print(
-        f"MODEL.md: span 2 only, contact ~{ref['fraction']:.0%}, mean ~{ref['mean_n']:.0f} N, "
-        f"peak {ref['peak_n'][0]:.0f}-{ref['peak_n'][1]:.0f} N; max r spans 0,1,3 ~ "
-        + ", ".join(f"{r:g}" for r in MODEL_MD["max_r_mm"] if r is not None)
-        + " mm; clearance 54 mm"
-    )
+    if alpha_deg == 0.0 and not args.unexcited:
+        print(
+            f"MODEL.md: span 2 only, contact ~{ref['fraction']:.0%}, mean ~{ref['mean_n']:.0f} "
+            f"N, peak {ref['peak_n'][0]:.0f}-{ref['peak_n'][1]:.0f} N; max r spans 0,1,3 ~ "
+            + ", ".join(f"{r:g}" for r in MODEL_MD["max_r_mm"] if r is not None)
+            + " mm; clearance 54 mm"
+        )
+    elif alpha_deg == 30.0 and not args.unexcited:
+        r30 = MODEL_MD_30DEG
+        print(
+            "MODEL.md at 30 deg (10 s, every node): spans 2 and 3 on the wall, mean force "
+            + ", ".join(f"{v / 1e3:.1f}" for v in r30["mean_force_n"].values())
+            + f" kN, contact_severity_n ~{r30['contact_severity_n'] / 1e3:.1f} kN of which "
+            f"{r30['resting_wall_force_n'] / 1e3:.1f} kN resting; spans 0 and 1 clear"
+        )
     if args.json:
         for res in results.values():
             res.pop("series", None)

@@ -30,9 +30,11 @@ def natural_frequencies(
     lin = eq.linear(q=q_static, data=data)
     k, m = lin["stiffness"].full(), lin["mass"].full()
     na = eq.axial_count
+    lateral = _frequencies_hz(k[na:, na:], m[na:, na:])
     return NaturalFrequencies(
         axial=_frequencies_hz(k[:na, :na], m[:na, :na]),
-        lateral=_frequencies_hz(k[na:, na:], m[na:, na:]),
+        lateral=lateral,
+        lateral_per_mode=distinct_lateral(lateral),
     )
 
 
@@ -170,18 +172,21 @@ def bit_force(time_s, bit_displacement_m, rock_stiffness, wob, vard_hz, start_s)
     )
 
 
-def distinct_lateral(frequencies: NaturalFrequencies, tolerance: float = 1e-6) -> list[float]:
+def distinct_lateral(lateral: list[float], tolerance: float = 1e-6) -> list[float]:
     """One lateral frequency per mode: about the hole's axis the two planes give each one
     twice (to round-off, or split slightly by the driving torque); about a state resting on
     the wall the planes differ and each frequency is a mode of its own."""
-    out: list[float] = []
-    pending = list(frequencies.lateral)
-    while pending:
-        f = pending.pop(0)
-        if pending and abs(pending[0] - f) <= tolerance * abs(f):
-            pending.pop(0)  # its twin in the other plane
-        out.append(f)
-    return out
+    return [lateral[i] for i in distinct_indices(lateral, tolerance)]
+
+
+def distinct_indices(frequencies, tolerance: float = 1e-6) -> list[int]:
+    """Indices of an ascending list's distinct frequencies: the first of each twin pair."""
+    keep: list[int] = []
+    for i, f in enumerate(frequencies):
+        if keep and i == keep[-1] + 1 and abs(f - frequencies[keep[-1]]) <= tolerance * abs(f):
+            continue  # the twin of the one kept just before it
+        keep.append(i)
+    return keep
 
 
 def resonance(frequencies: NaturalFrequencies, settings, rpm: float, vard_hz: float | None):
@@ -198,7 +203,7 @@ def resonance(frequencies: NaturalFrequencies, settings, rpm: float, vard_hz: fl
     for i, fn in enumerate(frequencies.axial[: settings.modes]):
         for name, fe in axial_exc:
             add(f"axial {i + 1}", fn, name, fe, fn)
-    for i, fn in enumerate(distinct_lateral(frequencies)[: settings.modes]):
+    for i, fn in enumerate(frequencies.lateral_per_mode[: settings.modes]):
         for name, fe in rotary:
             add(f"lateral {i + 1}", fn, name, fe, fn)
         if vard_hz:  # principal parametric resonance: f_V near twice a lateral frequency

@@ -32,6 +32,14 @@ class NaturalFrequencies(_Document):
     lateral: Annotated[
         list[float], _("Lateral natural frequencies, ascending, each once per plane, Hz.")
     ]
+    lateral_per_mode: Annotated[
+        list[float],
+        _(
+            "One lateral frequency per mode, ascending, Hz: about the hole's axis the two "
+            "planes' twins count once; about a state resting on the wall the planes differ "
+            "and each is a mode of its own (the modes the resonance margins number)."
+        ),
+    ]
 
 
 @dataclass(frozen=True)

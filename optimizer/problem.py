@@ -22,6 +22,7 @@ import casadi as ca
 import numpy as np
 
 from model.build import BuiltModel, built_model
+from model.outputs import distinct_indices
 from model.parameters import unpack
 from model.reduction import Reducer, guess_vector, numeric_eigen, refined_eigenpairs
 from model.static import solve_static
@@ -200,17 +201,6 @@ def _frequencies(reduced: dict, modes: int, axial_eigen: int):
     return ax, lat
 
 
-def _distinct(frequencies: np.ndarray, modes: int, tolerance: float = 1e-6) -> list[int]:
-    """Indices of the first `modes` distinct frequencies of an ascending list: one of each
-    pair the two planes give about the hole's axis (as `model.outputs.distinct_lateral`)."""
-    keep = []
-    for i, f in enumerate(frequencies):
-        if keep and abs(f - frequencies[keep[-1]]) <= tolerance * abs(f):
-            continue
-        keep.append(i)
-    return keep[:modes]
-
-
 def _margins(ax_count: int, lat_count: int, harmonics, has_vard: bool) -> list[Margin]:
     rotary = [f"rotary x{k}" for k in harmonics]
     out = []
@@ -259,7 +249,9 @@ def build_problem(model: BuiltModel, request, p0: np.ndarray, variables) -> Desi
     if inclined:  # lateral frequencies about the state resting on the low side
         baseline = np.array([v.baseline for v in variables])
         at_baseline = ca.Function("lateral_hz", [x], [static.lateral_hz])(baseline)
-        lat = static.lateral_hz[_distinct(at_baseline.full().ravel(), cons.resonance_modes)]
+        lat = static.lateral_hz[
+            distinct_indices(at_baseline.full().ravel())[: cons.resonance_modes]
+        ]
     freqs = ca.vertcat(ax, lat)
     rpm = float(values["rotary_speed_rpm"][0])
     has_vard = model.layout.vard_tool is not None

@@ -147,8 +147,10 @@ class Run:
 
     @property
     def lateral_hz(self) -> list[float]:
-        """One lateral frequency per mode (the document lists each once per plane)."""
-        return list(self.doc["natural_frequencies_hz"]["lateral"][0::2])
+        """One lateral frequency per mode (`lateral_per_mode`; a document from before it
+        lists each once per plane about the hole's axis)."""
+        freqs = self.doc["natural_frequencies_hz"]
+        return list(freqs.get("lateral_per_mode") or freqs["lateral"][0::2])
 
     @property
     def margins(self) -> list[dict]:

@@ -5,7 +5,6 @@ from __future__ import annotations
 from threadpoolctl import threadpool_limits
 
 from model.analysis import run_simulation
-from model.outputs import distinct_lateral
 from model.schema import CaseError, parse_case
 from sweeps.points import point_case
 
@@ -51,7 +50,7 @@ def evaluate(case: dict, inputs: dict[str, float]) -> dict:
         "bit_force": None if result.bit_force is None else result.bit_force.to_dict(),
         "natural_frequencies_hz": {  # the modes the resonance check covers
             "axial": frequencies.axial[:modes],
-            "lateral": distinct_lateral(frequencies)[:modes],  # a mode once, not per plane
+            "lateral": frequencies.lateral_per_mode[:modes],
         },
         "resonance_satisfied": result.resonance.satisfied,
         "binding_margin": None if binding is None else binding.to_dict(),

@@ -18,10 +18,14 @@ class NaturalFrequencies:
         Attributes:
             axial (list[float]): Axial natural frequencies, ascending, Hz.
             lateral (list[float]): Lateral natural frequencies, ascending, each once per plane, Hz.
+            lateral_per_mode (list[float]): One lateral frequency per mode, ascending, Hz: about the hole's axis the two
+                planes' twins count once; about a state resting on the wall the planes differ and each is a mode of its own (the
+                modes the resonance margins number).
     """
 
     axial: list[float]
     lateral: list[float]
+    lateral_per_mode: list[float]
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -29,12 +33,15 @@ class NaturalFrequencies:
 
         lateral = self.lateral
 
+        lateral_per_mode = self.lateral_per_mode
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
             {
                 "axial": axial,
                 "lateral": lateral,
+                "lateral_per_mode": lateral_per_mode,
             }
         )
 
@@ -47,9 +54,12 @@ class NaturalFrequencies:
 
         lateral = cast(list[float], d.pop("lateral"))
 
+        lateral_per_mode = cast(list[float], d.pop("lateral_per_mode"))
+
         natural_frequencies = cls(
             axial=axial,
             lateral=lateral,
+            lateral_per_mode=lateral_per_mode,
         )
 
         natural_frequencies.additional_properties = d

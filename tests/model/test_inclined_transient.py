@@ -1,0 +1,147 @@
+"""The project's transient in an inclined hole against the independent FE transient
+(bench/fe_transient.py; MODEL.md 'Directional wells'): the shared case at 30 degrees, both
+models from their own static state with 24 contact stations per span placed the same way
+(the project's default placement; the bench's ``stations_per_span=24``), FE mesh 0.1 m,
+Newmark 1 ms. The FE model leaves out the axial-lateral coupling (its lateral model is
+linear but for the contact); with no initial displacement the VARD force changes the
+project's vibration severity by 0.06 %, so the comparison is of like with like."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from bench import fe_transient as fet
+from model.analysis import run_simulation
+from model.examples import CASES_DIR
+from model.schema import parse_case
+
+SHARED = json.loads((CASES_DIR / "vertical-12in-vard.json").read_text())
+INCLINATION_DEG = 30.0
+STATIONS = 24
+
+
+def _document(inclination_deg: float = INCLINATION_DEG, unexcited: bool = False, **simulation):
+    doc = fet.prepare_case(SHARED, inclination_deg, unexcited)
+    doc["simulation"] = {
+        **doc.get("simulation", {}),
+        "contact_stations_per_span": STATIONS,
+        **simulation,
+    }
+    return doc
+
+
+def _fe(doc: dict, stations: int | None = STATIONS) -> dict:
+    """FE transient of the case's duration and window (default: the second half)."""
+    return fet.simulate(fet.build(doc, mesh_m=0.1, stations_per_span=stations), dt=1e-3)
+
+
+def _both(doc: dict):
+    result, _ = run_simulation(parse_case(doc))
+    assert result.success
+    return result, _fe(doc)
+
+
+@pytest.fixture(scope="module")
+def default_run():
+    """The shared case as it is (10 s, window 5-10 s, 1 mm initial displacement)."""
+    return _both(_document())
+
+
+@pytest.fixture(scope="module")
+def forced_run():
+    """No initial displacement: the response to the mass eccentricity (and the VARD force)
+    alone; 6 s, window 3-6 s."""
+    return _both(_document(initial_lateral_displacement_m=0.0, duration_s=6.0))
+
+
+def test_the_same_spans_rest_and_touch(default_run):
+    """Spans 2 and 3 rest on the low side in both static states and stay on the wall in
+    both transients; spans 0 and 1 stay clear. Static forces (FE 7667, 10465 N; project
+    7690, 10466 N) agree to 1 %."""
+    ours, fe = default_run
+    resting = [s.resting_wall_force_n > 0 for s in ours.static.spans]
+    assert resting == [s["static_force_n"] > 0 for s in fe["spans"]] == [False, False, True, True]
+    assert [c.static_force_n > 0 for c in ours.contact] == resting
+    for mine, theirs in zip(ours.contact, fe["spans"], strict=True):
+        assert mine.static_force_n == pytest.approx(theirs["static_force_n"], rel=0.01, abs=1e-9)
+    touching = [c.contact_time_fraction > 0 for c in ours.contact]
+    assert touching == [s["contact_time_fraction"] > 0 for s in fe["spans"]] == resting
+
+
+def test_contact_severity_within_15_percent(default_run):
+    """FE 18216 N, project 18240 N (MODEL.md, every node: about 18.4 kN)."""
+    ours, fe = default_run
+    assert ours.contact_severity_n == pytest.approx(fe["contact_severity_n"], rel=0.15)
+    for mine, theirs in zip(ours.contact, fe["spans"], strict=True):
+        assert mine.mean_force_n == pytest.approx(theirs["mean_force_n"], rel=0.15, abs=1e-9)
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason=(
+        "Measured: project 10760 N (spans 2, 3: 5921, 4839) vs FE 5884 N (2232, 3652), "
+        "+83 %. The 5-10 s window is dominated by the ringing down of the 1 mm initial "
+        "displacement: it lifts the resting spans off the wall (static penetration "
+        "<= 0.07 mm), they fall back, and the impact energy in high bending modes and contact "
+        "chatter decays only at the mud's c/(2 m_lat) = 0.19 /s (time constant 5.3 s, every "
+        "mode). Neither model resolves it: FE dt 1/0.5/0.25 ms gives 5.88/4.87/4.82 kN and "
+        "12/24/48/every-node stations 6.06/5.88/8.37/14.59 kN; the project with 16/24/32/40 "
+        "lateral modes gives 10.76/7.28/6.42/5.22 kN, with rtol 1e-6/1e-8/1e-10 "
+        "10.76/7.06/8.90 kN. Without the initial displacement the models agree to 4 % "
+        "(797 vs 767 N at 10 s; test_forced_vibration_severity_within_15_percent)."
+    ),
+)
+def test_vibration_severity_within_15_percent(default_run):
+    ours, fe = default_run
+    assert ours.vibration_severity_n == pytest.approx(fe["vibration_severity_n"], rel=0.15)
+
+
+def test_forced_vibration_severity_within_15_percent(forced_run):
+    """With no initial displacement (eccentricity and VARD force on), 6 s, window 3-6 s:
+    FE 831 N (spans 2, 3: 313, 517), project 826 N (309, 516). The FE figure is converged
+    in the time step (0.5 ms: same to 0.1 N at 10 s); it grows with the station count
+    (every node: 1152 N at 10 s), which is why both models use the same stations."""
+    ours, fe = forced_run
+    assert ours.vibration_severity_n == pytest.approx(fe["vibration_severity_n"], rel=0.15)
+    for mine, theirs in zip(ours.contact, fe["spans"], strict=True):
+        assert mine.vibration_severity_n == pytest.approx(
+            theirs["vibration_severity_n"], rel=0.15, abs=1e-9
+        )
+        assert (mine.contact_time_fraction > 0) == (theirs["contact_time_fraction"] > 0)
+    assert ours.contact_severity_n == pytest.approx(fe["contact_severity_n"], rel=0.15)
+
+
+@pytest.mark.parametrize("stations", [None, STATIONS], ids=["every-node", "24-per-span"])
+def test_fe_transient_without_excitation_stays_static(stations):
+    """No VARD force, no mass eccentricity, no initial displacement: the FE transient starts
+    in the static state of its own stations and stays there. Resting spans touch the whole
+    window with no new contact, clear ones never touch, and the vibration severity is zero
+    to the solvers' precision: the static residual's round-off floor (~1e-5 N against
+    |K| |x| ~ 4.5e10 N) and the per-step station Newton's 1e-11 m step tolerance (times the
+    radial Hertz tangent, up to 1.8e8 N/m: ~2e-3 N). Measured: 4e-4 N, 2e-8 of the resting
+    force; motion about the static state 1e-10 m."""
+    fe = _fe(_document(unexcited=True, duration_s=3.0), stations)
+    resting = [s["static_force_n"] for s in fe["spans"]]
+    assert resting[0] == resting[1] == 0.0 and resting[2] > 5e3 and resting[3] > 5e3
+    assert fe["static_force_n"] == pytest.approx(18.1e3, rel=0.01)  # MODEL.md: 18.1 kN
+    for span in fe["spans"]:
+        on = span["static_force_n"] > 0
+        assert span["contact_time_fraction"] == (1.0 if on else 0.0)
+        assert span["impacts_after_window_start"] == 0
+        assert span["mean_force_n"] == pytest.approx(span["static_force_n"], rel=1e-6, abs=1e-9)
+        assert span["max_r_dynamic_m"] < 1e-8
+    assert fe["vibration_severity_n"] < 1e-6 * fe["static_force_n"]
+
+
+def test_fe_vertical_vibration_severity_is_contact_severity():
+    """alpha = 0: no static state, F_static = 0, so the two severities are one number
+    (span 2 rolls on the wall: about 1.5 kN, MODEL.md)."""
+    fe = _fe(_document(0.0))
+    assert fe["static_force_n"] == 0.0 and fe["static_newton_iterations"] == 0
+    assert fe["contact_severity_n"] > 1e3
+    assert fe["vibration_severity_n"] == fe["contact_severity_n"]
+    assert [s["vibration_severity_n"] for s in fe["spans"]] == [
+        s["mean_force_n"] for s in fe["spans"]
+    ]
