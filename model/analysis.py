@@ -49,6 +49,7 @@ class _Prepared:
     reduced: dict
     critical_wob_n: float
     equilibrium: Equilibrium
+    resting_force_n: np.ndarray  # the static Hertz force of every station, N
     static: StaticState
     stats: dict
 
@@ -69,8 +70,10 @@ def _prepare(case) -> _Prepared:
         "reduce_s": reduced_at - built,
         "static_s": time.perf_counter() - reduced_at,
     }
-    static = static_state(model, p, data, reduced, equilibrium)
-    return _Prepared(model, p, data, reduced, critical, equilibrium, static, stats)
+    hertz = unpack(model.layout, p)["hertz_stiffness_n_m1_5"]
+    stations = station_state(model, equilibrium.q, reduced, hertz)
+    static = static_state(model, p, data, reduced, equilibrium, stations)
+    return _Prepared(model, p, data, reduced, critical, equilibrium, stations[1], static, stats)
 
 
 def _vard_hz(case) -> float | None:
@@ -181,9 +184,8 @@ def run_simulation(case, with_series: bool = False, detail: bool = True):
     if traj.success:
         hertz = unpack(model.layout, p)["hertz_stiffness_n_m1_5"]
         obs = outputs.observe(eq, traj.q, reduced, hertz)
-        _, resting = station_state(model, ready.equilibrium.q, reduced, hertz)
         contact = outputs.contact_statistics(
-            eq, traj.time_s, obs["radius"], obs["force"], supports, start, resting
+            eq, traj.time_s, obs["radius"], obs["force"], supports, start, ready.resting_force_n
         )
         response = {
             "spectral_peaks_hz": outputs.spectral_peaks(eq, traj.time_s, traj.q, start)

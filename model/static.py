@@ -90,16 +90,23 @@ def _failure(inclination_deg: float, why: str, force: np.ndarray, scale: float):
 
 
 def static_state(
-    model: BuiltModel, p: np.ndarray, data: np.ndarray, reduced: dict, equilibrium: Equilibrium
+    model: BuiltModel,
+    p: np.ndarray,
+    data: np.ndarray,
+    reduced: dict,
+    equilibrium: Equilibrium,
+    stations: tuple[np.ndarray, np.ndarray],
 ) -> StaticState:
-    """The `static` block of a result: side forces, bit tilt, sag, resting force, hook load."""
+    """The `static` block of a result: side forces, bit tilt, sag, resting force, hook load;
+    `stations` are the static displacement v (m) and Hertz force (N) of every station
+    (`station_state`)."""
     eq, lay = model.equations, model.layout
     values = unpack(lay, p)
     q = equilibrium.q
     supports = eq.supports(q=q, data=data)
     heights = reduced["support_heights_m"].ravel()
     side_forces = supports["side_force_n"].full().ravel()
-    station_v, force = station_state(model, q, reduced, values["hertz_stiffness_n_m1_5"])
+    station_v, force = stations
     spans = []
     for j in range(lay.span_count):
         mine = eq.station_span == j

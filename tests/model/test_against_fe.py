@@ -74,18 +74,15 @@ def _inclined(name: str, degrees: float, **simulation) -> dict:
 
 @pytest.mark.parametrize(("name", "degrees"), INCLINED)
 def test_static_state_in_an_inclined_hole_against_fe(name, degrees):
-    """Side forces within 2 % of the BHA's largest, bit tilt within 2 % (2.5 % for the
-    five-span 17-1/2 in BHA: 2.1 % at 16 lateral modes, 1.2 % at 32), each span's sag
-    within 2 % or 0.5 mm, resting wall force within 5 %, hook load; default resolution.
-    (The FE static state leaves the driving torque out; it moves these by < 0.1 %.)"""
+    """Side forces within 2 % of the BHA's largest, each span's sag within 2 % or 0.5 mm,
+    resting wall force within 5 %, hook load; default resolution (the bit tilt: the test
+    below). (The FE static state leaves the driving torque out; it moves these by < 0.1 %.)"""
     doc = _inclined(name, degrees)
     ours = run_modes(parse_case(doc)).static
     theirs = fe.static_state(doc, mesh_m=0.1)
     forces = np.array([s.side_force_n for s in ours.supports])
     expected = np.array([s["side_force_n"] for s in theirs["supports"]])
     assert np.abs(forces - expected).max() <= 0.02 * np.abs(expected).max()
-    tilt_tolerance = 0.025 if name == "vertical-17in-five-stab" else 0.02
-    assert ours.bit_tilt_rad == pytest.approx(theirs["bit_tilt_rad"], rel=tilt_tolerance)
     for span, other in zip(ours.spans, theirs["spans"], strict=True):
         assert span.max_sag_m == pytest.approx(other["max_sag_m"], rel=0.02, abs=5e-4)
     assert ours.resting_wall_force_n == pytest.approx(
@@ -93,6 +90,29 @@ def test_static_state_in_an_inclined_hole_against_fe(name, degrees):
     )
     assert ours.hook_load_n == pytest.approx(theirs["hook_load_n"], rel=1e-9)
     assert ours.resting_wall_force_n > 0  # every case rests a span on the low side
+
+
+TILT_SHORT = pytest.mark.xfail(
+    strict=True,
+    reason="measured: the five-span 17-1/2 in BHA's bit tilt is 2.1 % off the FE's at the "
+    "default 16 lateral modes (-6.42e-4 against -6.56e-4 rad), 1.2 % at 32: the truncation "
+    "of the static state to the modes, which the gravity correction mode halved (3.8 % "
+    "without it)",
+)
+
+
+@pytest.mark.parametrize(
+    ("name", "degrees"),
+    [
+        pytest.param(*case, marks=TILT_SHORT) if case[0] == "vertical-17in-five-stab" else case
+        for case in INCLINED
+    ],
+)
+def test_bit_tilt_in_an_inclined_hole_within_2_percent_of_fe(name, degrees):
+    doc = _inclined(name, degrees)
+    ours = run_modes(parse_case(doc)).static
+    theirs = fe.static_state(doc, mesh_m=0.1)
+    assert ours.bit_tilt_rad == pytest.approx(theirs["bit_tilt_rad"], rel=0.02)
 
 
 def test_frequencies_about_the_resting_state_against_fe():
