@@ -90,3 +90,16 @@ def test_gravity_along_and_across_the_hole():
     carried = -sum(s.side_force_n for s in inclined.static.supports)
     carried += inclined.static.resting_wall_force_n
     assert carried == pytest.approx(weight * np.sin(np.radians(30.0)), rel=1e-6)
+
+
+def test_a_static_state_that_cannot_be_found_is_a_case_error_at_the_field(monkeypatch):
+    """Said at `wellbore.inclination_deg` (the CLI's exit 2, the service's 422), with why."""
+    from model import static
+    from model.schema import CaseError
+
+    monkeypatch.setattr(static, "MAX_ITERATIONS", 1)
+    with pytest.raises(CaseError) as error:
+        run_modes(_case(30.0))
+    message = str(error.value)
+    assert message.startswith("wellbore.inclination_deg: no static state found at 30 degrees")
+    assert "no convergence in 1 iterations" in message and "\n" not in message
