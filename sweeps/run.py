@@ -1,5 +1,5 @@
 """A sweep: every point evaluated on an executor, gathered in order, with the sample's
-statistics."""
+statistics (contact severity, and vibration severity under `vibration_` keys)."""
 
 from __future__ import annotations
 
@@ -34,6 +34,13 @@ def statistics(severities: list[float | None]) -> dict:
         "p90_n": float(np.percentile(values, 90)),
         "worst_n": float(values.max()),
     }
+
+
+def vibration_statistics(severities: list[float | None]) -> dict:
+    """Mean, p50, p90 and worst vibration severity (N), keyed `vibration_mean_n` and so on:
+    in an inclined hole the contact severity includes the resting wall force, this does not."""
+    stats = statistics(severities)
+    return {f"vibration_{k}": stats[k] for k in ("mean_n", "p50_n", "p90_n", "worst_n")}
 
 
 def run_sweep(
@@ -78,6 +85,7 @@ def run_sweep(
             {
                 "grid_point": {k: v for k, v in g[0]["inputs"].items() if k in doc["grid"]},
                 **statistics([r.get("contact_severity_n") for r in g]),
+                **vibration_statistics([r.get("vibration_severity_n") for r in g]),
             }
             for g in groups
         ]

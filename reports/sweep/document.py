@@ -12,11 +12,12 @@ from reports import html, tables
 from reports.document import MALFORMED, page
 from reports.figures import SPECS, STYLE
 from reports.figures.bha import bha_figure
-from reports.source import Run, Source
+from reports.source import HOLD_N, Run, Source
 from reports.svg import figure_svg
 from reports.sweep.maps import map_figure
 from reports.sweep.samples import sample_figure
-from reports.sweep.source import SAFE_SEVERITY_N, Sweep
+from reports.sweep.side_force import side_force_figure
+from reports.sweep.source import Sweep
 from reports.sweep.summary import sweep_summary
 from reports.sweep.tables import (
     distributions_table,
@@ -40,18 +41,26 @@ def _figure(fig_id: str, build: Callable[[], Figure], caption: str, reason: str 
     return html.figure(fig_id, svg, caption)
 
 
+RESTING = (
+    " In an inclined hole the BHA rests on the low side: that resting wall force is left out "
+    "of the vibration severity (the contact severity would include it)."
+)
+
+
 def _map_caption(sweep: Sweep) -> str:
-    names = sweep.inputs
+    names, measure = sweep.inputs, sweep.measure
     over = " and ".join(label(n) for n in names[:2])
     sampled = f", the p90 over its {sweep.per_grid_point} samples," if sweep.samples else ""
     every = " at every sample" if sweep.samples else ""
     text = (
-        f"Contact severity (window mean of the summed wall contact force, N){sampled} at each "
+        f"{measure.words.capitalize()} ({measure.meaning}, N){sampled} at each "
         f"grid point over {over}. Hatched: a resonance margin (required "
         f"{percent(sweep.required_margin)}) not met; grey cross-hatched: invalid points (not "
-        "simulated); the thick black outline is the safe window: contact-free (severity below "
-        f"{SAFE_SEVERITY_N:g} N{every}) with every margin met."
+        f"simulated); the thick black outline is the safe window: {measure.rule(every)} with "
+        "every margin met."
     )
+    if sweep.shows_vibration:
+        text += RESTING
     if "rotary_speed_rpm" in names[:2]:
         text += (
             " Resonance lines rpm = 60 f_n / k for every checked natural frequency f_n (blue "
@@ -73,16 +82,38 @@ def _map_caption(sweep: Sweep) -> str:
 
 
 def _sample_caption(sweep: Sweep) -> str:
+    words = sweep.measure.words
+    resting = RESTING if sweep.shows_vibration else ""
     if sweep.inputs:
         return (
-            "Contact severity of every simulated sample at each grid point (grey dots) with "
-            "its mean, p50, p90 and worst (open markers); the map shows the p90."
+            f"{words.capitalize()} of every simulated sample at each grid point (grey dots) with "
+            f"its mean, p50, p90 and worst (open markers); the map shows the p90.{resting}"
         )
     return (
-        "Empirical distribution (sorted samples) of contact severity over the Monte Carlo "
+        f"Empirical distribution (sorted samples) of {words} over the Monte Carlo "
         "sample, with the mean, p50, p90 (linear interpolation between samples) and worst "
-        "severity as vertical lines."
+        f"severity as vertical lines.{resting}"
     )
+
+
+def _side_force_caption(sweep: Sweep) -> str:
+    mean = f", the mean over its {sweep.per_grid_point} samples," if sweep.samples else ""
+    return (
+        f"Static bit side force (kN){mean} at each grid point: the force the bit exerts on the "
+        f"wall, positive toward the high side: + builds angle, − drops it; hold within "
+        f"±{HOLD_N / 1e3:g} kN (the white bin, or the grey band against one input). Grey "
+        "cross-hatched: invalid points (not simulated)."
+    )
+
+
+def _side_force(sweep: Sweep) -> list[str]:
+    """fig-side-force-map of an inclined sweep with a grid; nothing otherwise."""
+    if not (sweep.shows_vibration and sweep.axes):
+        return []
+    ran = any(gp.bit_side_force_n is not None for gp in sweep.grid_points)
+    reason = None if ran else "no point simulated (every point is invalid or failed)"
+    caption = _side_force_caption(sweep)
+    return [_figure("fig-side-force-map", lambda: side_force_figure(sweep), caption, reason)]
 
 
 def _figures(sweep: Sweep) -> tuple[str, str]:
@@ -137,6 +168,7 @@ def render_sweep(sweep: Sweep) -> str:
     """The whole sweep report as HTML text."""
     points = "".join(html.text("li", p.text, class_=p.tone) for p in sweep_summary(sweep))
     fig_map, fig_sample = _figures(sweep)
+    side = ", bit side force" if sweep.shows_vibration else ""
     spread = [fig_sample] + ([html.table(statistics_table(sweep))] if sweep.samples else [])
     sections = [
         html.section("sec-summary", "Summary", [html.tag("ul", points, class_="summary")], False),
@@ -147,7 +179,10 @@ def render_sweep(sweep: Sweep) -> str:
             False,
         ),
         html.section(
-            "sec-map", "Contact severity and resonance over the grid", [fig_map], bool(sweep.axes)
+            "sec-map",
+            f"{sweep.measure.words.capitalize()}{side} and resonance over the grid",
+            [fig_map, *_side_force(sweep)],
+            bool(sweep.axes),
         ),
         html.section(
             "sec-samples", "Spread over the Monte Carlo sample", spread, bool(sweep.samples)

@@ -1,4 +1,5 @@
-"""fig-map: contact severity over the grid, with resonance lines and the safe window.
+"""fig-map: the shown severity (contact, or vibration in an inclined hole) over the grid,
+with resonance lines and the safe window.
 
 Two or more grid inputs: a heatmap over the first two (one panel per value of a third with
 few values); one input: severity against it. With samples each grid point shows the p90.
@@ -50,7 +51,7 @@ def _norm(values: list[float]) -> BoundaryNorm:
     return BoundaryNorm(levels, CMAP.N)
 
 
-def _ticks(ax, x: Axis | None, y: Axis | None) -> None:
+def axis_ticks(ax, x: Axis | None, y: Axis | None) -> None:
     for axis, spec in ((ax.xaxis, x), (ax.yaxis, y)):
         if spec is None:
             continue
@@ -93,7 +94,7 @@ def _heatmap_panel(ax, panel: Panel, norm: BoundaryNorm, sweep: Sweep, cols: int
         patch = boxes_patch(boxes, facecolor=colour, edgecolor="white", linewidth=edge)
         ax.add_artist(patch)  # add_patch would walk every vertex for the data limits
     kinds = cell_patches(ax, panel)
-    _ticks(ax, x, y)
+    axis_ticks(ax, x, y)
     ax.set_xlim(x.edges[0], x.edges[-1])
     ax.set_ylim(y.edges[0], y.edges[-1])
     if len(panel.cells) <= MAX_WRITTEN:
@@ -109,7 +110,7 @@ def _heatmap_panel(ax, panel: Panel, norm: BoundaryNorm, sweep: Sweep, cols: int
 
 
 def _title(sweep: Sweep, over: str, note: str, values: list[float]) -> str:
-    text = f"Contact severity {over}"
+    text = f"{sweep.measure.words.capitalize()} {over}"
     if sweep.samples:
         text += f": p90 over {sweep.per_grid_point} samples per grid point"
     if not values:
@@ -139,7 +140,7 @@ def heatmap_figure(sweep: Sweep) -> Figure:
         bar.solids.set_rasterized(False)  # vector, like the rest of the figure
     over = f"map over {label(chosen[0].x.name)} and {label(chosen[0].y.name)}"
     fig.suptitle(_title(sweep, over, note, values))
-    handles = legend_handles(lines, kinds, safe, bool(sweep.samples))
+    handles = legend_handles(lines, kinds, safe, bool(sweep.samples), sweep.measure.free)
     fig.legend(handles=handles, loc="outside lower center", ncols=2)
     return fig
 
@@ -194,16 +195,16 @@ def line_figure(sweep: Sweep) -> Figure:
     if sweep.samples:
         top = max([top] + [v for v in series("worst_n") if not math.isnan(v)])
     ax.set_ylim(0, 1.15 * top)
-    _ticks(ax, x, None)
+    axis_ticks(ax, x, None)
     ax.set_xlim(x.edges[0], x.edges[-1])
     lines = draw_lines(ax, resonance_lines(panel, sweep.harmonics), x, None)
     ax.set_xlabel(x.label)
     ax.set_ylabel(f"{sweep.value_label()} (N)")
     values = [v for v in main if not math.isnan(v)]
     ax.set_title(_title(sweep, f"against {label(x.name)}", "", values))
-    shown_as = "p90" if sweep.samples else "contact severity"
+    shown_as = "p90" if sweep.samples else sweep.measure.words
     handles = [Line2D([], [], color=OPERATING_COLOUR, marker="o", ms=3.5, label=shown_as), *extra]
-    handles += legend_handles(lines, kinds, safe, bool(sweep.samples))
+    handles += legend_handles(lines, kinds, safe, bool(sweep.samples), sweep.measure.free)
     fig.legend(handles=handles, loc="outside lower center", ncols=2)
     return fig
 

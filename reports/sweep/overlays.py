@@ -210,12 +210,12 @@ def safe_outline(ax, panel: Panel) -> int:
     return len(safe)
 
 
-def safe_words(sampled: bool) -> str:
+def safe_words(sampled: bool, free: str) -> str:
     every = "every sample " if sampled else ""
-    return f"safe window: {every}contact-free (< {SAFE_SEVERITY_N:g} N), every margin met"
+    return f"safe window: {every}{free} (< {SAFE_SEVERITY_N:g} N), every margin met"
 
 
-def legend_handles(lines: list[Line], kinds: set[str], safe: int, sampled: bool) -> list:
+def legend_handles(lines: list[Line], kinds: set[str], safe: int, sampled: bool, free: str) -> list:
     """Legend entries for what was drawn; the safe window is always named."""
     empty = {"xdata": [], "ydata": []}
     handles = []
@@ -240,6 +240,6 @@ def legend_handles(lines: list[Line], kinds: set[str], safe: int, sampled: bool)
         handles.append(Patch(**INVALID, label="invalid point (not simulated)"))
     if "failed" in kinds:
         handles.append(Patch(**FAILED, label="simulation failed"))
-    words = safe_words(sampled) + ("" if safe else " (none in this sweep)")
+    words = safe_words(sampled, free) + ("" if safe else " (none in this sweep)")
     handles.append(Line2D(**empty, color=SAFE_COLOUR, linewidth=2.2, label=words))
     return handles

@@ -1,4 +1,5 @@
-"""fig-sample: the spread of contact severity over a Monte Carlo sample.
+"""fig-sample: the spread of the shown severity (contact, or vibration in an inclined hole)
+over a Monte Carlo sample.
 
 A sample only: the empirical CDF of severity with the mean, p50, p90 and worst marked. A
 grid with samples: every sample's severity at each grid point with its summary values.
@@ -45,10 +46,10 @@ def _ecdf(sweep: Sweep) -> Figure:
     low, high = min(0.0, float(values[0])), max(float(values[-1]), SAFE_SEVERITY_N)
     ax.set_xlim(low - 0.04 * (high - low), high + 0.04 * (high - low))
     ax.set_ylim(0, 1.05)
-    ax.set_xlabel("contact severity (N)")
+    ax.set_xlabel(f"{sweep.measure.words} (N)")
     ax.set_ylabel("share of samples at or below (–)")
     missing = len(gp.points) - count
-    title = f"Contact severity over {len(gp.points)} Monte Carlo samples"
+    title = f"{sweep.measure.words.capitalize()} over {len(gp.points)} Monte Carlo samples"
     ax.set_title(title + (f" ({missing} not simulated)" if missing else ""))
     fig.legend(handles=handles, loc="outside lower center", ncols=5)
     return fig
@@ -88,8 +89,9 @@ def _per_grid_point(sweep: Sweep) -> Figure:
     top = max([SAFE_SEVERITY_N] + [v for gp in gps for v in gp.severities])
     ax.set_ylim(0, 1.08 * top)
     ax.set_xlabel("grid point (number as in the statistics table, and its inputs)")
-    ax.set_ylabel("contact severity (N)")
-    ax.set_title(f"Contact severity over the {sweep.per_grid_point} samples of each grid point")
+    words = sweep.measure.words
+    ax.set_ylabel(f"{words} (N)")
+    ax.set_title(f"{words.capitalize()} over the {sweep.per_grid_point} samples of each grid point")
     fig.legend(handles=handles, loc="outside lower center", ncols=6)
     return fig
 

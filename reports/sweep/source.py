@@ -1,9 +1,11 @@
 """The sweep result document (`bha sweep`, sweeps/run.py run_sweep) as a checked view.
 
 Points are in the request's order: the grid's product (first input outermost), each grid
-point at every Monte Carlo sample. A grid point is safe when every one of its points
-simulated, stayed contact-free (severity below SAFE_SEVERITY_N) and met every resonance
-margin. Only what a report reads is checked, with a one-line `ReportError` naming the field.
+point at every Monte Carlo sample. The report shows the contact severity, or, when any point
+is in an inclined hole, the vibration severity (the resting wall force left out). A grid
+point is safe when every one of its points simulated, stayed free of it (below
+SAFE_SEVERITY_N) and met every resonance margin. Only what a report reads is checked, with a
+one-line `ReportError` naming the field; the vibration fields are optional (older documents).
 """
 
 from __future__ import annotations
@@ -17,9 +19,42 @@ import numpy as np
 
 from reports.source import ReportError, check_case, need
 
-SAFE_SEVERITY_N = 1.0  # contact-free: the window mean of the summed wall force below this
+SAFE_SEVERITY_N = 1.0  # a point's shown severity (N) below this: contact- or vibration-free
 SWEEP_KEYS = ("case", "input", "grid", "samples", "points", "work")
 FAMILIES = ("axial", "lateral")
+STATISTICS = ("mean_n", "p50_n", "p90_n", "worst_n")
+VIBRATION_STATISTICS = tuple(f"vibration_{k}" for k in STATISTICS)  # sweeps/run.py's keys
+
+
+@dataclass(frozen=True)
+class Measure:
+    """The severity a sweep report shows (N): a point's field and how it is named."""
+
+    key: str
+    words: str
+    short: str  # beside `free`
+    free: str  # a point below SAFE_SEVERITY_N
+    meaning: str
+
+    def rule(self, every: str = "") -> str:
+        """'contact-free (severity below 1 N)', `every` before the parenthesis closes."""
+        return f"{self.free} ({self.short} below {SAFE_SEVERITY_N:g} N{every})"
+
+
+CONTACT = Measure(
+    "contact_severity_n",
+    "contact severity",
+    "severity",
+    "contact-free",
+    "window mean of the summed wall contact force",
+)
+VIBRATION = Measure(
+    "vibration_severity_n",
+    "vibration severity",
+    "vibration severity",
+    "vibration-free",
+    "window mean of the summed |F − F_static|, the wall force that changes about the static state",
+)
 
 
 def is_sweep(doc) -> bool:
@@ -45,10 +80,10 @@ def simulated(point: dict) -> bool:
     return bool(point.get("success")) and point.get("contact_severity_n") is not None
 
 
-def point_safe(point: dict) -> bool:
+def point_safe(point: dict, measure: Measure) -> bool:
     return (
         simulated(point)
-        and point["contact_severity_n"] < SAFE_SEVERITY_N
+        and point[measure.key] < SAFE_SEVERITY_N
         and point.get("resonance_satisfied") is True
     )
 
@@ -60,11 +95,12 @@ class GridPoint:
     index: int
     inputs: dict[str, float]  # the grid inputs only (empty for a sample-only sweep)
     points: tuple[dict, ...]
-    statistics: dict  # count, failed, mean_n, p50_n, p90_n, worst_n
+    statistics: dict  # count, failed, and the measure's mean_n, p50_n, p90_n, worst_n
+    measure: Measure
 
     @property
     def severities(self) -> list[float]:
-        return [float(p["contact_severity_n"]) for p in self.points if simulated(p)]
+        return [float(p[self.measure.key]) for p in self.points if simulated(p)]
 
     @property
     def severity(self) -> float | None:
@@ -84,8 +120,16 @@ class GridPoint:
         return "invalid" if all(p["status"] == "invalid" for p in self.points) else "failed"
 
     @property
-    def contact_free(self) -> bool:
+    def free(self) -> bool:
+        """Every point simulated, its shown severity below SAFE_SEVERITY_N."""
         return self.state == "ok" and max(self.severities) < SAFE_SEVERITY_N
+
+    @property
+    def bit_side_force_n(self) -> float | None:
+        """The static bit side force (N, + builds angle), the mean over the samples."""
+        forces = [p["bit_side_force_n"] for p in self.points if simulated(p)]
+        forces = [float(f) for f in forces if f is not None]
+        return float(np.mean(forces)) if forces else None
 
     @property
     def margins_met(self) -> bool:
@@ -93,7 +137,7 @@ class GridPoint:
 
     @property
     def safe(self) -> bool:
-        return self.contact_free and self.margins_met
+        return self.free and self.margins_met
 
     def frequencies(self, family: str) -> list[float]:
         """The checked natural frequencies (Hz) of a family, averaged over the samples."""
@@ -119,6 +163,7 @@ class Sweep:
     points: tuple[dict, ...]
     grid_points: tuple[GridPoint, ...]
     work: dict
+    measure: Measure
     kind: str = "sweep"
 
     @property
@@ -145,11 +190,16 @@ class Sweep:
     def harmonics(self) -> list[int]:
         return sorted({int(k) for k in self.case.get("resonance", {}).get("rotary_harmonics", [])})
 
+    @property
+    def shows_vibration(self) -> bool:
+        """Some point is in an inclined hole: the report shows the vibration severity."""
+        return self.measure is VIBRATION
+
     def value_label(self) -> str:
         """What the map shows, in words."""
         if self.samples:
-            return "p90 contact severity over the samples"
-        return "contact severity"
+            return f"p90 {self.measure.words} over the samples"
+        return self.measure.words
 
 
 def _numbers(values, path: str) -> list[float]:
@@ -179,6 +229,9 @@ def _check_point(point, where: str, expected: dict[str, float]) -> None:
         return
     if point["success"]:
         need(point, "contact_severity_n", Real, where)
+        for key in (VIBRATION.key, "bit_side_force_n"):  # optional: older documents
+            if point.get(key) is not None:
+                need(point, key, Real, where)
         if not isinstance(point.get("resonance_satisfied"), bool):
             raise ReportError(f"{where}.resonance_satisfied: must be true or false")
     if point.get("natural_frequencies_hz") is not None:
@@ -213,18 +266,35 @@ def _check_samples(samples) -> None:
             need(d, "kind", str, f"samples.distributions.{name}")
 
 
-def _statistics(doc: dict, grid: list[dict], groups: list[tuple[dict, ...]]) -> list[dict]:
-    """The document's statistics per grid point, else those of its points."""
+def _measure(case: dict, axes: dict[str, list[float]], points: list[dict]) -> Measure:
+    """VIBRATION when some point is in an inclined hole and every simulated one has it."""
+    base = case["wellbore"].get("inclination_deg")
+    if base is not None:
+        need(case, "wellbore.inclination_deg", Real, "input")
+    inclined = (base or 0) > 0 or any(v > 0 for v in axes.get("inclination_deg", ()))
+    ran = [p for p in points if simulated(p)]
+    has = all(p.get(VIBRATION.key) is not None for p in ran)
+    return VIBRATION if inclined and has else CONTACT
+
+
+def _computed(groups: list[tuple[dict, ...]], measure: Measure) -> list[dict]:
+    return [
+        {
+            "count": len(ok := [p[measure.key] for p in g if simulated(p)]),
+            "failed": len(g) - len(ok),
+            **percentiles(ok),
+        }
+        for g in groups
+    ]
+
+
+def _statistics(
+    doc: dict, grid: list[dict], groups: list[tuple[dict, ...]], measure: Measure
+) -> list[dict]:
+    """The document's statistics of the measure per grid point, else those of its points."""
     stats = doc.get("statistics")
     if stats is None:
-        return [
-            {
-                "count": len(ok := [p["contact_severity_n"] for p in g if simulated(p)]),
-                "failed": len(g) - len(ok),
-                **percentiles(ok),
-            }
-            for g in groups
-        ]
+        return _computed(groups, measure)
     need(doc, "statistics", list)
     if len(stats) != len(grid):
         raise ReportError(
@@ -236,10 +306,18 @@ def _statistics(doc: dict, grid: list[dict], groups: list[tuple[dict, ...]]) -> 
             raise ReportError(f"{where}: must be an object")
         for key in ("count", "failed"):
             need(s, key, Real, where)
-        for key in ("mean_n", "p50_n", "p90_n", "worst_n"):
+        for key in (*STATISTICS, *VIBRATION_STATISTICS):
             if s.get(key) is not None:
                 need(s, key, Real, where)
-    return stats
+    if measure is CONTACT:
+        return stats
+    if any(k not in s for s in stats for k in VIBRATION_STATISTICS):  # older documents
+        return _computed(groups, measure)
+    return [
+        {"count": s["count"], "failed": s["failed"]}
+        | dict(zip(STATISTICS, (s[k] for k in VIBRATION_STATISTICS), strict=True))
+        for s in stats
+    ]
 
 
 def read_sweep(doc: dict) -> Sweep:
@@ -269,7 +347,10 @@ def read_sweep(doc: dict) -> Sweep:
     for i, p in enumerate(points):
         _check_point(p, f"points[{i}]", combos[i // per])
     groups = [tuple(points[i * per : (i + 1) * per]) for i in range(len(combos))]
-    stats = _statistics(doc, combos, groups)
+    measure = _measure(case, axes, points)
+    stats = _statistics(doc, combos, groups, measure)
     work = need(doc, "work", dict)
-    grid_points = tuple(GridPoint(i, combos[i], groups[i], stats[i]) for i in range(len(combos)))
-    return Sweep(name, case, axes, doc["samples"], tuple(points), grid_points, work)
+    grid_points = tuple(
+        GridPoint(i, combos[i], groups[i], stats[i], measure) for i in range(len(combos))
+    )
+    return Sweep(name, case, axes, doc["samples"], tuple(points), grid_points, work, measure)

@@ -1,10 +1,12 @@
-"""The sweep report's opening sentences: what was swept, what ran, contact, margins, the safe
-window in words, the sample's statistics and the work."""
+"""The sweep report's opening sentences: what was swept, what ran, contact (vibration in an
+inclined hole), the directional tendency, margins, the safe window in words, the sample's
+statistics and the work."""
 
 from __future__ import annotations
 
 from collections import Counter
 
+from reports.source import HOLD_N, tendency
 from reports.summary import Point
 from reports.sweep.grid import shown
 from reports.sweep.source import SAFE_SEVERITY_N, GridPoint, Sweep, simulated
@@ -47,7 +49,7 @@ def _ran(sweep: Sweep) -> Point:
     )
     if len(invalid) + len(failed) == len(points):
         return Point(
-            f"All {len(points)} points are invalid or failed, so there is no contact severity "
+            f"All {len(points)} points are invalid or failed, so there is no {sweep.measure.words} "
             f"to map or summarise ({why}).",
             "bad",
         )
@@ -60,19 +62,39 @@ def _ran(sweep: Sweep) -> Point:
     )
 
 
+def _at(point: dict) -> str:
+    return ", ".join(f"{label(n)} {shown(n, v)}" for n, v in point["inputs"].items())
+
+
 def _contact(sweep: Sweep) -> Point | None:
-    ran = sweep.simulated
+    ran, measure = sweep.simulated, sweep.measure
     if not ran:
         return None
-    worst = max(ran, key=lambda p: p["contact_severity_n"])
-    free = sum(p["contact_severity_n"] < SAFE_SEVERITY_N for p in ran)
-    at = ", ".join(f"{label(n)} {shown(n, v)}" for n, v in worst["inputs"].items())
-    if worst["contact_severity_n"] < SAFE_SEVERITY_N:
-        return Point(f"All {len(ran)} simulated points are contact-free.", "good")
+    worst = max(ran, key=lambda p: p[measure.key])
+    free = sum(p[measure.key] < SAFE_SEVERITY_N for p in ran)
+    if worst[measure.key] < SAFE_SEVERITY_N:
+        return Point(f"All {len(ran)} simulated points are {measure.free}.", "good")
     return Point(
-        f"{free} of {len(ran)} simulated points are contact-free (severity below "
-        f"{SAFE_SEVERITY_N:g} N); the worst, {number(worst['contact_severity_n'])} N, is at {at}.",
+        f"{free} of {len(ran)} simulated points are {measure.rule()}; the worst, "
+        f"{number(worst[measure.key])} N, is at {_at(worst)}.",
         "bad" if free == 0 else "note",
+    )
+
+
+def _tendency(sweep: Sweep) -> Point | None:
+    """The static bit side force over the points of an inclined sweep, and its tendency."""
+    ran = [p for p in sweep.simulated if p.get("bit_side_force_n") is not None]
+    if not sweep.shows_vibration or not ran:
+        return None
+    low = min(ran, key=lambda p: p["bit_side_force_n"])
+    high = max(ran, key=lambda p: p["bit_side_force_n"])
+    counts = Counter(tendency(p["bit_side_force_n"]) for p in ran).most_common()
+    each = ", ".join(f"{word} at {_count(n, 'point')}" for word, n in counts)
+    return Point(
+        f"Directional tendency of the {len(ran)} simulated points: {each}. The static bit side "
+        f"force (+ builds angle, − drops it; hold within ±{number(HOLD_N / 1e3)} kN) ranges "
+        f"from {number(low['bit_side_force_n'] / 1e3)} kN ({_at(low)}) to "
+        f"{number(high['bit_side_force_n'] / 1e3)} kN ({_at(high)})."
     )
 
 
@@ -129,7 +151,7 @@ def _window(sweep: Sweep) -> Point | None:
     if not sweep.axes:
         return None
     safe = [gp for gp in sweep.grid_points if gp.safe]
-    rule = f"contact-free (severity below {SAFE_SEVERITY_N:g} N)"
+    rule = sweep.measure.rule()
     rule += " at every sample, with" if sweep.samples else " with"
     rule += " every resonance margin met"
     if not safe:
@@ -172,20 +194,22 @@ def _statistics(sweep: Sweep) -> Point | None:
                 ("worst_n", "worst"),
             )
         )
-        return Point(f"Contact severity over the {s['count']} simulated samples: {values}.")
+        words = sweep.measure.words.capitalize()
+        return Point(f"{words} over the {s['count']} simulated samples: {values}.")
 
     def where(gp: GridPoint) -> str:
         return ", ".join(f"{label(n)} {shown(n, v)}" for n, v in gp.inputs.items())
 
     low = min(stats, key=lambda gp: gp.statistics["p90_n"])
     high = max(stats, key=lambda gp: gp.statistics["p90_n"])
+    words = sweep.measure.words
     if low.statistics["p90_n"] == high.statistics["p90_n"]:
         return Point(
-            f"The p90 contact severity over the samples is {number(low.statistics['p90_n'])} N "
+            f"The p90 {words} over the samples is {number(low.statistics['p90_n'])} N "
             f"at each of the {len(stats)} grid points with simulated samples."
         )
     return Point(
-        f"The p90 contact severity over the samples ranges from {number(low.statistics['p90_n'])}"
+        f"The p90 {words} over the samples ranges from {number(low.statistics['p90_n'])}"
         f" N ({where(low)}) to {number(high.statistics['p90_n'])} N ({where(high)}); the worst "
         f"single sample is {number(max(gp.statistics['worst_n'] for gp in stats))} N."
     )
@@ -210,6 +234,7 @@ def sweep_summary(sweep: Sweep) -> list[Point]:
         _what(sweep),
         _ran(sweep),
         _contact(sweep),
+        _tendency(sweep),
         _margins(sweep),
         _window(sweep),
         _statistics(sweep),

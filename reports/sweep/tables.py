@@ -66,8 +66,8 @@ def _selection(sweep: Sweep) -> tuple[list[int], str]:
     if len(points) <= MANY_POINTS:
         return every, ""
     ran = [i for i in every if simulated(points[i])]
-    worst = sorted(ran, key=lambda i: -points[i]["contact_severity_n"])[:WORST]
-    safe = [i for i in every if point_safe(points[i])][:SAFE_LISTED]
+    worst = sorted(ran, key=lambda i: -points[i][sweep.measure.key])[:WORST]
+    safe = [i for i in every if point_safe(points[i], sweep.measure)][:SAFE_LISTED]
     unusable = [i for i in every if not simulated(points[i])][:UNUSABLE_LISTED]
     chosen = sorted(set(worst) | set(safe) | set(unusable))
     note = (
@@ -79,27 +79,42 @@ def _selection(sweep: Sweep) -> tuple[list[int], str]:
     return chosen, note
 
 
+def _side_force(point: dict) -> str:
+    """The static bit side force (kN, + toward the high side) of a simulated point."""
+    force = point.get("bit_side_force_n") if simulated(point) else None
+    return number(None if force is None else force / 1e3)
+
+
 def points_table(sweep: Sweep) -> Table:
-    """Every point (or a selection of a large sweep): inputs, severity, binding margin."""
+    """Every point (or a selection of a large sweep): inputs, severity, binding margin; in an
+    inclined hole the vibration severity and the static bit side force."""
     names = list(dict.fromkeys([*sweep.inputs, *sweep.sampled_inputs]))
     chosen, note = _selection(sweep)
+    measure, inclined = sweep.measure, sweep.shows_vibration
     rows, flagged = [], set()
     for row, i in enumerate(chosen):
         p = sweep.points[i]
         inputs = [number(p["inputs"][n] * scale(n)) if n in p["inputs"] else "–" for n in names]
-        severity = number(p["contact_severity_n"]) if simulated(p) else "–"
+        severity = number(p[measure.key]) if simulated(p) else "–"
+        side = [_side_force(p)] if inclined else []
         binding, met = _binding(p)
-        safe = "yes" if point_safe(p) else "no"
-        rows.append((str(i), *inputs, severity, binding, met, safe, _status(p)))
+        safe = "yes" if point_safe(p, measure) else "no"
+        rows.append((str(i), *inputs, severity, *side, binding, met, safe, _status(p)))
         if not p.get("success"):
             flagged.add(row)
     heads = [label(n) + (f" ({unit(n)})" if unit(n) else "") for n in names]
+    heads += ["vibration severity (N)", "bit side force (kN)"] if inclined else ["severity (N)"]
+    side_note = (
+        " (the resting wall force of the inclined hole left out), the static bit side force "
+        "(+ builds angle, − drops it)"
+    )
     return Table(
         "tab-sweep-points",
-        f"Points in the sweep's order: contact severity, the binding (smallest) resonance "
-        f"margin, and whether the point is safe (contact-free, below {SAFE_SEVERITY_N:g} N, with "
-        f"every margin met); invalid or failed points highlighted{note}",
-        ("#", *heads, "severity (N)", "binding margin", "margins", "safe", "status"),
+        f"Points in the sweep's order: {measure.words}{side_note if inclined else ''}, "
+        "the binding (smallest) resonance "
+        f"margin, and whether the point is safe ({measure.free}, below {SAFE_SEVERITY_N:g} N, "
+        f"with every margin met); invalid or failed points highlighted{note}",
+        ("#", *heads, "binding margin", "margins", "safe", "status"),
         rows,
         frozenset(flagged),
     )
@@ -118,8 +133,8 @@ def statistics_table(sweep: Sweep) -> Table:
             flagged.add(gp.index)
     return Table(
         "tab-sweep-statistics",
-        "Contact severity over the samples of each grid point (of the samples that simulated; "
-        "none simulated highlighted)",
+        f"{sweep.measure.words.capitalize()} over the samples of each grid point (of the "
+        "samples that simulated; none simulated highlighted)",
         (
             "grid point",
             "inputs",

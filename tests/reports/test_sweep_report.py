@@ -1,6 +1,8 @@
 """Sweep reports from real tiny sweeps (sweeps.run.run_sweep on the serial executor): the
 severity map with its labels, colour bar, resonance lines and safe window; the spread over a
-Monte Carlo sample; an all-invalid sweep; the PDF; and one-line errors for broken documents."""
+Monte Carlo sample; an all-invalid sweep; the PDF; one-line errors for broken documents; and
+a vertical sweep's report unchanged by the vibration fields (test_sweep_inclined.py has the
+inclined one)."""
 
 from __future__ import annotations
 
@@ -20,7 +22,7 @@ from reports.sweep.tables import points_table
 from reports.units import number
 from sweeps.executors import Serial
 from sweeps.request import SweepRequest
-from sweeps.run import run_sweep
+from sweeps.run import run_sweep, vibration_statistics
 from tests.optimizer.requests import short_case
 from tests.reports.test_html import EXTERNAL_TAGS, Report
 
@@ -240,3 +242,27 @@ def test_a_malformed_sweep_is_a_one_line_report_error(docs, change, words):
     with pytest.raises(ReportError) as caught:
         render_html(_broken(docs["grid"], change))
     assert words in str(caught.value) and "\n" not in str(caught.value)
+
+
+def _before_vibration(doc: dict) -> dict:
+    """The document as sweeps wrote it before the vibration severity and bit side force."""
+    doc = copy.deepcopy(doc)
+    for point in doc["points"]:
+        point.pop("vibration_severity_n", None), point.pop("bit_side_force_n", None)
+        for span in point.get("contact") or []:
+            span.pop("static_force_n", None), span.pop("vibration_severity_n", None)
+    for s in doc.get("statistics") or []:
+        for key in vibration_statistics([]):
+            s.pop(key)
+    return doc
+
+
+@pytest.mark.parametrize("kind", ["grid", "samples", "both", "invalid"])
+def test_a_vertical_sweep_report_is_the_one_drawn_before_the_vibration_fields(pages, docs, kind):
+    """In a vertical well the vibration severity is the contact severity: the same bytes as
+    the document without the vibration fields, which the report read before them."""
+    assert render_html(_before_vibration(docs[kind])) == pages[kind]
+    text = pages[kind]
+    assert "vibration severity" not in text.lower() and "vibration-free" not in text
+    assert "bit side force" not in text and "fig-side-force-map" not in text
+    assert "Contact severity and resonance over the grid" in text

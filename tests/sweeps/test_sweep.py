@@ -155,3 +155,21 @@ def test_a_map_over_the_inclination():
     assert vertical["vibration_severity_n"] == vertical["contact_severity_n"]
     assert inclined["bit_side_force_n"] < -1e3
     assert sum(c["static_force_n"] for c in inclined["contact"]) > 1e3
+
+
+def test_statistics_summarise_the_vibration_severity_too(serial):
+    """Per grid point: the contact severity's statistics as before and the vibration
+    severity's under `vibration_` keys; in a vertical well the two are the same."""
+    _, result = serial
+    for s in result["statistics"]:
+        for key in ("mean_n", "p50_n", "p90_n", "worst_n"):
+            assert s[f"vibration_{key}"] == s[key]
+    inclined = run_sweep(_request(grid={"inclination_deg": [30.0]}, samples=SAMPLES), Serial())
+    (s,) = inclined["statistics"]
+    vibration = [p["vibration_severity_n"] for p in inclined["points"]]
+    contact = [p["contact_severity_n"] for p in inclined["points"]]
+    assert s["count"] == 2 and s["failed"] == 0
+    assert s["vibration_worst_n"] == max(vibration) and s["worst_n"] == max(contact)
+    assert s["vibration_mean_n"] == pytest.approx(np.mean(vibration))
+    assert s["vibration_p90_n"] == pytest.approx(np.percentile(vibration, 90))
+    assert s["vibration_mean_n"] != s["mean_n"]  # the resting wall force is not vibration
