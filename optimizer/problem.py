@@ -29,73 +29,29 @@ from model.static import solve_static
 from optimizer.design import DesignVariable, parameters_at
 
 
-class EigenGuess(ca.Callback):
-    """Numeric eigensolutions at p, the start of the reduction's Newton step.
+class Guess(ca.Callback):
+    """Numeric solutions at p of equations an MX Newton step then refines (p -> outputs of
+    `sizes`), computed once per p (IPOPT asks g, then its Jacobian, at one point).
 
-    Its Jacobian is declared zero: the step's derivative with respect to its start is
-    I - J^-1 dr/dz = 0 at a converged start, so the derivative of the reduced model is the
-    exact implicit-function derivative whatever this callback claims.
+    Its Jacobian is declared zero: a Newton step's derivative with respect to its start is
+    I - J^-1 dr/dz = 0 at a converged start, so the refined solution has the exact
+    implicit-function derivative whatever this callback claims. Subclasses `solve` at p.
     """
 
-    def __init__(self, reducer: Reducer, size: int):
+    def __init__(self, name: str, size: int, sizes: tuple[int, ...]):
         ca.Callback.__init__(self)
-        self.reducer, self.size = reducer, size
-        self.last = None  # (p, guesses) of the latest call
-        self.sizes = (reducer.reduce.size1_in(1), reducer.reduce.size1_in(2))
-        self.construct("eigen_guess", {})
+        self.size, self.sizes = size, sizes
+        self.last = None  # (p, outputs) of the latest call
+        self.construct(name, {})
+
+    def solve(self, p: np.ndarray) -> list[np.ndarray]:
+        raise NotImplementedError
 
     def get_n_in(self):
         return 1
 
     def get_n_out(self):
-        return 2
-
-    def get_sparsity_in(self, i):
-        return ca.Sparsity.dense(self.size, 1)
-
-    def get_sparsity_out(self, i):
-        return ca.Sparsity.dense(self.sizes[i], 1)
-
-    def eval(self, arg):
-        p = np.asarray(arg[0]).ravel()
-        if self.last is None or not np.array_equal(self.last[0], p):  # IPOPT asks g, then
-            g = self.reducer.guesses(p)  # its Jacobian, at one point: solve once
-            self.last = (p.copy(), [g["lateral_guess"], g["axial_guess"]])
-        return self.last[1]
-
-    def has_jacobian(self):
-        return True
-
-    def get_jacobian(self, name, inames, onames, opts):
-        ins = [ca.MX.sym("p", self.size)] + [
-            ca.MX.sym(f"o{i}", n) for i, n in enumerate(self.sizes)
-        ]
-        outs = [ca.MX(ca.Sparsity(n, self.size)) for n in self.sizes]
-        return ca.Function(name, ins, outs, inames, onames)
-
-
-class StaticGuess(ca.Callback):
-    """The numeric static state q* at p (model.static), and the lowest `count` lateral
-    eigenpairs of the model linearized there: the starts of Newton steps in MX.
-
-    As for `EigenGuess`, its Jacobian is declared zero: q* - J^-1 f(q*) has the exact
-    implicit-function derivative -J^-1 df/dp at a converged q*, and so have the refined
-    eigenpairs at a converged guess, whatever this claims.
-    """
-
-    def __init__(self, model: BuiltModel, size: int, inclination_deg: float, count: int):
-        ca.Callback.__init__(self)
-        self.model, self.size, self.inclination, self.count = model, size, inclination_deg, count
-        eq = model.equations
-        self.sizes = (eq.coordinate_count, count * (2 * eq.lateral_count + 1))
-        self.last = None  # (p, [q*, eigen guess]) of the latest call
-        self.construct("static_guess", {})
-
-    def get_n_in(self):
-        return 1
-
-    def get_n_out(self):
-        return 2
+        return len(self.sizes)
 
     def get_sparsity_in(self, i):
         return ca.Sparsity.dense(self.size, 1)
@@ -106,16 +62,7 @@ class StaticGuess(ca.Callback):
     def eval(self, arg):
         p = np.asarray(arg[0]).ravel()
         if self.last is None or not np.array_equal(self.last[0], p):
-            eq = self.model.equations
-            data, _ = self.model.data(p)
-            q = solve_static(self.model, data, self.inclination).q
-            linear = eq.linear(q=q, data=data)
-            k, m = (
-                linear[name].full()[eq.axial_count :, eq.axial_count :]
-                for name in ("stiffness", "mass")
-            )
-            lam, phi = numeric_eigen(k, m, self.count)
-            self.last = (p.copy(), [q, guess_vector(lam, phi)])
+            self.last = (p.copy(), self.solve(p))
         return self.last[1]
 
     def has_jacobian(self):
@@ -127,6 +74,41 @@ class StaticGuess(ca.Callback):
         ]
         outs = [ca.MX(ca.Sparsity(n, self.size)) for n in self.sizes]
         return ca.Function(name, ins, outs, inames, onames)
+
+
+class EigenGuess(Guess):
+    """Numeric eigensolutions of both Ritz spaces at p, the start of the reduction's step."""
+
+    def __init__(self, reducer: Reducer, size: int):
+        self.reducer = reducer
+        sizes = (reducer.reduce.size1_in(1), reducer.reduce.size1_in(2))
+        super().__init__("eigen_guess", size, sizes)
+
+    def solve(self, p):
+        g = self.reducer.guesses(p)
+        return [g["lateral_guess"], g["axial_guess"]]
+
+
+class StaticGuess(Guess):
+    """The numeric static state q* at p (model.static), and the lowest `count` lateral
+    eigenpairs of the model linearized there: the starts of Newton steps in MX (the step
+    q* - J^-1 f(q*) has the implicit-function derivative -J^-1 df/dp)."""
+
+    def __init__(self, model: BuiltModel, size: int, inclination_deg: float, count: int):
+        self.model, self.inclination, self.count = model, inclination_deg, count
+        eq = model.equations
+        sizes = (eq.coordinate_count, count * (2 * eq.lateral_count + 1))
+        super().__init__("static_guess", size, sizes)
+
+    def solve(self, p):
+        eq = self.model.equations
+        data, _ = self.model.data(p)
+        q = solve_static(self.model, data, self.inclination).q
+        linear = eq.linear(q=q, data=data)
+        na = eq.axial_count
+        k, m = (linear[name].full()[na:, na:] for name in ("stiffness", "mass"))
+        lam, phi = numeric_eigen(k, m, self.count)
+        return [q, guess_vector(lam, phi)]
 
 
 @dataclass(frozen=True)
