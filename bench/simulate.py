@@ -1,9 +1,10 @@
 """Benchmark of `bha simulate`: interpreted against compiled model, side by side (10 s simulated).
 
-In this process: the symbolic build, the one-time compile, and the best of `--repeat`
-warm simulations per case and model. Then the whole `bha simulate` process of the shared
-case: interpreted (BHA_COMPILE=off), on a warm compiled cache, and as a new structure
-(an empty cache: the build, the compile and the simulation in one run).
+In this process: the symbolic build, the one-time compile, the static solve and the best
+of `--repeat` warm simulations per case and model, for the shared case vertical and at
+30 degrees (with and without the initial displacement). Then the whole `bha simulate`
+process of the shared case: interpreted (BHA_COMPILE=off), on a warm compiled cache, and
+as a new structure (an empty cache: the build, the compile and the simulation in one run).
 
 Run: .venv/bin/python -m bench.simulate  (prints two tables; --repeat N for more runs)
 """
@@ -48,8 +49,8 @@ def _row(label: str, case, mode: str, repeat: int) -> str:
     kind = "compiled" if s["compiled"] else "interpreted"
     return (
         f"| {label} | {kind} | {s['generalized_coordinates']} | {built:.2f} | "
-        f"{compile_s:.2f} | {s['integrate_s']:.3f} | {s['steps']} | {total:.3f} | "
-        f"{result.contact_severity_n:.1f} |"
+        f"{compile_s:.2f} | {s['static_s']:.3f} | {s['integrate_s']:.3f} | {s['steps']} | "
+        f"{total:.3f} | {result.contact_severity_n:.1f} | {result.vibration_severity_n:.1f} |"
     )
 
 
@@ -78,13 +79,22 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as cache:
         os.environ["BHA_CACHE_DIR"] = cache
         case = example_case()
-        small = with_simulation(case, axial_modes=4, lateral_modes=4)
-        print(
-            "| case | model | coordinates | build s | compile s | integrate s | steps | "
-            "simulate s (warm) | severity N |"
+        inclined = example_case("inclined-12in-30deg")
+        cases = (
+            ("reference, defaults (8 + 16)", case),
+            ("reference, 4 + 4", with_simulation(case, axial_modes=4, lateral_modes=4)),
+            ("inclined 30 deg (examples/cases)", inclined),
+            (
+                "inclined 30 deg, no initial displacement",
+                with_simulation(inclined, initial_lateral_displacement_m=0.0),
+            ),
         )
-        print("|---|---|---|---|---|---|---|---|---|")
-        for label, c in (("reference, defaults (8 + 16)", case), ("reference, 4 + 4", small)):
+        print(
+            "| case | model | coordinates | build s | compile s | static s | integrate s | "
+            "steps | simulate s (warm) | contact severity N | vibration severity N |"
+        )
+        print("|---|---|---|---|---|---|---|---|---|---|---|")
+        for label, c in cases:
             for mode in ("off", "wait"):
                 print(_row(label, c, mode, args.repeat), flush=True)
         print("\n| `bha simulate` process, shared case | wall s | ran compiled |\n|---|---|---|")
