@@ -118,14 +118,20 @@ def _title(sweep: Sweep, over: str, note: str, values: list[float]) -> str:
     return text + (f"\n{note[0].upper()}{note[1:]}" if note else "")
 
 
+def panel_axes(count: int, single_in: float, base_in: float, row_in: float):
+    """A figure of `count` map panels, two to a row (one alone is `single_in` tall, else
+    `base_in` plus `row_in` a row, inches), its axes in reading order, and the columns."""
+    cols = 1 if count == 1 else 2
+    rows = math.ceil(count / cols)
+    fig = new_figure(single_in if count == 1 else base_in + row_in * rows)
+    return fig, list(fig.subplots(rows, cols, squeeze=False).flat), cols
+
+
 def heatmap_figure(sweep: Sweep) -> Figure:
     """Severity (N) over the first two grid inputs, one panel per value of a third."""
     chosen, note = panels(sweep)
     count = len(chosen)
-    cols = 1 if count == 1 else 2
-    rows = math.ceil(count / cols)
-    fig = new_figure(5.6 if count == 1 else 1.6 + 3.4 * rows)
-    axes = list(fig.subplots(rows, cols, squeeze=False).flat)
+    fig, axes, cols = panel_axes(count, 5.6, 1.6, 3.4)
     values = [gp.severity for p in chosen for gp in p.grid_points if gp.severity is not None]
     norm = _norm(values)
     kinds, safe, lines = set(), 0, []

@@ -18,7 +18,7 @@ from matplotlib.ticker import MaxNLocator
 from reports.figures.style import OPERATING_COLOUR, new_figure
 from reports.source import HOLD_N
 from reports.sweep.grid import Panel, panels
-from reports.sweep.maps import MAX_WRITTEN, axis_ticks
+from reports.sweep.maps import MAX_WRITTEN, axis_ticks, panel_axes
 from reports.sweep.overlays import FAILED, INVALID, boxes_patch, cell_box
 from reports.sweep.source import GridPoint, Sweep
 from reports.units import label, number
@@ -93,10 +93,7 @@ def _title(sweep: Sweep, over: str, note: str) -> str:
 def _heatmap(sweep: Sweep) -> Figure:
     chosen, note = panels(sweep)
     count = len(chosen)
-    cols = 1 if count == 1 else 2
-    rows = math.ceil(count / cols)
-    fig = new_figure(5.0 if count == 1 else 1.4 + 3.2 * rows)
-    axes = list(fig.subplots(rows, cols, squeeze=False).flat)
+    fig, axes, _ = panel_axes(count, 5.0, 1.4, 3.2)
     values = [_kn(gp) for p in chosen for gp in p.grid_points if _kn(gp) is not None]
     norm = _norm(values)
     kinds = set()
