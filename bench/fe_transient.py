@@ -25,8 +25,9 @@ WOB; pinned at the bit and at every stabilizer centre), and
   exact tangent, Armijo line search on the potential energy, load ramp; with every node as
   stations it reproduces ``tests.fe_reference.static_state`` to round-off), and the
   initial state: static state plus ``v = A sin(pi xi)`` in every span (``A`` =
-  ``simulation.initial_lateral_displacement_m``, default 1 mm, taken into the FE space by
-  the L2 projection with ``int N^T N ds``), ``w`` static, at rest. A vertical well has a
+  ``simulation.initial_lateral_displacement_m``, by default 1 mm in a vertical well and 0
+  in an inclined one as ``model.schema.Case.initial_lateral_displacement_m``, taken into
+  the FE space by the L2 projection with ``int N^T N ds``), ``w`` static, at rest. A vertical well has a
   zero static state and gives exactly the numbers of the vertical-only bench;
 - implicit Newmark, average acceleration (beta = 1/4, gamma = 1/2).
 
@@ -238,7 +239,8 @@ def build(
     f1 = np.zeros(size)
     np.add.at(f1, dofs, np.einsum("eg,egi->ei", wq * q[:, None], n_sh))
 
-    amp = float(case.get("simulation", {}).get("initial_lateral_displacement_m", 0.001))
+    amp = case.get("simulation", {}).get("initial_lateral_displacement_m")
+    amp = float(amp) if amp is not None else (0.001 if inclination(case) == 0 else 0.0)
     s_g = nodes[:-1, None] + xi[None, :] * h[:, None]
     j_g = np.clip(np.searchsorted(pins, s_g, side="right") - 1, 0, len(pins) - 2)
     phi = amp * np.sin(np.pi * (s_g - pins[j_g]) / (pins[j_g + 1] - pins[j_g]))

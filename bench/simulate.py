@@ -85,8 +85,8 @@ def main() -> None:
             ("reference, 4 + 4", with_simulation(case, axial_modes=4, lateral_modes=4)),
             ("inclined 30 deg (examples/cases)", inclined),
             (
-                "inclined 30 deg, no initial displacement",
-                with_simulation(inclined, initial_lateral_displacement_m=0.0),
+                "inclined 30 deg, explicit 1 mm initial displacement",
+                with_simulation(inclined, initial_lateral_displacement_m=0.001),
             ),
         )
         print(

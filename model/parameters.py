@@ -108,6 +108,6 @@ def case_values(case, layout: Layout) -> dict[str, object]:
         "vard_force_amplitude_n": vard.force_amplitude_n if vard else 0.0,
         "vard_frequency_hz": vard.frequency_hz if vard else 0.0,
         "hertz_stiffness_n_m1_5": hertz_stiffness(case, layout),
-        "initial_lateral_displacement_m": case.simulation.initial_lateral_displacement_m,
+        "initial_lateral_displacement_m": case.initial_lateral_displacement_m,
         "inclination_deg": wb.inclination_deg,
     }

@@ -26,6 +26,8 @@ from pydantic import (
 )
 from pydantic_core import InitErrorDetails, PydanticCustomError
 
+from model.quantities import Measure, quantity_json_schema
+
 MAX_HARMONIC = 50  # highest rotary harmonic order a resonance check takes
 
 __all__ = [
@@ -73,41 +75,42 @@ def _fmt(value: float) -> str:
     return f"{value:.6g}"
 
 
-class _SchemaModel(BaseModel):
+class SchemaModel(BaseModel):
     """Base of every schema model: frozen, no unknown fields, finite numbers only."""
 
     model_config = ConfigDict(extra="forbid", allow_inf_nan=False, frozen=True)
+    __get_pydantic_json_schema__ = classmethod(quantity_json_schema)
 
 
 # --------------------------------------------------------------------------- wellbore
 
 
-class Wellbore(_SchemaModel):
+class Wellbore(SchemaModel):
     """The hole, the mud and the formation around the string."""
 
-    hole_diameter_m: float = Field(gt=0, description="Hole (wellbore) diameter, m.")
-    mud_density_kg_m3: float = Field(ge=0, description="Drilling mud density, kg/m3.")
+    hole_diameter_m: Measure = Field(gt=0, description="Hole (wellbore) diameter, m.")
+    mud_density_kg_m3: Measure = Field(ge=0, description="Drilling mud density, kg/m3.")
     added_mass_coefficient: float = Field(
         default=1.0,
         ge=0,
         description="Added-mass coefficient Ca of the displaced mud, dimensionless.",
     )
-    viscous_damping_n_s_m2: float = Field(
+    viscous_damping_n_s_m2: Measure = Field(
         default=0.0,
         ge=0,
         description="Mud viscous damping per unit length of string, N s/m2.",
     )
-    formation_youngs_modulus_pa: float = Field(
+    formation_youngs_modulus_pa: Measure = Field(
         gt=0, description="Formation Young's modulus (Hertzian wall contact), Pa."
     )
     formation_poisson_ratio: float = Field(
         ge=0, lt=0.5, description="Formation Poisson ratio, dimensionless."
     )
-    formation_axial_stiffness_n_m: float = Field(
+    formation_axial_stiffness_n_m: Measure = Field(
         ge=0,
         description="Axial spring between bit and formation, N/m; 0 means a free bit.",
     )
-    hertz_stiffness_n_m1_5: float | None = Field(
+    hertz_stiffness_n_m1_5: Measure | None = Field(
         default=None,
         gt=0,
         description=(
@@ -115,7 +118,7 @@ class Wellbore(_SchemaModel):
             "overrides the value computed from the elastic constants when given."
         ),
     )
-    inclination_deg: float = Field(
+    inclination_deg: Measure = Field(
         default=0.0,
         ge=0,
         le=90,
@@ -130,22 +133,22 @@ class Wellbore(_SchemaModel):
 # ------------------------------------------------------------------------- components
 
 
-class _ComponentBase(_SchemaModel):
+class _ComponentBase(SchemaModel):
     """Fields common to every string component."""
 
     kind: str = Field(description="Component kind, the discriminator.")
-    length_m: float = Field(gt=0, description="Length along the string, m.")
-    outer_diameter_m: float = Field(gt=0, description="Outer (body) diameter, m.")
-    inner_diameter_m: float = Field(
+    length_m: Measure = Field(gt=0, description="Length along the string, m.")
+    outer_diameter_m: Measure = Field(gt=0, description="Outer (body) diameter, m.")
+    inner_diameter_m: Measure = Field(
         ge=0, description="Inner (bore) diameter, m; smaller than outer_diameter_m."
     )
-    youngs_modulus_pa: float = Field(
+    youngs_modulus_pa: Measure = Field(
         default=STEEL_YOUNGS_MODULUS_PA, gt=0, description="Young's modulus, Pa."
     )
-    density_kg_m3: float = Field(
+    density_kg_m3: Measure = Field(
         default=STEEL_DENSITY_KG_M3, gt=0, description="Material density, kg/m3."
     )
-    mass_eccentricity_m: float = Field(
+    mass_eccentricity_m: Measure = Field(
         default=0.0,
         ge=0,
         description="Offset of the mass centre from the axis (bent or worn tubular), m.",
@@ -197,7 +200,7 @@ class Stabilizer(_ComponentBase):
     kind: Literal["stabilizer"] = Field(
         default="stabilizer", description="Component kind: stabilizer (lateral support)."
     )
-    blade_diameter_m: float = Field(
+    blade_diameter_m: Measure = Field(
         gt=0,
         description="Blade (gauge) diameter, m; between outer_diameter_m and the hole diameter.",
     )
@@ -220,8 +223,8 @@ class VardTool(_ComponentBase):
     kind: Literal["vard_tool"] = Field(
         default="vard_tool", description="Component kind: VARD axial force generator."
     )
-    force_amplitude_n: float = Field(ge=0, description="Amplitude F_V of the axial force, N.")
-    frequency_hz: float = Field(gt=0, description="Frequency f_V of the axial force, Hz.")
+    force_amplitude_n: Measure = Field(ge=0, description="Amplitude F_V of the axial force, N.")
+    frequency_hz: Measure = Field(gt=0, description="Frequency f_V of the axial force, Hz.")
 
 
 class ShockSub(_ComponentBase):
@@ -230,8 +233,8 @@ class ShockSub(_ComponentBase):
     kind: Literal["shock_sub"] = Field(
         default="shock_sub", description="Component kind: shock sub (series axial spring)."
     )
-    axial_stiffness_n_m: float = Field(gt=0, description="Series axial spring stiffness, N/m.")
-    axial_damping_n_s_m: float = Field(
+    axial_stiffness_n_m: Measure = Field(gt=0, description="Series axial spring stiffness, N/m.")
+    axial_damping_n_s_m: Measure = Field(
         default=0.0, ge=0, description="Series axial dashpot coefficient, N s/m."
     )
 
@@ -255,39 +258,44 @@ _KIND_MODELS: dict[str, type[_ComponentBase]] = {
 # ------------------------------------------------------------- operation and settings
 
 
-class Operation(_SchemaModel):
+class Operation(SchemaModel):
     """Operating point at the bit and the rotary table."""
 
-    weight_on_bit_n: float = Field(ge=0, description="Static weight on bit, N.")
-    rotary_speed_rpm: float = Field(ge=0, description="Rotary speed of the string, rpm.")
-    torque_on_bit_n_m: float = Field(
+    weight_on_bit_n: Measure = Field(ge=0, description="Static weight on bit, N.")
+    rotary_speed_rpm: Measure = Field(ge=0, description="Rotary speed of the string, rpm.")
+    torque_on_bit_n_m: Measure = Field(
         default=0.0, description="Driving torque on bit (couples the lateral planes), N m."
     )
 
 
-class Simulation(_SchemaModel):
+class Simulation(SchemaModel):
     """Transient simulation settings; every field has a default."""
 
-    duration_s: float = Field(
+    duration_s: Measure = Field(
         default=10.0, gt=0, le=3600, description="Simulated time, s (at most 3600)."
     )
-    output_sample_rate_hz: float = Field(
+    output_sample_rate_hz: Measure = Field(
         default=1000.0,
         gt=0,
         le=20000,
         description="Rate at which the response is sampled for output, Hz (at most 20000).",
     )
-    steady_state_start_s: float | None = Field(
+    steady_state_start_s: Measure | None = Field(
         default=None,
         ge=0,
         description=(
             "Start of the analysis window, s; before duration_s. Default (null): half the duration."
         ),
     )
-    initial_lateral_displacement_m: float = Field(
-        default=0.001,
+    initial_lateral_displacement_m: Measure | None = Field(
+        default=None,
         ge=0,
-        description="Initial displacement of each span's first lateral mode (v plane), m.",
+        description=(
+            "Initial displacement of each span's first lateral mode (v plane), m. Default "
+            "(null): 0.001 in a vertical well, 0 in an inclined hole (there the sag already "
+            "couples the axial force into the lateral motion, and a seed's ring-down on the "
+            "resting spans would dominate the analysis window)."
+        ),
     )
     axial_modes: int = Field(
         default=8, ge=1, le=40, description="Number of axial assumed modes (count)."
@@ -332,7 +340,7 @@ class Simulation(_SchemaModel):
         return self.steady_state_start_s
 
 
-class Resonance(_SchemaModel):
+class Resonance(SchemaModel):
     """Resonance-avoidance settings; every field has a default."""
 
     margin: float = Field(
@@ -365,7 +373,7 @@ def field_error(
     return InitErrorDetails(type=PydanticCustomError(kind, message), loc=loc, input=value)
 
 
-class Case(_SchemaModel):
+class Case(SchemaModel):
     """A drillstring case: wellbore, string from the bit upward, operation and settings."""
 
     schema_version: Literal[1] = Field(default=1, description="Case document version (1).")
@@ -383,6 +391,22 @@ class Case(_SchemaModel):
     resonance: Resonance = Field(
         default_factory=Resonance, description="Resonance-avoidance settings (relative margin)."
     )
+
+    @property
+    def initial_lateral_displacement_m(self) -> float:
+        """The seed of the parametric instabilities, m: `simulation`'s, or by default 1 mm
+        in a vertical well and none in an inclined hole.
+
+        In an inclined hole the static sag is a lateral displacement about which the axial
+        force (the VARD force's included) acts, so lateral motion needs no seed; a resting
+        span is held on the wall (penetration under 0.1 mm), and a 1 mm seed lifts it off
+        and drops it: impacts that ring down at the mud's rate (time constant 5 s) over the
+        whole analysis window and that neither this model nor the FE model converges
+        (README, "Directional wells")."""
+        seed = self.simulation.initial_lateral_displacement_m
+        if seed is not None:
+            return seed
+        return 0.001 if self.wellbore.inclination_deg == 0 else 0.0
 
     @model_validator(mode="after")
     def _check_string(self) -> Case:

@@ -4,19 +4,16 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic import Field, ValidationError, model_validator
 
-from model.schema import MAX_HARMONIC, Case, field_error
+from model.quantities import Bound, InUnits, Measure
+from model.schema import MAX_HARMONIC, Case, SchemaModel, field_error
 from sweeps.request import Distribution, Distributions
 
 
-class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, frozen=True)
-
-
-class Bounds(_Strict):
-    min: float = Field(description="Lower bound, in the variable's unit.")
-    max: float = Field(description="Upper bound, in the variable's unit.")
+class Bounds(SchemaModel):
+    min: Bound = Field(description="Lower bound, in the variable's unit.")
+    max: Bound = Field(description="Upper bound, in the variable's unit.")
 
     @model_validator(mode="after")
     def _ordered(self):
@@ -26,20 +23,20 @@ class Bounds(_Strict):
 
 
 class PositiveBounds(Bounds):
-    min: float = Field(gt=0, description="Lower bound, in the variable's unit (> 0).")
+    min: Bound = Field(gt=0, description="Lower bound, in the variable's unit (> 0).")
 
 
 class StabilizerBounds(Bounds):
     stabilizer: int = Field(ge=0, description="Stabilizer index, counted from the bit (0-based).")
-    min: float = Field(gt=0, description="Lowest centre height above the bit, m.")
-    max: float = Field(gt=0, description="Highest centre height above the bit, m.")
+    min: Bound = Field(gt=0, description="Lowest centre height above the bit, m.")
+    max: Bound = Field(gt=0, description="Highest centre height above the bit, m.")
 
 
-class SideForceWindow(_Strict):
-    min: float | None = Field(
+class SideForceWindow(SchemaModel):
+    min: Bound | None = Field(
         default=None, description="Least bit side force, N (positive toward the high side)."
     )
-    max: float | None = Field(
+    max: Bound | None = Field(
         default=None, description="Largest bit side force, N (positive toward the high side)."
     )
 
@@ -52,21 +49,21 @@ class SideForceWindow(_Strict):
         return self
 
 
-class Variables(_Strict):
-    shock_sub_stiffness_n_m: PositiveBounds | None = Field(
+class Variables(SchemaModel):
+    shock_sub_stiffness_n_m: Annotated[PositiveBounds | None, InUnits] = Field(
         default=None, description="Shock-sub axial stiffness bounds, N/m."
     )
-    vard_frequency_hz: PositiveBounds | None = Field(
+    vard_frequency_hz: Annotated[PositiveBounds | None, InUnits] = Field(
         default=None, description="VARD force frequency bounds, Hz."
     )
-    stabilizer_positions_m: list[StabilizerBounds] = Field(
+    stabilizer_positions_m: Annotated[list[StabilizerBounds], InUnits] = Field(
         default_factory=list,
         description="Stabilizer centre heights above the bit (m); the collars beside it "
         "lengthen and shorten so the string length is unchanged.",
     )
 
 
-class Constraints(_Strict):
+class Constraints(SchemaModel):
     resonance_margin: float = Field(
         default=0.10, gt=0, lt=1, description="Relative distance from every excitation (ratio)."
     )
@@ -79,13 +76,13 @@ class Constraints(_Strict):
         max_length=MAX_HARMONIC,
         description="Multiples k of the rotary speed that excite (1 to 50, count).",
     )
-    min_bit_dynamic_amplitude_n: float | None = Field(
+    min_bit_dynamic_amplitude_n: Measure | None = Field(
         default=None, ge=0, description="Smallest VARD harmonic amplitude of the bit force, N."
     )
-    min_stabilizer_spacing_m: float = Field(
+    min_stabilizer_spacing_m: Measure = Field(
         default=3.0, gt=0, description="Smallest distance between neighbouring supports, m."
     )
-    bit_side_force_n: SideForceWindow | None = Field(
+    bit_side_force_n: Annotated[SideForceWindow | None, InUnits] = Field(
         default=None,
         description="Window of the static side force at the bit, N, positive toward the high "
         "side: the BHA's tendency (positive builds angle, negative drops it; a window about "
@@ -93,7 +90,7 @@ class Constraints(_Strict):
     )
 
 
-class Options(_Strict):
+class Options(SchemaModel):
     max_iterations: int = Field(
         default=100, ge=1, le=1000, description="IPOPT iterations per run on the surrogate."
     )
@@ -115,7 +112,7 @@ class Options(_Strict):
     )
 
 
-class Uncertainty(_Strict):
+class Uncertainty(SchemaModel):
     """What the design must be robust to: the formation and mud (the sweeps' distributions)
     and where the stabilizers really land. The same draws serve every design (common random
     numbers), so designs are compared on one sample."""
@@ -125,7 +122,7 @@ class Uncertainty(_Strict):
     distributions: Distributions = Field(
         default_factory=Distributions, description="Distribution of each uncertain input."
     )
-    stabilizer_placement_m: Distribution | None = Field(
+    stabilizer_placement_m: Annotated[Distribution | None, InUnits] = Field(
         default=None,
         description="Offset of each moved stabilizer's centre from its design height, m, "
         "drawn for each stabilizer apart (e.g. uniform -0.3 to 0.3).",
@@ -142,7 +139,7 @@ class Uncertainty(_Strict):
     )
 
 
-class OptimizeRequest(_Strict):
+class OptimizeRequest(SchemaModel):
     case: Case = Field(description="The baseline case document.")
     objective: Literal["vibration_severity", "contact_severity"] = Field(
         default="vibration_severity",

@@ -5,21 +5,18 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic import Field, ValidationError, model_validator
 
-from model.schema import Case, field_error
+from model.quantities import Bound, InUnits, Measure
+from model.schema import Case, SchemaModel, field_error
 
 MAX_POINTS = 100_000
 
 
-class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, frozen=True)
+Values = Annotated[list[Measure], Field(min_length=1, max_length=1000)]
 
 
-Values = Annotated[list[float], Field(min_length=1, max_length=1000)]
-
-
-class Grid(_Strict):
+class Grid(SchemaModel):
     """Values of each swept input; the full product is evaluated."""
 
     rotary_speed_rpm: Values | None = Field(default=None, description="Rotary speeds, rpm.")
@@ -38,16 +35,16 @@ class Grid(_Strict):
     )
 
 
-class Distribution(_Strict):
+class Distribution(SchemaModel):
     """uniform on [min, max]; normal or lognormal with the quantity's own mean and std."""
 
     kind: Literal["uniform", "normal", "lognormal"] = Field(
         description="uniform (min, max), normal or lognormal (mean, std) (text)."
     )
-    min: float | None = Field(default=None, description="Lower end (uniform), input's unit.")
-    max: float | None = Field(default=None, description="Upper end (uniform), input's unit.")
-    mean: float | None = Field(default=None, description="Mean (normal, lognormal), input's unit.")
-    std: float | None = Field(
+    min: Bound | None = Field(default=None, description="Lower end (uniform), input's unit.")
+    max: Bound | None = Field(default=None, description="Upper end (uniform), input's unit.")
+    mean: Bound | None = Field(default=None, description="Mean (normal, lognormal), input's unit.")
+    std: Bound | None = Field(
         default=None, gt=0, description="Standard deviation (normal, lognormal), input's unit."
     )
 
@@ -63,28 +60,30 @@ class Distribution(_Strict):
         return self
 
 
-class Distributions(_Strict):
+class Distributions(SchemaModel):
     """The uncertain inputs (SI units of the case fields of the same name)."""
 
-    formation_axial_stiffness_n_m: Distribution | None = Field(
+    formation_axial_stiffness_n_m: Annotated[Distribution | None, InUnits] = Field(
         default=None, description="Formation axial stiffness at the bit, N/m."
     )
-    formation_youngs_modulus_pa: Distribution | None = Field(
+    formation_youngs_modulus_pa: Annotated[Distribution | None, InUnits] = Field(
         default=None, description="Formation Young's modulus (Hertz contact), Pa."
     )
-    viscous_damping_n_s_m2: Distribution | None = Field(
+    viscous_damping_n_s_m2: Annotated[Distribution | None, InUnits] = Field(
         default=None, description="Mud viscous damping per unit length, N s/m^2."
     )
-    mud_density_kg_m3: Distribution | None = Field(default=None, description="Mud density, kg/m^3.")
+    mud_density_kg_m3: Annotated[Distribution | None, InUnits] = Field(
+        default=None, description="Mud density, kg/m^3."
+    )
 
 
-class Samples(_Strict):
+class Samples(SchemaModel):
     count: int = Field(ge=1, le=10_000, description="Monte Carlo samples (count).")
     seed: int = Field(default=0, ge=0, lt=2**63, description="Seed of the sample (>= 0).")
     distributions: Distributions = Field(description="Distribution of each uncertain input.")
 
 
-class SweepRequest(_Strict):
+class SweepRequest(SchemaModel):
     case: Case = Field(description="The case document every point starts from.")
     grid: Grid | None = Field(default=None, description="Inputs swept on a grid (product).")
     samples: Samples | None = Field(default=None, description="Monte Carlo sample.")

@@ -3,8 +3,9 @@
 models from their own static state with 24 contact stations per span placed the same way
 (the project's default placement; the bench's ``stations_per_span=24``), FE mesh 0.1 m,
 Newmark 1 ms. The FE model leaves out the axial-lateral coupling (its lateral model is
-linear but for the contact); with no initial displacement the VARD force changes the
-project's vibration severity by 0.06 %, so the comparison is of like with like."""
+linear but for the contact); with no initial displacement (the default in an inclined
+hole) the VARD force changes the project's vibration severity by 0.06 %, so the comparison
+is of like with like."""
 
 from __future__ import annotations
 
@@ -45,72 +46,75 @@ def _both(doc: dict):
 
 @pytest.fixture(scope="module")
 def default_run():
-    """The shared case as it is (10 s, window 5-10 s, 1 mm initial displacement)."""
+    """The shared case as it is at 30 degrees (10 s, window 5-10 s; no initial
+    displacement by default in an inclined hole: model.schema.Case)."""
     return _both(_document())
 
 
 @pytest.fixture(scope="module")
-def forced_run():
-    """No initial displacement: the response to the mass eccentricity (and the VARD force)
-    alone; 6 s, window 3-6 s."""
-    return _both(_document(initial_lateral_displacement_m=0.0, duration_s=6.0))
+def seeded_run():
+    """The same with an explicit 1 mm initial displacement of every span's first mode."""
+    return _both(_document(initial_lateral_displacement_m=0.001))
 
 
-def test_the_same_spans_rest_and_touch(default_run):
-    """Spans 2 and 3 rest on the low side in both static states and stay on the wall in
-    both transients; spans 0 and 1 stay clear. Static forces (FE 7667, 10465 N; project
-    7690, 10466 N) agree to 1 %."""
+def test_the_same_spans_rest_and_stay_on_the_wall(default_run):
+    """Spans 2 and 3 rest on the low side in both static states and stay on the wall the
+    whole window in both transients (no start off equilibrium); spans 0 and 1 stay clear.
+    Static forces (FE 7667, 10465 N; project 7690, 10466 N) agree to 1 %."""
     ours, fe = default_run
     resting = [s.resting_wall_force_n > 0 for s in ours.static.spans]
     assert resting == [s["static_force_n"] > 0 for s in fe["spans"]] == [False, False, True, True]
     assert [c.static_force_n > 0 for c in ours.contact] == resting
     for mine, theirs in zip(ours.contact, fe["spans"], strict=True):
         assert mine.static_force_n == pytest.approx(theirs["static_force_n"], rel=0.01, abs=1e-9)
-    touching = [c.contact_time_fraction > 0 for c in ours.contact]
-    assert touching == [s["contact_time_fraction"] > 0 for s in fe["spans"]] == resting
+        on = 1.0 if mine.static_force_n > 0 else 0.0
+        assert mine.contact_time_fraction == theirs["contact_time_fraction"] == on
 
 
 def test_contact_severity_within_15_percent(default_run):
-    """FE 18216 N, project 18240 N (MODEL.md, every node: about 18.4 kN)."""
+    """FE 18214 N, project 18237 N (MODEL.md, every node: about 18.4 kN)."""
     ours, fe = default_run
     assert ours.contact_severity_n == pytest.approx(fe["contact_severity_n"], rel=0.15)
     for mine, theirs in zip(ours.contact, fe["spans"], strict=True):
         assert mine.mean_force_n == pytest.approx(theirs["mean_force_n"], rel=0.15, abs=1e-9)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason=(
-        "Measured: project 10760 N (spans 2, 3: 5921, 4839) vs FE 5884 N (2232, 3652), "
-        "+83 %. The 5-10 s window is dominated by the ringing down of the 1 mm initial "
-        "displacement: it lifts the resting spans off the wall (static penetration "
-        "<= 0.07 mm), they fall back, and the impact energy in high bending modes and contact "
-        "chatter decays only at the mud's c/(2 m_lat) = 0.19 /s (time constant 5.3 s, every "
-        "mode). Neither model resolves it: FE dt 1/0.5/0.25 ms gives 5.88/4.87/4.82 kN and "
-        "12/24/48/every-node stations 6.06/5.88/8.37/14.59 kN; the project with 16/24/32/40 "
-        "lateral modes gives 10.76/7.28/6.42/5.22 kN, with rtol 1e-6/1e-8/1e-10 "
-        "10.76/7.06/8.90 kN. Without the initial displacement the models agree to 4 % "
-        "(797 vs 767 N at 10 s; test_forced_vibration_severity_within_15_percent)."
-    ),
-)
 def test_vibration_severity_within_15_percent(default_run):
+    """Driven by the mass eccentricity (and, in the project only, the VARD force: 0.06 %):
+    FE 767 N, project 797 N, span by span too. The FE figure is converged in the time step
+    (0.5 ms: same to 0.1 N); it grows with the station count (every node: 1152 N), which is
+    why both models use the same stations."""
     ours, fe = default_run
-    assert ours.vibration_severity_n == pytest.approx(fe["vibration_severity_n"], rel=0.15)
-
-
-def test_forced_vibration_severity_within_15_percent(forced_run):
-    """With no initial displacement (eccentricity and VARD force on), 6 s, window 3-6 s:
-    FE 831 N (spans 2, 3: 313, 517), project 826 N (309, 516). The FE figure is converged
-    in the time step (0.5 ms: same to 0.1 N at 10 s); it grows with the station count
-    (every node: 1152 N at 10 s), which is why both models use the same stations."""
-    ours, fe = forced_run
     assert ours.vibration_severity_n == pytest.approx(fe["vibration_severity_n"], rel=0.15)
     for mine, theirs in zip(ours.contact, fe["spans"], strict=True):
         assert mine.vibration_severity_n == pytest.approx(
             theirs["vibration_severity_n"], rel=0.15, abs=1e-9
         )
-        assert (mine.contact_time_fraction > 0) == (theirs["contact_time_fraction"] > 0)
+
+
+def test_a_seed_lifts_resting_spans_off_the_wall(default_run, seeded_run):
+    """Why an inclined hole has no seed by default. Without it the resting spans roll on
+    the wall (peak force within 10 % of the static force in both models: span 2 8381 /
+    7690 N, FE 8358 / 7666 N). An explicit 1 mm initial displacement lifts span 2 (static
+    penetration under 0.07 mm) off the wall in both and drops it: peaks of three to four
+    times the static force (project 30.6 kN, FE 23.4 kN), ringing down at the mud's
+    c/(2 m_lat) = 0.19 /s (time constant 5.3 s, the window's scale). The vibration severity
+    then measures that ring-down and converges in neither model (README, "Directional
+    wells"); both still agree on which spans rest and on the contact severity."""
+
+    def peak_over_static(ours, fe) -> tuple[float, float]:
+        return (
+            ours.contact[2].peak_force_n / ours.contact[2].static_force_n,
+            fe["spans"][2]["peak_force_n"] / fe["spans"][2]["static_force_n"],
+        )
+
+    assert max(peak_over_static(*default_run)) < 1.1
+    assert min(peak_over_static(*seeded_run)) > 2.5
+    ours, fe = seeded_run
+    assert ours.contact[2].contact_time_fraction < 1.0
+    assert fe["spans"][2]["contact_time_fraction"] < 1.0
     assert ours.contact_severity_n == pytest.approx(fe["contact_severity_n"], rel=0.15)
+    assert ours.vibration_severity_n > 5 * default_run[0].vibration_severity_n
 
 
 @pytest.mark.parametrize("stations", [None, STATIONS], ids=["every-node", "24-per-span"])

@@ -25,6 +25,7 @@ from model.schema import (
     load_case,
     parse_case,
 )
+from tests.model.test_quantities import by_hand
 
 REPO = Path(__file__).resolve().parents[2]
 EXAMPLE = REPO / "examples" / "cases" / "vertical-12in-vard.json"
@@ -65,15 +66,16 @@ def issues(data: dict[str, Any]) -> tuple[Any, ...]:
 @pytest.mark.parametrize("path", CASE_FILES, ids=lambda p: f"{p.parent.name}/{p.name}")
 def test_shared_case_loads_unchanged(path: Path) -> None:
     case = load_case(path)
-    raw = json.loads(path.read_text())
+    raw = by_hand(json.loads(path.read_text()))  # a field-unit example, in SI
     assert case.name == raw["name"]
     assert len(case.string) == len(raw["string"])
     assert [c.kind for c in case.string] == [c["kind"] for c in raw["string"]]
     # Every given value survives; the dump adds only defaults.
     dumped = case.model_dump()
-    for given, comp in zip(raw["string"], dumped["string"], strict=True):
-        assert {k: comp[k] for k in given} == given
-    assert {k: dumped["wellbore"][k] for k in raw["wellbore"]} == raw["wellbore"]
+    pairs = [*zip(raw["string"], dumped["string"], strict=True)]
+    for given, parsed in [*pairs, (raw["wellbore"], dumped["wellbore"])]:
+        for key, value in given.items():
+            assert parsed[key] == (value if isinstance(value, str) else pytest.approx(value, 1e-13))
 
 
 def test_shared_case_gets_defaults() -> None:
@@ -84,7 +86,7 @@ def test_shared_case_gets_defaults() -> None:
     assert case.simulation.contact_stations_per_span == 24
     assert case.simulation.steady_state_start_s is None
     assert case.simulation.analysis_start_s == pytest.approx(5.0)
-    assert case.simulation.initial_lateral_displacement_m == pytest.approx(0.001)
+    assert case.initial_lateral_displacement_m == pytest.approx(0.001)
     assert case.wellbore.added_mass_coefficient == pytest.approx(1.0)
     assert case.wellbore.hertz_stiffness_n_m1_5 is None
     bit = case.string[0]

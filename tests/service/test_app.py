@@ -7,6 +7,7 @@ import json
 
 import pytest
 
+from tests.model.test_quantities import FIELD_CASE, by_hand
 from tests.optimizer.requests import short_case
 from tests.service.conftest import optimize_request
 
@@ -53,6 +54,16 @@ def test_simulate_returns_the_result_document(client):
         assert pdf.content.startswith(b"%PDF")
 
 
+def test_a_case_in_field_units_gets_the_si_answer(client):
+    """The planner's field-unit example and its SI twin (converted by hand) over HTTP."""
+    field = json.loads(FIELD_CASE.read_text())
+    answers = [client.post("/v1/modes", json=doc) for doc in (field, by_hand(field))]
+    assert [a.status_code for a in answers] == [200, 200], answers[0].text
+    mine, theirs = (a.json()["natural_frequencies_hz"] for a in answers)
+    assert mine["axial"] == pytest.approx(theirs["axial"], rel=1e-10)
+    assert mine["lateral"] == pytest.approx(theirs["lateral"], rel=1e-10)
+
+
 def _edited(edit) -> dict:
     doc = copy.deepcopy(short_case(1.0))
     edit(doc)
@@ -86,6 +97,16 @@ def _edited(edit) -> dict:
             _edited(lambda d: d["operation"].update(weight_on_bit_n=5e6)),
             ["body", "operation", "weight_on_bit_n"],
             "buckles",
+        ),
+        (
+            _edited(lambda d: d["operation"].update(weight_on_bit_n={"value": 22, "unit": "ft"})),
+            ["body", "operation", "weight_on_bit_n"],
+            "22 ft is a length, the field is a force (N)",
+        ),
+        (
+            _edited(lambda d: d["simulation"].update(duration_s="2 min")),
+            ["body", "simulation", "duration_s"],
+            "BHA_MAX_DURATION_S",
         ),
     ],
 )

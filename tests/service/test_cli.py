@@ -84,6 +84,8 @@ def test_report_refuses_in_one_line(tmp_path):
             lambda d: d["wellbore"].update(viscous_damping_n_s_m2=-1),
             "wellbore.viscous_damping_n_s_m2",
         ),
+        (lambda d: d["string"][4].update(length_m="30 lbf"), "string[4].length_m: 30 lbf is a"),
+        (lambda d: d["operation"].update(rotary_speed_rpm="53 rmp"), "unknown unit 'rmp'"),
     ],
 )
 def test_bad_input_is_one_line_and_exit_code_2(tmp_path, edit, field):

@@ -36,6 +36,7 @@ from .options import Options
 from .positive_bounds import PositiveBounds
 from .progress import Progress
 from .progress_unit import ProgressUnit
+from .quantity import Quantity
 from .resonance import Resonance
 from .resonance_check import ResonanceCheck
 from .resonance_margin import ResonanceMargin
@@ -99,6 +100,7 @@ __all__ = (
     "PositiveBounds",
     "Progress",
     "ProgressUnit",
+    "Quantity",
     "Resonance",
     "ResonanceCheck",
     "ResonanceMargin",

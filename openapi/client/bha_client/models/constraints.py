@@ -8,6 +8,7 @@ from attrs import define as _attrs_define
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
+    from ..models.quantity import Quantity
     from ..models.side_force_window import SideForceWindow
 
 
@@ -20,21 +21,24 @@ class Constraints:
     Attributes:
         bit_side_force_n (None | SideForceWindow | Unset): Window of the static side force at the bit, N, positive
             toward the high side: the BHA's tendency (positive builds angle, negative drops it; a window about 0 holds it).
-        min_bit_dynamic_amplitude_n (float | None | Unset): Smallest VARD harmonic amplitude of the bit force, N.
-        min_stabilizer_spacing_m (float | Unset): Smallest distance between neighbouring supports, m. Default: 3.0.
+        min_bit_dynamic_amplitude_n (float | None | Quantity | str | Unset): Smallest VARD harmonic amplitude of the bit
+            force, N.
+        min_stabilizer_spacing_m (float | Quantity | str | Unset): Smallest distance between neighbouring supports, m.
+            Default: 3.0.
         resonance_margin (float | Unset): Relative distance from every excitation (ratio). Default: 0.1.
         resonance_modes (int | Unset): Axial and lateral modes held clear (count). Default: 4.
         rotary_harmonics (list[int] | Unset): Multiples k of the rotary speed that excite (1 to 50, count).
     """
 
     bit_side_force_n: None | SideForceWindow | Unset = UNSET
-    min_bit_dynamic_amplitude_n: float | None | Unset = UNSET
-    min_stabilizer_spacing_m: float | Unset = 3.0
+    min_bit_dynamic_amplitude_n: float | None | Quantity | str | Unset = UNSET
+    min_stabilizer_spacing_m: float | Quantity | str | Unset = 3.0
     resonance_margin: float | Unset = 0.1
     resonance_modes: int | Unset = 4
     rotary_harmonics: list[int] | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.quantity import Quantity  # noqa: PLC0415
         from ..models.side_force_window import SideForceWindow  # noqa: PLC0415
 
         bit_side_force_n: dict[str, Any] | None | Unset
@@ -45,13 +49,21 @@ class Constraints:
         else:
             bit_side_force_n = self.bit_side_force_n
 
-        min_bit_dynamic_amplitude_n: float | None | Unset
+        min_bit_dynamic_amplitude_n: dict[str, Any] | float | None | str | Unset
         if isinstance(self.min_bit_dynamic_amplitude_n, Unset):
             min_bit_dynamic_amplitude_n = UNSET
+        elif isinstance(self.min_bit_dynamic_amplitude_n, Quantity):
+            min_bit_dynamic_amplitude_n = self.min_bit_dynamic_amplitude_n.to_dict()
         else:
             min_bit_dynamic_amplitude_n = self.min_bit_dynamic_amplitude_n
 
-        min_stabilizer_spacing_m = self.min_stabilizer_spacing_m
+        min_stabilizer_spacing_m: dict[str, Any] | float | str | Unset
+        if isinstance(self.min_stabilizer_spacing_m, Unset):
+            min_stabilizer_spacing_m = UNSET
+        elif isinstance(self.min_stabilizer_spacing_m, Quantity):
+            min_stabilizer_spacing_m = self.min_stabilizer_spacing_m.to_dict()
+        else:
+            min_stabilizer_spacing_m = self.min_stabilizer_spacing_m
 
         resonance_margin = self.resonance_margin
 
@@ -81,6 +93,7 @@ class Constraints:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.quantity import Quantity  # noqa: PLC0415
         from ..models.side_force_window import SideForceWindow  # noqa: PLC0415
 
         d = dict(src_dict)
@@ -102,16 +115,37 @@ class Constraints:
 
         bit_side_force_n = _parse_bit_side_force_n(d.pop("bit_side_force_n", UNSET))
 
-        def _parse_min_bit_dynamic_amplitude_n(data: object) -> float | None | Unset:
+        def _parse_min_bit_dynamic_amplitude_n(data: object) -> float | None | Quantity | str | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
                 return data
-            return cast(float | None | Unset, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                min_bit_dynamic_amplitude_n_type_1 = Quantity.from_dict(data)
+
+                return min_bit_dynamic_amplitude_n_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(float | None | Quantity | str | Unset, data)
 
         min_bit_dynamic_amplitude_n = _parse_min_bit_dynamic_amplitude_n(d.pop("min_bit_dynamic_amplitude_n", UNSET))
 
-        min_stabilizer_spacing_m = d.pop("min_stabilizer_spacing_m", UNSET)
+        def _parse_min_stabilizer_spacing_m(data: object) -> float | Quantity | str | Unset:
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                min_stabilizer_spacing_m_type_1 = Quantity.from_dict(data)
+
+                return min_stabilizer_spacing_m_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(float | Quantity | str | Unset, data)
+
+        min_stabilizer_spacing_m = _parse_min_stabilizer_spacing_m(d.pop("min_stabilizer_spacing_m", UNSET))
 
         resonance_margin = d.pop("resonance_margin", UNSET)
 

@@ -1,11 +1,15 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any, Literal, TypeVar, cast
+from typing import TYPE_CHECKING, Any, Literal, TypeVar, cast
 
 from attrs import define as _attrs_define
 
 from ..types import UNSET, Unset
+
+if TYPE_CHECKING:
+    from ..models.quantity import Quantity
+
 
 T = TypeVar("T", bound="Hwdp")
 
@@ -15,38 +19,70 @@ class Hwdp:
     """Heavy-weight drill pipe.
 
     Attributes:
-        inner_diameter_m (float): Inner (bore) diameter, m; smaller than outer_diameter_m.
-        length_m (float): Length along the string, m.
-        outer_diameter_m (float): Outer (body) diameter, m.
-        density_kg_m3 (float | Unset): Material density, kg/m3. Default: 7850.0.
+        inner_diameter_m (float | Quantity | str): Inner (bore) diameter, m; smaller than outer_diameter_m.
+        length_m (float | Quantity | str): Length along the string, m.
+        outer_diameter_m (float | Quantity | str): Outer (body) diameter, m.
+        density_kg_m3 (float | Quantity | str | Unset): Material density, kg/m3. Default: 7850.0.
         kind (Literal['hwdp'] | Unset): Component kind: heavy-weight drill pipe. Default: 'hwdp'.
-        mass_eccentricity_m (float | Unset): Offset of the mass centre from the axis (bent or worn tubular), m. Default:
-            0.0.
-        youngs_modulus_pa (float | Unset): Young's modulus, Pa. Default: 210000000000.0.
+        mass_eccentricity_m (float | Quantity | str | Unset): Offset of the mass centre from the axis (bent or worn
+            tubular), m. Default: 0.0.
+        youngs_modulus_pa (float | Quantity | str | Unset): Young's modulus, Pa. Default: 210000000000.0.
     """
 
-    inner_diameter_m: float
-    length_m: float
-    outer_diameter_m: float
-    density_kg_m3: float | Unset = 7850.0
+    inner_diameter_m: float | Quantity | str
+    length_m: float | Quantity | str
+    outer_diameter_m: float | Quantity | str
+    density_kg_m3: float | Quantity | str | Unset = 7850.0
     kind: Literal["hwdp"] | Unset = "hwdp"
-    mass_eccentricity_m: float | Unset = 0.0
-    youngs_modulus_pa: float | Unset = 210000000000.0
+    mass_eccentricity_m: float | Quantity | str | Unset = 0.0
+    youngs_modulus_pa: float | Quantity | str | Unset = 210000000000.0
 
     def to_dict(self) -> dict[str, Any]:
-        inner_diameter_m = self.inner_diameter_m
+        from ..models.quantity import Quantity  # noqa: PLC0415
 
-        length_m = self.length_m
+        inner_diameter_m: dict[str, Any] | float | str
+        if isinstance(self.inner_diameter_m, Quantity):
+            inner_diameter_m = self.inner_diameter_m.to_dict()
+        else:
+            inner_diameter_m = self.inner_diameter_m
 
-        outer_diameter_m = self.outer_diameter_m
+        length_m: dict[str, Any] | float | str
+        if isinstance(self.length_m, Quantity):
+            length_m = self.length_m.to_dict()
+        else:
+            length_m = self.length_m
 
-        density_kg_m3 = self.density_kg_m3
+        outer_diameter_m: dict[str, Any] | float | str
+        if isinstance(self.outer_diameter_m, Quantity):
+            outer_diameter_m = self.outer_diameter_m.to_dict()
+        else:
+            outer_diameter_m = self.outer_diameter_m
+
+        density_kg_m3: dict[str, Any] | float | str | Unset
+        if isinstance(self.density_kg_m3, Unset):
+            density_kg_m3 = UNSET
+        elif isinstance(self.density_kg_m3, Quantity):
+            density_kg_m3 = self.density_kg_m3.to_dict()
+        else:
+            density_kg_m3 = self.density_kg_m3
 
         kind = self.kind
 
-        mass_eccentricity_m = self.mass_eccentricity_m
+        mass_eccentricity_m: dict[str, Any] | float | str | Unset
+        if isinstance(self.mass_eccentricity_m, Unset):
+            mass_eccentricity_m = UNSET
+        elif isinstance(self.mass_eccentricity_m, Quantity):
+            mass_eccentricity_m = self.mass_eccentricity_m.to_dict()
+        else:
+            mass_eccentricity_m = self.mass_eccentricity_m
 
-        youngs_modulus_pa = self.youngs_modulus_pa
+        youngs_modulus_pa: dict[str, Any] | float | str | Unset
+        if isinstance(self.youngs_modulus_pa, Unset):
+            youngs_modulus_pa = UNSET
+        elif isinstance(self.youngs_modulus_pa, Quantity):
+            youngs_modulus_pa = self.youngs_modulus_pa.to_dict()
+        else:
+            youngs_modulus_pa = self.youngs_modulus_pa
 
         field_dict: dict[str, Any] = {}
 
@@ -70,22 +106,97 @@ class Hwdp:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.quantity import Quantity  # noqa: PLC0415
+
         d = dict(src_dict)
-        inner_diameter_m = d.pop("inner_diameter_m")
 
-        length_m = d.pop("length_m")
+        def _parse_inner_diameter_m(data: object) -> float | Quantity | str:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                inner_diameter_m_type_1 = Quantity.from_dict(data)
 
-        outer_diameter_m = d.pop("outer_diameter_m")
+                return inner_diameter_m_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(float | Quantity | str, data)
 
-        density_kg_m3 = d.pop("density_kg_m3", UNSET)
+        inner_diameter_m = _parse_inner_diameter_m(d.pop("inner_diameter_m"))
+
+        def _parse_length_m(data: object) -> float | Quantity | str:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                length_m_type_1 = Quantity.from_dict(data)
+
+                return length_m_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(float | Quantity | str, data)
+
+        length_m = _parse_length_m(d.pop("length_m"))
+
+        def _parse_outer_diameter_m(data: object) -> float | Quantity | str:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                outer_diameter_m_type_1 = Quantity.from_dict(data)
+
+                return outer_diameter_m_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(float | Quantity | str, data)
+
+        outer_diameter_m = _parse_outer_diameter_m(d.pop("outer_diameter_m"))
+
+        def _parse_density_kg_m3(data: object) -> float | Quantity | str | Unset:
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                density_kg_m3_type_1 = Quantity.from_dict(data)
+
+                return density_kg_m3_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(float | Quantity | str | Unset, data)
+
+        density_kg_m3 = _parse_density_kg_m3(d.pop("density_kg_m3", UNSET))
 
         kind = cast(Literal["hwdp"] | Unset, d.pop("kind", UNSET))
         if kind != "hwdp" and not isinstance(kind, Unset):
             raise ValueError(f"kind must match const 'hwdp', got '{kind}'")
 
-        mass_eccentricity_m = d.pop("mass_eccentricity_m", UNSET)
+        def _parse_mass_eccentricity_m(data: object) -> float | Quantity | str | Unset:
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                mass_eccentricity_m_type_1 = Quantity.from_dict(data)
 
-        youngs_modulus_pa = d.pop("youngs_modulus_pa", UNSET)
+                return mass_eccentricity_m_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(float | Quantity | str | Unset, data)
+
+        mass_eccentricity_m = _parse_mass_eccentricity_m(d.pop("mass_eccentricity_m", UNSET))
+
+        def _parse_youngs_modulus_pa(data: object) -> float | Quantity | str | Unset:
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                youngs_modulus_pa_type_1 = Quantity.from_dict(data)
+
+                return youngs_modulus_pa_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(float | Quantity | str | Unset, data)
+
+        youngs_modulus_pa = _parse_youngs_modulus_pa(d.pop("youngs_modulus_pa", UNSET))
 
         hwdp = cls(
             inner_diameter_m=inner_diameter_m,

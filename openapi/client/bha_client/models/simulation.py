@@ -1,11 +1,15 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any, TypeVar, cast
+from typing import TYPE_CHECKING, Any, TypeVar, cast
 
 from attrs import define as _attrs_define
 
 from ..types import UNSET, Unset
+
+if TYPE_CHECKING:
+    from ..models.quantity import Quantity
+
 
 T = TypeVar("T", bound="Simulation")
 
@@ -19,52 +23,76 @@ class Simulation:
             Default: 1e-06.
         axial_modes (int | Unset): Number of axial assumed modes (count). Default: 8.
         contact_stations_per_span (int | Unset): Wall-contact check stations per span (count). Default: 24.
-        duration_s (float | Unset): Simulated time, s (at most 3600). Default: 10.0.
-        initial_lateral_displacement_m (float | Unset): Initial displacement of each span's first lateral mode (v
-            plane), m. Default: 0.001.
+        duration_s (float | Quantity | str | Unset): Simulated time, s (at most 3600). Default: 10.0.
+        initial_lateral_displacement_m (float | None | Quantity | str | Unset): Initial displacement of each span's
+            first lateral mode (v plane), m. Default (null): 0.001 in a vertical well, 0 in an inclined hole (there the sag
+            already couples the axial force into the lateral motion, and a seed's ring-down on the resting spans would
+            dominate the analysis window).
         lateral_modes (int | Unset): Number of lateral assumed modes per plane (count). Default: 16.
         max_steps_per_sample (int | Unset): IDAS steps allowed between two output samples, else it fails (count).
             Default: 200000.
-        output_sample_rate_hz (float | Unset): Rate at which the response is sampled for output, Hz (at most 20000).
-            Default: 1000.0.
+        output_sample_rate_hz (float | Quantity | str | Unset): Rate at which the response is sampled for output, Hz (at
+            most 20000). Default: 1000.0.
         relative_tolerance (float | Unset): Integrator relative tolerance, dimensionless. Default: 1e-06.
-        steady_state_start_s (float | None | Unset): Start of the analysis window, s; before duration_s. Default (null):
-            half the duration.
+        steady_state_start_s (float | None | Quantity | str | Unset): Start of the analysis window, s; before
+            duration_s. Default (null): half the duration.
     """
 
     absolute_tolerance: float | Unset = 1e-06
     axial_modes: int | Unset = 8
     contact_stations_per_span: int | Unset = 24
-    duration_s: float | Unset = 10.0
-    initial_lateral_displacement_m: float | Unset = 0.001
+    duration_s: float | Quantity | str | Unset = 10.0
+    initial_lateral_displacement_m: float | None | Quantity | str | Unset = UNSET
     lateral_modes: int | Unset = 16
     max_steps_per_sample: int | Unset = 200000
-    output_sample_rate_hz: float | Unset = 1000.0
+    output_sample_rate_hz: float | Quantity | str | Unset = 1000.0
     relative_tolerance: float | Unset = 1e-06
-    steady_state_start_s: float | None | Unset = UNSET
+    steady_state_start_s: float | None | Quantity | str | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.quantity import Quantity  # noqa: PLC0415
+
         absolute_tolerance = self.absolute_tolerance
 
         axial_modes = self.axial_modes
 
         contact_stations_per_span = self.contact_stations_per_span
 
-        duration_s = self.duration_s
+        duration_s: dict[str, Any] | float | str | Unset
+        if isinstance(self.duration_s, Unset):
+            duration_s = UNSET
+        elif isinstance(self.duration_s, Quantity):
+            duration_s = self.duration_s.to_dict()
+        else:
+            duration_s = self.duration_s
 
-        initial_lateral_displacement_m = self.initial_lateral_displacement_m
+        initial_lateral_displacement_m: dict[str, Any] | float | None | str | Unset
+        if isinstance(self.initial_lateral_displacement_m, Unset):
+            initial_lateral_displacement_m = UNSET
+        elif isinstance(self.initial_lateral_displacement_m, Quantity):
+            initial_lateral_displacement_m = self.initial_lateral_displacement_m.to_dict()
+        else:
+            initial_lateral_displacement_m = self.initial_lateral_displacement_m
 
         lateral_modes = self.lateral_modes
 
         max_steps_per_sample = self.max_steps_per_sample
 
-        output_sample_rate_hz = self.output_sample_rate_hz
+        output_sample_rate_hz: dict[str, Any] | float | str | Unset
+        if isinstance(self.output_sample_rate_hz, Unset):
+            output_sample_rate_hz = UNSET
+        elif isinstance(self.output_sample_rate_hz, Quantity):
+            output_sample_rate_hz = self.output_sample_rate_hz.to_dict()
+        else:
+            output_sample_rate_hz = self.output_sample_rate_hz
 
         relative_tolerance = self.relative_tolerance
 
-        steady_state_start_s: float | None | Unset
+        steady_state_start_s: dict[str, Any] | float | None | str | Unset
         if isinstance(self.steady_state_start_s, Unset):
             steady_state_start_s = UNSET
+        elif isinstance(self.steady_state_start_s, Quantity):
+            steady_state_start_s = self.steady_state_start_s.to_dict()
         else:
             steady_state_start_s = self.steady_state_start_s
 
@@ -96,6 +124,8 @@ class Simulation:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.quantity import Quantity  # noqa: PLC0415
+
         d = dict(src_dict)
         absolute_tolerance = d.pop("absolute_tolerance", UNSET)
 
@@ -103,24 +133,75 @@ class Simulation:
 
         contact_stations_per_span = d.pop("contact_stations_per_span", UNSET)
 
-        duration_s = d.pop("duration_s", UNSET)
+        def _parse_duration_s(data: object) -> float | Quantity | str | Unset:
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                duration_s_type_1 = Quantity.from_dict(data)
 
-        initial_lateral_displacement_m = d.pop("initial_lateral_displacement_m", UNSET)
+                return duration_s_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(float | Quantity | str | Unset, data)
+
+        duration_s = _parse_duration_s(d.pop("duration_s", UNSET))
+
+        def _parse_initial_lateral_displacement_m(data: object) -> float | None | Quantity | str | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                initial_lateral_displacement_m_type_1 = Quantity.from_dict(data)
+
+                return initial_lateral_displacement_m_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(float | None | Quantity | str | Unset, data)
+
+        initial_lateral_displacement_m = _parse_initial_lateral_displacement_m(
+            d.pop("initial_lateral_displacement_m", UNSET)
+        )
 
         lateral_modes = d.pop("lateral_modes", UNSET)
 
         max_steps_per_sample = d.pop("max_steps_per_sample", UNSET)
 
-        output_sample_rate_hz = d.pop("output_sample_rate_hz", UNSET)
+        def _parse_output_sample_rate_hz(data: object) -> float | Quantity | str | Unset:
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                output_sample_rate_hz_type_1 = Quantity.from_dict(data)
+
+                return output_sample_rate_hz_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(float | Quantity | str | Unset, data)
+
+        output_sample_rate_hz = _parse_output_sample_rate_hz(d.pop("output_sample_rate_hz", UNSET))
 
         relative_tolerance = d.pop("relative_tolerance", UNSET)
 
-        def _parse_steady_state_start_s(data: object) -> float | None | Unset:
+        def _parse_steady_state_start_s(data: object) -> float | None | Quantity | str | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
                 return data
-            return cast(float | None | Unset, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                steady_state_start_s_type_1 = Quantity.from_dict(data)
+
+                return steady_state_start_s_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(float | None | Quantity | str | Unset, data)
 
         steady_state_start_s = _parse_steady_state_start_s(d.pop("steady_state_start_s", UNSET))
 
