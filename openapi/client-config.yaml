@@ -5,3 +5,6 @@ package_name_override: bha_client
 literal_enums: true
 # No hooks: openapi/generate_client.py formats with this venv's ruff (not whatever is on PATH).
 post_hooks: []
+# POST /v1/cases/import takes the WITSML XML itself: the client sends it as bytes (a File).
+content_type_overrides:
+  application/xml: application/octet-stream

@@ -27,8 +27,19 @@ from optimizer.request import OptimizeRequest
 from reports import render_html, render_pdf
 from service import documents, errors, store
 from service.analysis import AnalysisFailed, AnalysisPool, TimeLimitExceeded
-from service.schemas import Health, JobDetail, JobKind, JobPage, JobStatus, detail, summary
+from service.schemas import (
+    Health,
+    ImportedCase,
+    JobDetail,
+    JobKind,
+    JobPage,
+    JobStatus,
+    TubularImport,
+    detail,
+    summary,
+)
 from service.settings import Settings, get_settings
+from service.witsml import WitsmlError, import_tubular
 from service.worker import WorkerPool
 from sweeps.points import points
 from sweeps.request import SweepRequest
@@ -157,6 +168,37 @@ async def modes(raw: BodyDep, settings: SettingsDep, pool: AnalysisDep) -> dict[
     """Natural frequencies (Hz), critical WOB (N), resonance margins and mode shapes."""
     case = documents.read_case(raw, settings)
     return await _analyse(pool, "modes", case, settings)
+
+
+_IMPORT_BODY = {
+    "requestBody": {
+        "required": True,
+        "content": {
+            "application/xml": {"schema": {"type": "string", "format": "binary"}},
+            "application/json": {"schema": {"$ref": "#/components/schemas/TubularImport"}},
+        },
+    }
+}
+
+
+@v1.post(
+    "/cases/import",
+    operation_id="import_case",
+    response_model=ImportedCase,
+    responses=_BODY_ERRORS,
+    openapi_extra=_IMPORT_BODY,
+    tags=["analysis"],
+)
+async def import_case(raw: BodyDep, request: Request) -> ImportedCase:
+    """A case from a WITSML Tubular (2.0 or 1.4.1.1): the XML itself, which must then carry
+    the wellbore and operation (as this service's export does), or JSON {tubular, well}
+    with the well data a planning system's tubular lacks. DTDs and entities are refused."""
+    xml, well = documents.read_tubular_import(raw, request.headers.get("content-type", ""))
+    try:
+        case, notes = await asyncio.to_thread(import_tubular, xml, well)
+    except WitsmlError as exc:
+        raise errors.ApiError(422, ["body"], str(exc), "bad_tubular") from None
+    return ImportedCase(case=case, import_notes=notes)
 
 
 @v1.post(
@@ -369,19 +411,37 @@ async def _lifespan(app: FastAPI) -> AsyncIterator[None]:
         engine.dispose()
 
 
+def _without_defaults(schema: Any) -> Any:
+    """A JSON schema less its `default`s: FastAPI leaves a null default out of a response
+    model's schema (Case in ImportedCase), which is no other model of the same name."""
+    if isinstance(schema, dict):
+        return {k: _without_defaults(v) for k, v in schema.items() if k != "default"}
+    if isinstance(schema, list):
+        return [_without_defaults(v) for v in schema]
+    return schema
+
+
 def _openapi(app: FastAPI) -> dict[str, Any]:
-    """The generated document, with the Case, OptimizeRequest and SweepRequest body schemas; the
-    bearer token is optional in it when this service runs without BHA_API_TOKENS."""
+    """The generated document, with the Case, OptimizeRequest, SweepRequest and TubularImport
+    body schemas; the bearer token is optional in it when this service runs without
+    BHA_API_TOKENS."""
     if app.openapi_schema is None:
         schema = get_openapi(
             title=app.title, version=app.version, description=app.description, routes=app.routes
         )
         _, defs = models_json_schema(
-            [(Case, "validation"), (OptimizeRequest, "validation"), (SweepRequest, "validation")],
+            [
+                (model, "validation")
+                for model in (Case, OptimizeRequest, SweepRequest, TubularImport)
+            ],
             ref_template="#/components/schemas/{model}",
         )
         schemas = schema.setdefault("components", {}).setdefault("schemas", {})
-        clash = sorted(n for n, d in defs["$defs"].items() if schemas.get(n, d) != d)
+        clash = sorted(
+            n
+            for n, d in defs["$defs"].items()
+            if _without_defaults(schemas.get(n, d)) != _without_defaults(d)
+        )
         if clash:  # one name for two models would describe one of them wrongly
             raise RuntimeError(f"two models share the schema names {clash}")
         schemas.update(defs["$defs"])

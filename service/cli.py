@@ -1,4 +1,5 @@
-"""`bha` command line: modes and simulate a case document, optimize a request (JSON), serve."""
+"""`bha` command line: modes and simulate a case document, optimize a request (JSON), import
+and export WITSML tubulars, serve."""
 
 from __future__ import annotations
 
@@ -41,6 +42,18 @@ def _parser() -> argparse.ArgumentParser:
     report.add_argument(
         "-o", "--output", type=Path, required=True, help="report file: .html or .pdf"
     )
+    imp = sub.add_parser("import", help="a case from a WITSML tubular (2.0 or 1.4.1.1)")
+    imp.add_argument("tubular", type=Path, help="WITSML Tubular document (XML)")
+    imp.add_argument("-o", "--output", type=Path, help="write the case here, not stdout")
+    imp.add_argument(
+        "--well",
+        type=Path,
+        help="JSON with the wellbore and operation (and simulation, resonance, name, and "
+        "vard_tool / shock_sub settings) the tubular does not carry",
+    )
+    exp = sub.add_parser("export", help="a case's string as a WITSML 2.0 tubular")
+    exp.add_argument("case", type=Path, help="case document (JSON)")
+    exp.add_argument("-o", "--output", type=Path, required=True, help="tubular file (XML)")
     serve = sub.add_parser("serve", help="run the HTTP service (uvicorn)")
     serve.add_argument("--host", default="127.0.0.1", help="address to listen on")
     serve.add_argument(
@@ -82,6 +95,8 @@ def main(argv: list[str] | None = None) -> int:
         return _serve(args)
     if args.command == "report":
         return _report(args)
+    if args.command in ("import", "export"):
+        return _interchange(args)
     from model.compiled import CompileSettingError, compile_mode
 
     try:
@@ -161,6 +176,35 @@ def _sweep(args) -> int:
 
         result = run_sweep(request, progress=progress)
     _write(result, args.output)
+    return 0
+
+
+def _interchange(args) -> int:
+    """`bha import` and `bha export`: WITSML tubulars (service/witsml.py)."""
+    from service.witsml import WitsmlError, export_tubular, import_tubular
+
+    try:
+        if args.command == "export":
+            args.output.write_bytes(export_tubular(load_case(args.case)))
+            return 0
+        well = None
+        if args.well is not None:
+            well = decode_json(args.well.read_bytes(), f"{args.well}: ")
+            if not isinstance(well, dict):
+                raise CaseError(f"{args.well}: a well document is a JSON object")
+        case, notes = import_tubular(args.tubular.read_bytes(), well)
+        _write(case.model_dump(mode="json"), args.output)
+    except WitsmlError as exc:
+        sys.stderr.write(f"bha: {args.tubular}: {exc}\n")
+        return EXIT_INPUT
+    except CaseError as exc:
+        sys.stderr.write(f"bha: {exc}\n")
+        return EXIT_INPUT
+    except OSError as exc:
+        sys.stderr.write(f"bha: {exc.filename}: {exc.strerror}\n")
+        return EXIT_INPUT
+    for note in notes:
+        sys.stderr.write(f"bha import: {note}\n")
     return 0
 
 

@@ -16,6 +16,7 @@ from model import schema
 from model.schema import Case, CaseError, parse_case
 from optimizer.request import OptimizeRequest
 from service.errors import ApiError, Loc
+from service.schemas import TubularImport
 from service.settings import Settings
 from sweeps.points import points
 from sweeps.request import SweepRequest
@@ -65,6 +66,15 @@ def read_case(raw: bytes, settings: Settings) -> Case:
     case = parse_case(_json_object(raw, "a case document"))
     check_limits(case, settings, ["body"])
     return case
+
+
+def read_tubular_import(raw: bytes, content_type: str) -> tuple[bytes, dict]:
+    """(tubular XML, well document) of an import body: the XML itself, or JSON
+    {tubular, well} (Content-Type application/json)."""
+    if content_type.split(";")[0].strip().lower() != "application/json":
+        return raw, {}
+    body = TubularImport.model_validate(_json_object(raw, "a tubular import"))
+    return body.tubular.encode(), body.well
 
 
 def read_optimize_request(raw: bytes, settings: Settings) -> OptimizeRequest:

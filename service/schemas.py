@@ -6,6 +6,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from model.schema import Case
 from service.store import Job
 
 JobStatus = Literal["queued", "running", "succeeded", "failed", "cancelled"]
@@ -15,6 +16,32 @@ PROGRESS_UNIT = {"optimize": "evaluations", "sweep": "points", "simulate": "runs
 
 class _Response(BaseModel):
     model_config = ConfigDict(frozen=True)
+
+
+class ImportedCase(_Response):
+    """A case read from a WITSML tubular, and how its components were read."""
+
+    case: Case = Field(description="The case document (SI units), accepted by /v1/simulate.")
+    import_notes: list[str] = Field(
+        description="How the tubular was read: its version, the order of its components, "
+        "each tool the model has no kind for and the kind it was given, values taken from "
+        "elsewhere (text)."
+    )
+
+
+class TubularImport(_Response):
+    """A tubular with the well data it does not carry (the JSON form of /v1/cases/import)."""
+
+    tubular: str = Field(
+        max_length=5_000_000, description="The WITSML Tubular document (XML text)."
+    )
+    well: dict[str, Any] = Field(
+        default_factory=dict,
+        description="The case blocks the tubular does not carry: wellbore, operation, and "
+        "optionally simulation, resonance, name, description, and vard_tool / shock_sub "
+        "settings (force_amplitude_n, frequency_hz, axial_stiffness_n_m, axial_damping_n_s_m) "
+        "for those tools; quantities with units allowed.",
+    )
 
 
 class Health(_Response):

@@ -15,6 +15,7 @@ from .get_job_report_format_type_0 import GetJobReportFormatType0
 from .grid import Grid
 from .health import Health
 from .hwdp import Hwdp
+from .imported_case import ImportedCase
 from .job_detail import JobDetail
 from .job_detail_kind import JobDetailKind
 from .job_detail_result_type_0 import JobDetailResultType0
@@ -56,6 +57,8 @@ from .stabilizer_bounds import StabilizerBounds
 from .static_state import StaticState
 from .support_force import SupportForce
 from .sweep_request import SweepRequest
+from .tubular_import import TubularImport
+from .tubular_import_well import TubularImportWell
 from .uncertainty import Uncertainty
 from .uncertainty_margins import UncertaintyMargins
 from .uncertainty_statistic import UncertaintyStatistic
@@ -79,6 +82,7 @@ __all__ = (
     "Grid",
     "Health",
     "Hwdp",
+    "ImportedCase",
     "JobDetail",
     "JobDetailKind",
     "JobDetailResultType0",
@@ -120,6 +124,8 @@ __all__ = (
     "StaticState",
     "SupportForce",
     "SweepRequest",
+    "TubularImport",
+    "TubularImportWell",
     "Uncertainty",
     "UncertaintyMargins",
     "UncertaintyStatistic",
