@@ -31,6 +31,7 @@ SUFFIX_UNITS = (
     ("_n_m1_5", "N/m**1.5"),
     ("_n_s_m2", "N*s/m**2"),
     ("_n_s_m", "N*s/m"),
+    ("_n_s", "N*s"),
     ("_kg_m3", "kg/m**3"),
     ("_n_m", "N*m"),
     ("_pa", "Pa"),
@@ -244,3 +245,86 @@ def quantity_json_schema(cls, core_schema, handler) -> dict:
         if si_unit(name) is not None or name in BOUND_KEYS:
             target["properties"][name] = _accepts_quantity(prop, quantity)
     return schema
+
+
+# ------------------------------------------------------------------------ field units out
+
+FIELD_UNITS = {  # SI unit -> the unit a planner reads it in (units: "field")
+    "m": "ft",
+    "N": "lbf",
+    "N*m": "ft*lbf",
+    "N*s": "lbf*s",
+    "Pa": "psi",
+    "kg/m**3": "ppg",
+    "N/m": "lbf/in",
+    "N*s/m": "lbf*s/in",
+    "N*s/m**2": "lbf*s/ft**2",
+    "N/m**1.5": "lbf/in**1.5",
+}  # Hz, rpm, s and degrees are the field units too: those figures stay plain numbers
+SMALL_LENGTH_WORDS = (  # a length in inches, not feet
+    "diameter",
+    "clearance",
+    "displacement",
+    "sag",
+    "eccentricity",
+    "radial",
+    "deflection",
+    "penetration",
+    "radius",
+)
+
+
+def field_unit(key: str, unit: str) -> str | None:
+    """The field unit of a figure named `key` in SI `unit`, None where it stays as it is."""
+    if unit == "m" and any(word in key for word in SMALL_LENGTH_WORDS):
+        return "in"
+    return FIELD_UNITS.get(unit)
+
+
+def _scaled(value: Any, factor: float) -> Any:
+    if isinstance(value, list):
+        return [_scaled(v, factor) for v in value]
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        return value
+    return value * factor
+
+
+def _factor(source: str, target: str) -> float:
+    return float(REGISTRY.Quantity(1.0, _unit(source)).to(_unit(target)).magnitude)
+
+
+def to_field_units(document: Any, key: str = "", unit: str | None = None) -> Any:
+    """A result (or request) document with every figure in a unit field units change as a
+    quantity {"value": v, "unit": u} in its field unit (v a number or a list of them); the
+    keys, and the figures in Hz, rpm, s and degrees, as they are. `from_field_units` undoes it."""
+    if isinstance(document, dict):
+        return {
+            k: to_field_units(v, k, si_unit(k) or (unit if k in BOUND_KEYS else None))
+            for k, v in document.items()
+        }
+    target = field_unit(key, unit) if unit else None
+    if isinstance(document, list) and not any(isinstance(v, dict) for v in document):
+        return (
+            document
+            if target is None
+            else {"value": _scaled(document, _factor(unit, target)), "unit": target}
+        )
+    if isinstance(document, list):
+        return [to_field_units(v, key, unit) for v in document]
+    if target is None or isinstance(document, bool) or not isinstance(document, int | float):
+        return document
+    return {"value": document * _factor(unit, target), "unit": target}
+
+
+def from_field_units(document: Any, unit: str | None = None) -> Any:
+    """The SI document of a `to_field_units` one."""
+    if isinstance(document, dict) and set(document) == {"value", "unit"} and unit:
+        return _scaled(document["value"], _factor(document["unit"], unit))
+    if isinstance(document, dict):
+        return {
+            k: from_field_units(v, si_unit(k) or (unit if k in BOUND_KEYS else None))
+            for k, v in document.items()
+        }
+    if isinstance(document, list):
+        return [from_field_units(v, unit) for v in document]
+    return document

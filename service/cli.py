@@ -13,6 +13,14 @@ from pathlib import Path
 from model.schema import CaseError, decode_json, load_case, load_document
 
 EXIT_INPUT = 2
+UNITS_FLAG = ("--units",)
+UNITS_OPTION = {
+    "choices": ("si", "field"),
+    "default": "si",
+    "help": "si (default), or field: lengths in ft, diameters and displacements in in, "
+    "forces in lbf, torque in ft*lbf, density in ppg, stiffness in lbf/in, each as a "
+    "{value, unit} quantity (Hz, rpm, s and degrees stay numbers)",
+}
 
 
 class _Parser(argparse.ArgumentParser):
@@ -27,16 +35,20 @@ def _parser() -> argparse.ArgumentParser:
     modes = sub.add_parser("modes", help="natural frequencies and mode shapes (fast)")
     modes.add_argument("case", type=Path, help="case document (JSON)")
     modes.add_argument("-o", "--output", type=Path, help="write the result here, not stdout")
+    modes.add_argument(*UNITS_FLAG, **UNITS_OPTION)
     sim = sub.add_parser("simulate", help="simulate the case and report contact, bit force")
     sim.add_argument("case", type=Path, help="case document (JSON)")
     sim.add_argument("-o", "--output", type=Path, help="write the result here, not stdout")
+    sim.add_argument(*UNITS_FLAG, **UNITS_OPTION)
     sim.add_argument("--series", type=Path, help="write the time histories here (JSON)")
     opt = sub.add_parser("optimize", help="choose shock sub, stabilizers, VARD frequency")
     opt.add_argument("request", type=Path, help="optimize request document (JSON)")
     opt.add_argument("-o", "--output", type=Path, help="write the result here, not stdout")
+    opt.add_argument(*UNITS_FLAG, **UNITS_OPTION)
     sweep = sub.add_parser("sweep", help="vibration map / Monte Carlo sample of a case")
     sweep.add_argument("request", type=Path, help="sweep request document (JSON)")
     sweep.add_argument("-o", "--output", type=Path, help="write the result here, not stdout")
+    sweep.add_argument(*UNITS_FLAG, **UNITS_OPTION)
     report = sub.add_parser("report", help="design report of a simulate or optimize result")
     report.add_argument("result", type=Path, help="result document (JSON) of simulate/optimize")
     report.add_argument(
@@ -81,7 +93,11 @@ def _loopback(host: str) -> bool:
         return host == "localhost"
 
 
-def _write(document: dict, path: Path | None) -> None:
+def _write(document: dict, path: Path | None, units: str = "si") -> None:
+    if units == "field":
+        from model.quantities import to_field_units
+
+        document = to_field_units(document)
     text = json.dumps(document, indent=2, allow_nan=False)
     if path is None:
         sys.stdout.write(text + "\n")
@@ -113,7 +129,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         case = load_case(args.case)
         if args.command == "modes":
-            _write(run_modes(case).to_dict(), args.output)
+            _write(run_modes(case).to_dict(), args.output, args.units)
             return 0
         result, series = run_simulation(case, with_series=args.series is not None)
     except CaseError as exc:
@@ -122,7 +138,7 @@ def main(argv: list[str] | None = None) -> int:
     except OSError as exc:
         sys.stderr.write(f"bha: cannot write output: {exc}\n")
         return EXIT_INPUT
-    _write(result.to_dict(), args.output)
+    _write(result.to_dict(), args.output, args.units)
     if series is not None:
         _write(series, args.series)
     return 0 if result.success else 1
@@ -153,7 +169,7 @@ def _optimize(args) -> int:
         except CaseError as exc:
             sys.stderr.write(f"bha: {exc}\n")
             return EXIT_INPUT
-    _write(result.to_dict(), args.output)
+    _write(result.to_dict(), args.output, args.units)
     return 0 if result.status in ("optimal", "infeasible", "max_evaluations") else 1
 
 
@@ -175,7 +191,7 @@ def _sweep(args) -> int:
             bar.update(done - bar.n)
 
         result = run_sweep(request, progress=progress)
-    _write(result, args.output)
+    _write(result, args.output, args.units)
     return 0
 
 
@@ -209,6 +225,7 @@ def _interchange(args) -> int:
 
 
 def _report(args) -> int:
+    from model.quantities import from_field_units
     from reports import ReportError, render_html, render_pdf
 
     suffix = args.output.suffix.lower()
@@ -216,7 +233,7 @@ def _report(args) -> int:
         sys.stderr.write(f"bha: -o {args.output}: the report file must end in .html or .pdf\n")
         return EXIT_INPUT
     try:
-        result = decode_json(args.result.read_bytes(), f"{args.result}: ")
+        result = from_field_units(decode_json(args.result.read_bytes(), f"{args.result}: "))
         content = render_pdf(result) if suffix == ".pdf" else render_html(result).encode()
         args.output.write_bytes(content)
     except (CaseError, ReportError) as exc:

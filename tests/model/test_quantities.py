@@ -14,7 +14,7 @@ from pydantic import ValidationError
 
 from model.analysis import run_modes, run_simulation
 from model.examples import CASES_DIR
-from model.quantities import BOUND_KEYS, si_unit
+from model.quantities import BOUND_KEYS, from_field_units, si_unit, to_field_units
 from model.schema import Case, CaseError, parse_case
 from optimizer.request import OptimizeRequest
 from sweeps.request import SweepRequest
@@ -249,3 +249,40 @@ def test_the_schema_says_which_fields_take_a_quantity(document):
     if document is Case:
         hole = schema["$defs"]["Wellbore"]["properties"]["hole_diameter_m"]["anyOf"][0]
         assert hole == {"type": "number", "exclusiveMinimum": 0}
+
+
+def _same(a, b, path=""):
+    if isinstance(a, dict):
+        assert a.keys() == b.keys(), path
+        for k in a:
+            _same(a[k], b[k], f"{path}.{k}")
+    elif isinstance(a, list):
+        assert len(a) == len(b), path
+        for x, y in zip(a, b, strict=True):
+            _same(x, y, path)
+    elif isinstance(a, float):
+        assert b == pytest.approx(a, rel=1e-12, abs=1e-300), path
+    else:
+        assert a == b, path
+
+
+def test_field_units_out_and_back_is_the_si_result(twins):
+    """`--units field`: lengths in ft, diameters and displacements in in, forces in lbf, ...
+    each a quantity; read back it is the SI document."""
+    field, _ = twins
+    si = run_modes(
+        field.model_copy(
+            update={"wellbore": field.wellbore.model_copy(update={"inclination_deg": 30.0})}
+        )
+    ).to_dict()
+    out = to_field_units(si)
+    support = out["static"]["supports"][1]
+    assert support["height_m"]["unit"] == "ft" and support["side_force_n"]["unit"] == "lbf"
+    assert support["height_m"]["value"] == pytest.approx(
+        si["static"]["supports"][1]["height_m"] / FOOT
+    )
+    assert out["static"]["spans"][0]["max_sag_m"]["unit"] == "in"
+    assert out["static"]["hook_load_n"]["value"] == pytest.approx(si["static"]["hook_load_n"] / LBF)
+    assert out["natural_frequencies_hz"] == si["natural_frequencies_hz"]  # Hz stays Hz
+    assert out["mode_shapes"]["lateral_heights_m"]["unit"] == "ft"  # a list, converted whole
+    _same(si, from_field_units(out))

@@ -65,6 +65,21 @@ def test_simulate_writes_result_and_series(tmp_path):
     assert pdf.read_bytes().startswith(b"%PDF")
 
 
+def test_simulate_in_field_units_and_its_report(tmp_path):
+    short = _bad_case(tmp_path, lambda d: d["simulation"].update(duration_s=1.0))
+    field, si = tmp_path / "field.json", tmp_path / "si.json"
+    assert bha("simulate", short, "--units", "field", "-o", str(field)).returncode == 0
+    assert bha("simulate", short, "-o", str(si)).returncode == 0
+    doc, base = json.loads(field.read_text()), json.loads(si.read_text())
+    assert doc["bit_force"]["weight_on_bit_n"] == {
+        "value": pytest.approx(base["bit_force"]["weight_on_bit_n"] / 4.4482216152605),
+        "unit": "lbf",
+    }
+    assert doc["contact"][2]["clearance_m"]["unit"] == "in"
+    html = tmp_path / "report.html"
+    assert bha("report", str(field), "-o", str(html)).returncode == 0  # read back as SI
+
+
 def test_report_refuses_in_one_line(tmp_path):
     run = bha("report", str(REFERENCE), "-o", str(tmp_path / "r.html"))  # a case, not a result
     assert run.returncode == 2 and run.stderr.startswith("bha: ") and run.stderr.count("\n") == 1
