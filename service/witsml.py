@@ -310,8 +310,8 @@ def _kind(part: Part, hole_m: float, well: dict) -> tuple[str, str | None]:
     t = part.type.lower()
     if t.startswith("bit"):
         return "bit", None
-    if t.startswith("stabilizer") or "stabilizer" in t:
-        return "stabilizer", None if t.startswith("stabilizer") else "a stabilizer"
+    if "stabilizer" in t:  # "stabilizer near bit", "non-magnetic stabilizer", ...
+        return "stabilizer", None
     if t in ("drill collar", "drill collar short", "non-magnetic collar"):
         return "collar", None
     if t.startswith("heavy weight drill pipe"):
@@ -364,16 +364,13 @@ def _component(part: Part, kind: str, well: dict, notes: list[str], where: str) 
     if kind in ("shock_sub", "vard_tool"):
         doc.update(well.get(kind, {}))
     material = MATERIALS.get((part.material or "").lower())
-    if part.material and material is None:
+    if material is not None:
+        doc["youngs_modulus_pa"], doc["density_kg_m3"] = material
+    elif part.material:
         notes.append(f"{where}: material {part.material!r} unknown: steel's constants")
-    youngs, density = material or (STEEL_YOUNGS_MODULUS_PA, STEEL_DENSITY_KG_M3)
-    if part.material and material is not None:
-        doc["youngs_modulus_pa"] = youngs
     if part.mass_per_length_kg_m is not None:
         area = math.pi / 4 * (doc["outer_diameter_m"] ** 2 - doc["inner_diameter_m"] ** 2)
         doc["density_kg_m3"] = part.mass_per_length_kg_m / area  # tool joints included
-    elif part.material and material is not None:
-        doc["density_kg_m3"] = density
     doc.update({k: _value(v) for k, v in part.extensions.items() if k != "kind"})
     return doc
 
