@@ -27,8 +27,9 @@ WOB; pinned at the bit and at every stabilizer centre), and
   initial state: static state plus ``v = A sin(pi xi)`` in every span (``A`` =
   ``simulation.initial_lateral_displacement_m``, by default 1 mm in a vertical well and 0
   in an inclined one as ``model.schema.Case.initial_lateral_displacement_m``, taken into
-  the FE space by the L2 projection with ``int N^T N ds``), ``w`` static, at rest. A vertical well has a
-  zero static state and gives exactly the numbers of the vertical-only bench;
+  the FE space by the L2 projection with ``int N^T N ds``), ``w`` static, at rest. A
+  vertical well has a zero static state and gives exactly the numbers of the vertical-only
+  bench;
 - implicit Newmark, average acceleration (beta = 1/4, gamma = 1/2).
 
 Left out: the axial-lateral coupling (axial stiffening, foreshortening, the VARD force's

@@ -28,6 +28,7 @@ import numpy as np
 from scipy.stats import spearmanr
 
 from model.build import built_model, case_parameters
+from model.windows import placed_case_parameters
 from optimizer.design import design_case, design_variables, design_vector
 from optimizer.evaluate import simulate_design
 from optimizer.feasibility import slack
@@ -45,7 +46,7 @@ def grid_search(request: OptimizeRequest, points: int, pool: LocalPool) -> dict:
     """Best feasible design of a full-product grid, each point fully simulated on the pool."""
     start = time.perf_counter()
     model = built_model(design_model_case(request))
-    p0 = case_parameters(request.case, model)
+    p0 = placed_case_parameters(request.case)
     variables = design_variables(request, model, p0)
     problem = build_problem(model, request, p0, variables)
     cons = request.constraints

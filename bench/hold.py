@@ -17,7 +17,8 @@ import json
 
 import numpy as np
 
-from model.build import built_model, case_parameters
+from model.build import built_model
+from model.windows import placed_case_parameters
 from optimizer.design import design_case, design_variables
 from optimizer.evaluate import simulate_design
 from optimizer.feasibility import FEASIBLE, standing
@@ -38,7 +39,7 @@ def main() -> None:
     args = parser.parse_args()
     request = OptimizeRequest.model_validate(json.loads(open(REQUEST).read()))
     model = built_model(design_model_case(request))
-    p0 = case_parameters(request.case, model)
+    p0 = placed_case_parameters(request.case)
     variables = design_variables(request, model, p0)
     problem = build_problem(model, request, p0, variables)
     baseline = np.array([v.baseline for v in variables])

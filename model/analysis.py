@@ -11,7 +11,7 @@ from threadpoolctl import threadpool_limits
 from model import outputs, series
 from model.build import BuiltModel, built_model, case_parameters
 from model.layout import boundaries
-from model.parameters import unpack
+from model.parameters import station_contact, unpack
 from model.results import ModeShapes, ModesResult, SimulationResult, StaticState
 from model.schema import CaseError
 from model.simulate import initial_state, integrate
@@ -23,6 +23,7 @@ from model.static import (
     station_heights,
     station_state,
 )
+from model.windows import placed_parameters
 
 
 def check_buckling(case, model: BuiltModel | None = None, p=None) -> float:
@@ -62,6 +63,7 @@ def _prepare(case) -> _Prepared:
     built = time.perf_counter()
     p = case_parameters(case, model)
     critical = check_buckling(case, model, p)
+    p = placed_parameters(case, model, p)
     data, reduced = model.data(p)
     reduced_at = time.perf_counter()
     equilibrium = solve_static(model, data, case.wellbore.inclination_deg)
@@ -70,8 +72,7 @@ def _prepare(case) -> _Prepared:
         "reduce_s": reduced_at - built,
         "static_s": time.perf_counter() - reduced_at,
     }
-    hertz = unpack(model.layout, p)["hertz_stiffness_n_m1_5"]
-    stations = station_state(model, equilibrium.q, reduced, hertz)
+    stations = station_state(model, p, equilibrium.q, reduced)
     static = static_state(model, p, data, reduced, equilibrium, stations)
     return _Prepared(model, p, data, reduced, critical, equilibrium, stations[1], static, stats)
 
@@ -182,10 +183,9 @@ def run_simulation(case, with_series: bool = False, detail: bool = True):
     }  # no response figures from a failed integration
     obs = None
     if traj.success:
-        hertz = unpack(model.layout, p)["hertz_stiffness_n_m1_5"]
-        obs = outputs.observe(eq, traj.q, reduced, hertz)
+        obs = outputs.observe(eq, traj.q, reduced, *station_contact(model.layout, p))
         contact = outputs.contact_statistics(
-            eq, traj.time_s, obs["radius"], obs["force"], supports, start, ready.resting_force_n
+            eq, traj.time_s, obs, supports, start, ready.resting_force_n
         )
         response = {
             "spectral_peaks_hz": outputs.spectral_peaks(eq, traj.time_s, traj.q, start)

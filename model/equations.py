@@ -53,7 +53,6 @@ class Equations:
     axial_count: int
     lateral_count: int
     station_span: np.ndarray  # span of every contact station
-    clearance_m: np.ndarray  # radial clearance of every contact station
     dae: dict  # {"x", "p", "t", "ode"} for casadi.integrator
     energy: ca.Function  # (q, qd, data) -> mechanical energy, J
     linear: ca.Function  # (q, data) -> (stiffness, mass) of the model linearized at q
@@ -104,6 +103,7 @@ OPERATION_NAMES = (
     "vard_force_amplitude_n",
     "vard_frequency_hz",
     "hertz_stiffness_n_m1_5",
+    "station_clearance_m",
     "formation_axial_stiffness_n_m",
 )
 
@@ -133,12 +133,12 @@ def build_equations(
         "lateral_gravity_load",
         *STATIC_NAMES,
     ]
-    n_st = len(layout.stations)
+    n_st = layout.station_count
     shapes = {k: reduced_shapes[k] for k in names}
     shapes.update({k: reduced_shapes[v][::-1] for k, v in TRANSPOSED.items()})
     names += list(TRANSPOSED)
     shapes.update({k: (1, 1) for k in OPERATION_NAMES})
-    shapes["hertz_stiffness_n_m1_5"] = (n_st, 1)
+    shapes["hertz_stiffness_n_m1_5"] = shapes["station_clearance_m"] = (n_st, 1)
     names += list(OPERATION_NAMES)
     d = {k: SYM.sym(k, *shapes[k]) for k in names}
     data = ca.vertcat(*[ca.vec(d[k]) for k in names])
@@ -171,7 +171,7 @@ def build_equations(
         + ca.sum1((stretch * foreshortening + foreshortening**2 / 2) / d["span_compliance"])
         - ca.dot(d["lateral_gravity_load"], b)
     )
-    clearance = np.array([st.clearance_m for st in layout.stations])
+    clearance = d["station_clearance_m"]
     span_sum_dm = ca.sparsify(ca.DM(span_sum))
     axial_force, lateral_force = _forces(d, span_sum_dm, clearance, q, qd, t, na, nl, True)
     acceleration = ca.vertcat(
@@ -196,8 +196,7 @@ def build_equations(
         data_shapes=tuple(shapes[k] for k in names),
         axial_count=na,
         lateral_count=nl,
-        station_span=np.array([st.span for st in layout.stations]),
-        clearance_m=clearance,
+        station_span=layout.station_span,
         dae=dae,
         energy=ca.Function(
             "energy", [q, qd, data], [kinetic + potential], ["q", "qd", "data"], ["e"]
@@ -213,7 +212,7 @@ def build_equations(
     )
 
 
-def _forces(d: dict, span_sum, clearance: np.ndarray, q, qd, t, na: int, nl: int, excited: bool):
+def _forces(d: dict, span_sum, clearance, q, qd, t, na: int, nl: int, excited: bool):
     """f = -dV/dq - dD/dq_t + Q: the generalized forces of MODEL.md written out, not
     differentiated; axial (na) and lateral (nl x 2, the planes as columns).
 
@@ -221,7 +220,7 @@ def _forces(d: dict, span_sum, clearance: np.ndarray, q, qd, t, na: int, nl: int
     share every matrix, so they are carried as one n x 2 block B = [b c]; the shape
     matrices come in the data also transposed, so no matrix is transposed at run time.
     `span_sum` (spans x points, sparse) sums a span's quadrature points; `clearance` is
-    every station's radial clearance, m. `excited=False` leaves out the VARD force and the
+    every station's radial clearance, m (data). `excited=False` leaves out the VARD force and the
     rotating mass eccentricity (the static state's forces, with qd = 0).
     """
     a, ad = q[:na], qd[:na]
@@ -273,7 +272,7 @@ def _span_forces(d: dict, span_sum, a, lat):
     return (stretch + foreshortening) / d["span_compliance"], slopes, foreshortening
 
 
-def _station_wall_forces(d: dict, station, clearance: np.ndarray):
+def _station_wall_forces(d: dict, station, clearance):
     """The wall's Hertz force on the string at every station (stations x 2, v and w, N,
     toward the axis) from the stations' displacements (stations x 2, m)."""
     radius = radial_displacement(station[:, 0], station[:, 1], ca.sqrt)
@@ -283,7 +282,7 @@ def _station_wall_forces(d: dict, station, clearance: np.ndarray):
     return ca.repmat(contact / radius, 1, 2) * station
 
 
-def _support_reactions(d: dict, data, span_sum, clearance: np.ndarray, q, na: int, nl: int):
+def _support_reactions(d: dict, data, span_sum, clearance, q, na: int, nl: int):
     """(q, data) -> side force (N) at the bit and every stabilizer, and the bit tilt (rad).
 
     The reaction of support i on the string is the static equilibrium residual in the

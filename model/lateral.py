@@ -75,6 +75,12 @@ def local_shapes_at(geometry, span: int, component: int, fraction: float, bubble
     return (*_shape_function(bubbles)(xi, b - a), xi)
 
 
+def span_shapes_at(geometry, span: int, xi, bubbles: int):
+    """A span's local function values, slopes, curvatures at span fraction xi; and xi."""
+    _, _, supports = geometry
+    return (*_shape_function(bubbles)(xi, supports[span + 1] - supports[span]), xi)
+
+
 def span_geometry(layout: Layout, lengths):
     """Lengths, component boundaries and support heights (symbolic), computed once."""
     return lengths, boundaries(lengths), support_heights(layout, lengths)

@@ -114,6 +114,7 @@ class Layout:
     vard_tool: int | None
     spans: tuple[tuple[Segment, ...], ...]
     stations: tuple[Station, ...]
+    window_stations: int  # per span, placed about its static wall contact (model.windows)
     axial_elements: tuple[AxialElement, ...]
     axial_dofs: int
     shock_sub_dofs: tuple[int, int] | None  # (lower, upper) dof of the series spring
@@ -121,6 +122,18 @@ class Layout:
     @property
     def span_count(self) -> int:
         return len(self.spans)
+
+    @property
+    def station_count(self) -> int:
+        """The regular stations, then every span's window stations."""
+        return len(self.stations) + self.span_count * self.window_stations
+
+    @property
+    def station_span(self) -> np.ndarray:
+        """The span of every station (regular, then window)."""
+        regular = np.array([st.span for st in self.stations], dtype=int)
+        windows = np.repeat(np.arange(self.span_count), self.window_stations)
+        return np.concatenate([regular, windows])
 
 
 def boundaries(lengths):
@@ -134,6 +147,12 @@ def boundaries(lengths):
 def height(lengths, bounds, component: int, fraction: float):
     """Height above the bit of a (component, fraction) point, m."""
     return bounds[component] + fraction * lengths[component]
+
+
+def component_at(lengths, s: float) -> int:
+    """Index of the component holding height s (m; [s0, s1), the top one's top included)."""
+    tops = np.cumsum(np.asarray(lengths, dtype=float))
+    return int(min(np.searchsorted(tops, s, side="right"), len(tops) - 1))
 
 
 def support_heights(layout: Layout, lengths):
@@ -257,6 +276,7 @@ def build_layout(case) -> Layout:
         vard_tool=vard,
         spans=spans,
         stations=stations,
+        window_stations=case.contact_window_stations,
         axial_elements=elements,
         axial_dofs=ndof,
         shock_sub_dofs=shock_dofs,

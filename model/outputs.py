@@ -22,15 +22,30 @@ def _frequencies_hz(k: np.ndarray, m: np.ndarray) -> list[float]:
     return [float(np.sign(x) * np.sqrt(abs(x)) / (2 * np.pi)) for x in np.sort(lam)]
 
 
+def lateral_stiffness(k, na: int, solve=np.linalg.solve):
+    """The lateral block of the stiffness k of the model linearized about its static state,
+    the na axial coordinates condensed statically: K_ll - K_la K_aa^-1 K_al (numpy, or
+    CasADi with solve=casadi.solve).
+
+    About a sagged span a lateral motion stretches it (the nonlinear strain), and the axial
+    coordinates follow: held fixed, they would resist that stretch with the span's own axial
+    stiffness and raise the sag plane's frequencies (by 20 % on the shared case at 10
+    degrees with no wall contact; condensed, the two planes agree to 0.05 %, as the FE
+    model's with its axial bar condensed do). In a vertical well K_la = 0 exactly."""
+    return k[na:, na:] - k[na:, :na] @ solve(k[:na, :na], k[:na, na:])
+
+
 def natural_frequencies(
     eq: Equations, data: np.ndarray, q_static: np.ndarray
 ) -> NaturalFrequencies:
     """Eigenfrequencies of the model linearized about the static state q_static (Hz): a
-    station resting on the wall adds its Hertz tangent stiffness."""
+    station resting on the wall adds its Hertz tangent stiffness; the lateral ones with the
+    axial coordinates condensed (`lateral_stiffness`), the axial ones with the lateral held
+    (no axial stiffness depends on them)."""
     lin = eq.linear(q=q_static, data=data)
     k, m = lin["stiffness"].full(), lin["mass"].full()
     na = eq.axial_count
-    lateral = _frequencies_hz(k[na:, na:], m[na:, na:])
+    lateral = _frequencies_hz(lateral_stiffness(k, na), m[na:, na:])
     return NaturalFrequencies(
         axial=_frequencies_hz(k[:na, :na], m[:na, :na]),
         lateral=lateral,
@@ -84,13 +99,15 @@ def spectral_peaks(eq: Equations, time_s: np.ndarray, q: np.ndarray, start_s: fl
     return {k: [_peaks(q[w, i], dt) for i in r] for k, r in cols.items()}
 
 
-def observe(eq: Equations, q: np.ndarray, reduced: dict, hertz: np.ndarray) -> dict:
-    """Bit displacement (samples), station radius and contact force (stations x samples)."""
+def observe(eq: Equations, q: np.ndarray, reduced: dict, hertz, clearance) -> dict:
+    """Bit displacement (samples), station radius and contact force (stations x samples),
+    and every station's clearance (m) (`hertz`, `clearance`: model.parameters.station_contact)."""
     na, nl = eq.axial_count, eq.lateral_count
     shapes = reduced["lateral_station_shapes"]
     radius = radial_displacement(shapes.T @ q[:, na : na + nl].T, shapes.T @ q[:, na + nl :].T)
-    force = hertz_force(radius, eq.clearance_m[:, None], np.asarray(hertz)[:, None])
-    return {"bit": q[:, :na] @ reduced["axial_bit"].ravel(), "radius": radius, "force": force}
+    force = hertz_force(radius, clearance[:, None], hertz[:, None])
+    bit = q[:, :na] @ reduced["axial_bit"].ravel()
+    return {"bit": bit, "radius": radius, "force": force, "clearance": clearance}
 
 
 def span_series(eq: Equations, radius: np.ndarray, force: np.ndarray, spans: int):
@@ -104,18 +121,19 @@ def span_series(eq: Equations, radius: np.ndarray, force: np.ndarray, spans: int
     return r, f
 
 
-def span_clearance(eq: Equations, span: int) -> float | None:
+def span_clearance(eq: Equations, clearance: np.ndarray, span: int) -> float | None:
     """Smallest radial clearance of a span's stations (m); None if it has none."""
-    mine = eq.clearance_m[eq.station_span == span]
+    mine = clearance[eq.station_span == span]
     return float(mine.min()) if mine.size else None
 
 
 def contact_statistics(
-    eq, time_s, radius, force, supports_m, start_s, static_force
+    eq, time_s, obs: dict, supports_m, start_s, static_force
 ) -> list[SpanContact]:
     """Impulse, peak and mean force, contact time fraction, impacts of every span; its
     static (resting) force and vibration severity, the window mean of sum |F - F_static|
-    over its stations (`static_force`: per station, N)."""
+    over its stations (`obs`: `observe`'s; `static_force`: per station, N)."""
+    radius, force = obs["radius"], obs["force"]
     w = analysis_window(time_s, start_s)
     t = time_s[w]
     duration = float(t[-1] - t[0]) if len(t) > 1 else 0.0
@@ -127,7 +145,7 @@ def contact_statistics(
         f = f_span[j, w]
         touching = f > 0
         impulse = float(np.trapezoid(f, t)) if len(t) > 1 else 0.0
-        clearance = span_clearance(eq, j)
+        clearance = span_clearance(eq, obs["clearance"], j)
         mine = eq.station_span == j
         vibration = float(np.trapezoid(change[mine].sum(axis=0), t)) if len(t) > 1 else 0.0
         out.append(

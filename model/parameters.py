@@ -30,7 +30,9 @@ def parameter_sizes(layout: Layout) -> dict[str, int]:
         "rotary_speed_rpm": 1,
         "vard_force_amplitude_n": 1,
         "vard_frequency_hz": 1,
-        "hertz_stiffness_n_m1_5": len(layout.stations),
+        "hertz_stiffness_n_m1_5": layout.station_count,
+        "station_clearance_m": layout.station_count,
+        "window_xi": layout.span_count * layout.window_stations,
         "initial_lateral_displacement_m": 1,
         "inclination_deg": 1,
     }
@@ -70,22 +72,47 @@ def unpack(layout: Layout, vector):
     return out
 
 
-def hertz_stiffness(case, layout: Layout) -> np.ndarray:
-    """k_H = 4/3 E* sqrt(R*) at every contact station, N/m^1.5 (MODEL.md)."""
-    wb = case.wellbore
-    if wb.hertz_stiffness_n_m1_5 is not None:
-        return np.full(len(layout.stations), wb.hertz_stiffness_n_m1_5)
-    out = []
+def section_hertz_stiffness(wellbore, layout: Layout, component: int) -> float:
+    """k_H = 4/3 E* sqrt(R*) of a component against the wall, N/m^1.5 (MODEL.md)."""
+    if wellbore.hertz_stiffness_n_m1_5 is not None:
+        return wellbore.hertz_stiffness_n_m1_5
+    sec = layout.sections[component]
+    inv_e = (1 - STEEL_POISSON**2) / sec.youngs_modulus_pa + (
+        1 - wellbore.formation_poisson_ratio**2
+    ) / wellbore.formation_youngs_modulus_pa
     hole_radius = layout.hole_diameter_m / 2
-    for st in layout.stations:
-        sec = layout.sections[st.component]
-        inv_e = (1 - STEEL_POISSON**2) / sec.youngs_modulus_pa + (
-            1 - wb.formation_poisson_ratio**2
-        ) / wb.formation_youngs_modulus_pa
-        ro = sec.outer_diameter_m / 2
-        r_star = ro * hole_radius / (hole_radius - ro) if hole_radius > ro else 1e6
-        out.append(4 / 3 / inv_e * math.sqrt(r_star))
-    return np.array(out)
+    ro = sec.outer_diameter_m / 2
+    r_star = ro * hole_radius / (hole_radius - ro) if hole_radius > ro else 1e6
+    return 4 / 3 / inv_e * math.sqrt(r_star)
+
+
+def station_values(case, layout: Layout) -> dict[str, np.ndarray]:
+    """Hertz stiffness (N/m^1.5) and clearance (m) of every station, and the window
+    stations' span fractions: the regular stations on, the windows off (k_H = 0, spread
+    evenly over their span, clearance of the span's first station) until
+    `model.windows.placed_parameters` places them."""
+    regular = [
+        section_hertz_stiffness(case.wellbore, layout, st.component) for st in layout.stations
+    ]
+    clearance = [st.clearance_m for st in layout.stations]
+    count = layout.window_stations
+    for j in range(layout.span_count):
+        mine = [st.clearance_m for st in layout.stations if st.span == j]
+        clearance += [mine[0] if mine else 0.0] * count
+    return {
+        "hertz_stiffness_n_m1_5": np.concatenate([regular, np.zeros(layout.span_count * count)]),
+        "station_clearance_m": np.array(clearance),
+        "window_xi": np.tile((np.arange(count) + 0.5) / max(count, 1), layout.span_count),
+    }
+
+
+def station_contact(layout: Layout, p) -> tuple[np.ndarray, np.ndarray]:
+    """Hertz stiffness (N/m^1.5) and radial clearance (m) of every station at p."""
+    values = unpack(layout, p)
+    return (
+        np.asarray(values["hertz_stiffness_n_m1_5"], dtype=float),
+        np.asarray(values["station_clearance_m"], dtype=float),
+    )
 
 
 def case_values(case, layout: Layout) -> dict[str, object]:
@@ -107,7 +134,7 @@ def case_values(case, layout: Layout) -> dict[str, object]:
         "rotary_speed_rpm": op.rotary_speed_rpm,
         "vard_force_amplitude_n": vard.force_amplitude_n if vard else 0.0,
         "vard_frequency_hz": vard.frequency_hz if vard else 0.0,
-        "hertz_stiffness_n_m1_5": hertz_stiffness(case, layout),
+        **station_values(case, layout),
         "initial_lateral_displacement_m": case.initial_lateral_displacement_m,
         "inclination_deg": wb.inclination_deg,
     }

@@ -150,14 +150,28 @@ def _ritz_function(layout: Layout, res: Resolution):
         weights.append(wfrac * lengths[comp])
     station_vals, station_support = [], []
     supports = geometry[2]
-    for st in layout.stations:
-        v, _, _, xi = lateral.local_shapes_at(
-            geometry, st.span, st.component, st.fraction, res.bubbles
+    windows = p_sym["window_xi"]
+    stations = [
+        (
+            st.span,
+            lateral.local_shapes_at(geometry, st.span, st.component, st.fraction, res.bubbles),
         )
-        station_vals.append(lateral.scatter(layout, st.span, res.bubbles, v))
-        bottom, top = lateral.support_functions(xi, supports[st.span + 1] - supports[st.span])
+        for st in layout.stations
+    ] + [
+        (
+            j,
+            lateral.span_shapes_at(
+                geometry, j, windows[j * layout.window_stations + i], res.bubbles
+            ),
+        )
+        for j in range(layout.span_count)
+        for i in range(layout.window_stations)
+    ]
+    for span, (v, _, _, xi) in stations:
+        station_vals.append(lateral.scatter(layout, span, res.bubbles, v))
+        bottom, top = lateral.support_functions(xi, supports[span + 1] - supports[span])
         column = ca.SX.zeros(layout.span_count + 1)
-        column[st.span], column[st.span + 1] = bottom[0], top[0]
+        column[span], column[span + 1] = bottom[0], top[0]
         station_support.append(column)
     _, bit_slope, _, _ = lateral.local_shapes_at(geometry, 0, 0, 0.0, res.bubbles)
     outputs = {

@@ -29,6 +29,7 @@ from pydantic_core import InitErrorDetails, PydanticCustomError
 from model.quantities import Measure, quantity_json_schema
 
 MAX_HARMONIC = 50  # highest rotary harmonic order a resonance check takes
+WINDOW_STATIONS = 32  # default window stations per span in an inclined hole (model.windows)
 
 __all__ = [
     "Bit",
@@ -306,6 +307,18 @@ class Simulation(SchemaModel):
     contact_stations_per_span: int = Field(
         default=24, ge=3, le=200, description="Wall-contact check stations per span (count)."
     )
+    contact_window_stations: int | None = Field(
+        default=None,
+        ge=0,
+        le=200,
+        description=(
+            "Extra wall-contact stations per span, spread over the stretch where it rests on "
+            "the wall in the static state (with one regular spacing either side); the regular "
+            "stations in that window are off (count). Default (null): 0 in a vertical well, "
+            f"{WINDOW_STATIONS} in an inclined hole, where a span lying on the wall over a "
+            "metre needs stations about 0.1 m apart to be held as the wall holds it."
+        ),
+    )
     relative_tolerance: float = Field(
         default=1e-6, gt=0, lt=1e-2, description="Integrator relative tolerance, dimensionless."
     )
@@ -407,6 +420,15 @@ class Case(SchemaModel):
         if seed is not None:
             return seed
         return 0.001 if self.wellbore.inclination_deg == 0 else 0.0
+
+    @property
+    def contact_window_stations(self) -> int:
+        """Window stations per span (`simulation`'s, or by default none in a vertical well
+        and WINDOW_STATIONS in an inclined hole; model.windows)."""
+        count = self.simulation.contact_window_stations
+        if count is not None:
+            return count
+        return 0 if self.wellbore.inclination_deg == 0 else WINDOW_STATIONS
 
     @model_validator(mode="after")
     def _check_string(self) -> Case:

@@ -49,7 +49,7 @@ def full_series(eq, traj, obs, k_rock, station_shapes, spans) -> dict:
         "bit_force_n": (k_rock * obs["bit"].ravel()).tolist(),
         "span_max_radial_displacement_m": r_span.tolist(),
         "span_contact_force_n": f_span.tolist(),
-        "span_clearance_m": [outputs.span_clearance(eq, j) for j in range(spans)],
+        "span_clearance_m": [outputs.span_clearance(eq, obs["clearance"], j) for j in range(spans)],
         "worst_station_orbit_v_m": v.T.tolist(),
         "worst_station_orbit_w_m": w.T.tolist(),
         "generalized_coordinates": {"names": names, "values": traj.q.T.tolist()},
@@ -91,7 +91,7 @@ def report_series(eq, traj, obs, k_rock, station_shapes, station_heights_m, span
         span_docs.append(
             {
                 "span": j,
-                "clearance_m": outputs.span_clearance(eq, j),
+                "clearance_m": outputs.span_clearance(eq, obs["clearance"], j),
                 "worst_station_height_m": None if k is None else float(station_heights_m[k]),
                 "max_radial_displacement_m": _rounded(interval_max(r_span[j])),
                 "contact_force_n": _rounded(interval_max(f_span[j])),

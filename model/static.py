@@ -17,8 +17,8 @@ import scipy.linalg
 
 from model.build import BuiltModel
 from model.contact import hertz_force, radial_displacement
-from model.layout import G, boundaries
-from model.parameters import unpack
+from model.layout import G, boundaries, support_heights
+from model.parameters import station_contact, unpack
 from model.results import SpanStatic, StaticState, SupportForce
 from model.schema import CaseError
 
@@ -139,19 +139,23 @@ def static_state(
 
 
 def station_heights(model: BuiltModel, p: np.ndarray) -> np.ndarray:
-    """Height above the bit (m) of every contact station."""
-    lengths = np.asarray(unpack(model.layout, p)["lengths_m"], dtype=float)
+    """Height above the bit (m) of every contact station (regular, then window)."""
+    lay = model.layout
+    values = unpack(lay, p)
+    lengths = np.asarray(values["lengths_m"], dtype=float)
     bounds = boundaries(lengths)
-    return np.array(
-        [bounds[s.component] + s.fraction * lengths[s.component] for s in model.layout.stations]
-    )
+    supports = np.array(support_heights(lay, lengths), dtype=float)
+    span = lay.station_span[len(lay.stations) :]
+    xi = np.asarray(values["window_xi"], dtype=float)
+    regular = [bounds[s.component] + s.fraction * lengths[s.component] for s in lay.stations]
+    return np.concatenate([regular, supports[span] + xi * (supports[span + 1] - supports[span])])
 
 
-def station_state(model: BuiltModel, q: np.ndarray, reduced: dict, hertz) -> tuple:
+def station_state(model: BuiltModel, p: np.ndarray, q: np.ndarray, reduced: dict) -> tuple:
     """Displacement v (m, toward the high side) and Hertz force (N) at every station."""
     eq = model.equations
     na, nl = eq.axial_count, eq.lateral_count
     shapes = reduced["lateral_station_shapes"]
     v, w = shapes.T @ q[na : na + nl], shapes.T @ q[na + nl :]
-    force = hertz_force(radial_displacement(v, w), eq.clearance_m, np.asarray(hertz))
-    return v, force
+    hertz, clearance = station_contact(model.layout, p)
+    return v, hertz_force(radial_displacement(v, w), clearance, hertz)

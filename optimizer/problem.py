@@ -22,7 +22,7 @@ import casadi as ca
 import numpy as np
 
 from model.build import BuiltModel, built_model
-from model.outputs import distinct_indices
+from model.outputs import distinct_indices, lateral_stiffness
 from model.parameters import unpack
 from model.reduction import Reducer, guess_vector, numeric_eigen, refined_eigenpairs
 from model.static import solve_static
@@ -106,8 +106,8 @@ class StaticGuess(Guess):
         q = solve_static(self.model, data, self.inclination).q
         linear = eq.linear(q=q, data=data)
         na = eq.axial_count
-        k, m = (linear[name].full()[na:, na:] for name in ("stiffness", "mass"))
-        lam, phi = numeric_eigen(k, m, self.count)
+        k = lateral_stiffness(linear["stiffness"].full(), na)
+        lam, phi = numeric_eigen(k, linear["mass"].full()[na:, na:], self.count)
         return [q, guess_vector(lam, phi)]
 
 
@@ -141,8 +141,8 @@ def static_expressions(request, p, p0: np.ndarray, count: int) -> StaticExpressi
     side = eq.supports(q=state, data=data)["side_force_n"][0]
     linear = eq.linear(q=state, data=data)
     na = eq.axial_count
-    k, m = linear["stiffness"][na:, na:], linear["mass"][na:, na:]
-    _, lam = refined_eigenpairs(k, m, lateral_guess, count)
+    k = lateral_stiffness(linear["stiffness"], na, ca.solve)
+    _, lam = refined_eigenpairs(k, linear["mass"][na:, na:], lateral_guess, count)
     return StaticExpressions(side, ca.sqrt(lam) / (2 * np.pi), [eigen, static])
 
 

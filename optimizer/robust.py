@@ -15,8 +15,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from model.build import BuiltModel, case_parameters
+from model.build import BuiltModel
 from model.schema import Case
+from model.windows import placed_case_parameters
 from optimizer.design import design_case
 from optimizer.problem import DesignProblem, build_problem, stacked_problem
 from sweeps.points import draw, point_case
@@ -73,7 +74,7 @@ def sample_problem(
     base = request.case.model_dump()
     problems = []
     for inputs, dx in zip(sample.inputs, sample.offsets, strict=True):
-        p0 = case_parameters(Case.model_validate(point_case(base, inputs)), model)
+        p0 = placed_case_parameters(Case.model_validate(point_case(base, inputs)))
         for v, d in zip(variables, dx, strict=True):
             p0 = p0 + d * v.direction
         problems.append(build_problem(model, request, p0, variables))

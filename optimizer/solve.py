@@ -26,6 +26,7 @@ import numpy as np
 
 from model.build import built_model, case_parameters
 from model.schema import Case
+from model.windows import placed_case_parameters
 from optimizer import feasibility, robust
 from optimizer.design import design_case, design_document, design_variables
 from optimizer.feasibility import FEASIBLE, physical
@@ -193,7 +194,7 @@ def _problems(request, model, variables):
     """The nominal constraints, those the search keeps (every sample's, for a robust design
     that asks so), the case documents a design is simulated as, and the statistic."""
     case = request.case
-    nominal = build_problem(model, request, case_parameters(case, model), variables)
+    nominal = build_problem(model, request, placed_case_parameters(case), variables)
     u = request.uncertainty
     if u is None:
         return (

@@ -94,8 +94,8 @@ def test_static_state_in_an_inclined_hole_against_fe(name, degrees):
 
 TILT_SHORT = pytest.mark.xfail(
     strict=True,
-    reason="measured: the five-span 17-1/2 in BHA's bit tilt is 2.1 % off the FE's at the "
-    "default 16 lateral modes (-6.42e-4 against -6.56e-4 rad), 1.2 % at 32: the truncation "
+    reason="measured: the five-span 17-1/2 in BHA's bit tilt is 2.2 % off the FE's at the "
+    "default 16 lateral modes (-6.41e-4 against -6.56e-4 rad), 1.2 % at 32: the truncation "
     "of the static state to the modes, which the gravity correction mode halved (3.8 % "
     "without it)",
 )
@@ -115,15 +115,38 @@ def test_bit_tilt_in_an_inclined_hole_within_2_percent_of_fe(name, degrees):
     assert ours.bit_tilt_rad == pytest.approx(theirs["bit_tilt_rad"], rel=0.02)
 
 
-def test_frequencies_about_the_resting_state_against_fe():
-    """The shared case at 30 degrees, torque off (spans 2 and 3 rest on the wall): the
-    lowest four of each plane within 1 % of the FE model's, at 32 lateral modes and 96
-    contact stations per span. (At the defaults, 16 and 24, the high-side plane's are
-    up to 14 % off: see the README, 'Directional wells'.)"""
-    doc = _inclined("vertical-12in-vard", 30.0, lateral_modes=32, contact_stations_per_span=96)
+# A contact 2.4 and 4.6 m long (the shared case at 60 degrees) needs more lateral modes
+# than the default 16 to bend as the wall holds it (README, "Directional wells").
+LONG_CONTACT = {("vertical-12in-vard", 60.0): {"lateral_modes": 32}}
+
+
+@pytest.mark.parametrize(("name", "degrees"), INCLINED)
+def test_frequencies_about_the_resting_state_within_1_percent_of_fe(name, degrees):
+    """Torque off: the lowest four of each plane within 1 % of the FE model's (every node a
+    station), at the default resolution: the regular stations and, where a span rests, its
+    window stations (model.windows)."""
+    doc = _inclined(name, degrees, **LONG_CONTACT.get((name, degrees), {}))
     doc["operation"]["torque_on_bit_n_m"] = 0.0
     ours = np.array(run_modes(parse_case(doc)).natural_frequencies_hz.lateral)
     for plane in ("v", "w"):
         theirs = fe.static_lateral_frequencies(doc, mesh_m=0.1, count=4, plane=plane)
         nearest = [ours[np.abs(ours - f).argmin()] for f in theirs]
         np.testing.assert_allclose(nearest, theirs, rtol=0.01)
+
+
+def test_a_sagging_span_clear_of_the_wall_keeps_its_frequencies():
+    """The shared case at 10 degrees in a hole wide enough that no span touches: the sag
+    plane's frequencies equal the plane across's and the FE model's (P-Delta) to 0.1 %. A
+    lateral motion of a sagged span stretches it and the axial coordinates follow
+    (condensed: model.outputs.lateral_stiffness); held fixed they put the sag plane's
+    lowest 20 % high."""
+    doc = _inclined("vertical-12in-vard", 10.0)
+    doc["wellbore"]["hole_diameter_m"] = 0.5
+    doc["operation"]["torque_on_bit_n_m"] = 0.0
+    result = run_modes(parse_case(doc))
+    assert all(s.resting_wall_force_n == 0 for s in result.static.spans)
+    assert max(s.max_sag_m for s in result.static.spans) > 0.03
+    ours = np.array(result.natural_frequencies_hz.lateral[:8])
+    theirs = fe.static_lateral_frequencies(doc, mesh_m=0.1, count=4, plane="v")
+    np.testing.assert_allclose(ours[0::2], theirs, rtol=1e-3)
+    np.testing.assert_allclose(ours[1::2], theirs, rtol=1e-3)

@@ -2,14 +2,18 @@
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 import pytest
 import scipy.linalg
 
 from model.build import built_model, case_parameters
-from model.examples import example_case
-from model.parameters import pack, unpack
+from model.examples import CASES_DIR, example_case
+from model.parameters import pack, station_contact, unpack
+from model.schema import parse_case
 from model.simulate import initial_state, integrate
+from model.windows import placed_parameters
 
 
 def _model_and_parameters(**overrides):
@@ -52,7 +56,7 @@ def test_energy_is_conserved_without_damping_forcing_or_contact():
         @ reduced["lateral_station_shapes"],
         traj.q[:, eq.axial_count + eq.lateral_count :] @ reduced["lateral_station_shapes"],
     )
-    assert radius.max() < eq.clearance_m.min()
+    assert radius.max() < station_contact(model.layout, p)[1].min()
     assert traj.steps < 150000
 
 
@@ -111,20 +115,27 @@ def test_written_out_forces_are_the_derivatives_of_the_energies():
     """
     import casadi as ca
 
-    model, p = _model_and_parameters(
-        vard_force_amplitude_n=0.0, rotary_speed_rpm=0.0, inclination_deg=30.0
-    )
+    doc = json.loads((CASES_DIR / "vertical-12in-vard.json").read_text())
+    doc["wellbore"]["inclination_deg"] = 30.0  # window stations where spans 2 and 3 rest
+    doc["operation"]["rotary_speed_rpm"] = 0.0
+    for component in doc["string"]:
+        if component["kind"] == "vard_tool":
+            component["force_amplitude_n"] = 0.0
+    case = parse_case(doc)
+    model = built_model(case)
+    p = placed_parameters(case, model, case_parameters(case, model))
     eq = model.equations
     data, reduced = model.data(p)
     na, nl, n = eq.axial_count, eq.lateral_count, eq.coordinate_count
     ode = ca.Function("ode", [eq.dae["x"], eq.dae["p"], eq.dae["t"]], [eq.dae["ode"]])
-    hertz = unpack(model.layout, p)["hertz_stiffness_n_m1_5"]
+    hertz, clearance = station_contact(model.layout, p)
+    assert model.layout.window_stations > 0 and (hertz[len(model.layout.stations) :] > 0).any()
     q = ca.MX.sym("q", n)
     shapes = reduced["lateral_station_shapes"]
     radius = ca.sqrt(
         ca.mtimes(shapes.T, q[na : na + nl]) ** 2 + ca.mtimes(shapes.T, q[na + nl :]) ** 2 + 1e-14
     )
-    delta = ca.fmax(radius - eq.clearance_m, 0)
+    delta = ca.fmax(radius - clearance, 0)
     contact = ca.sum1(0.4 * hertz * delta**2.5)
     potential = eq.energy(q, ca.DM.zeros(n), data) + contact
     force = ca.Function("force", [q], [-ca.gradient(potential, q)])
@@ -137,7 +148,7 @@ def test_written_out_forces_are_the_derivatives_of_the_energies():
         qs = np.concatenate([0.01 * rng.standard_normal(na), scale * rng.standard_normal(2 * nl)])
         qds = rng.standard_normal(n)
         r = np.hypot(shapes.T @ qs[na : na + nl], shapes.T @ qs[na + nl :])
-        assert (r > eq.clearance_m).any() == (scale > 1)
+        assert (r > clearance).any() == (scale > 1)
         acc = ode(np.concatenate([qs, qds]), data, 0.0).full().ravel()[n:]
         expected = force(qs).full().ravel() - damping @ qds
         np.testing.assert_allclose(mass @ acc, expected, rtol=0, atol=1e-9 * np.abs(expected).max())

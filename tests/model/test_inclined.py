@@ -9,9 +9,13 @@ import numpy as np
 import pytest
 
 from model.analysis import run_modes, run_simulation
+from model.build import built_model, case_parameters
 from model.examples import CASES_DIR
 from model.layout import G
+from model.parameters import station_contact
 from model.schema import parse_case
+from model.static import solve_static, station_heights, station_state
+from model.windows import placed_parameters
 
 SHARED = json.loads((CASES_DIR / "vertical-12in-vard.json").read_text())
 
@@ -48,6 +52,37 @@ def test_a_vertical_well_has_a_zero_static_state_but_the_hook_load():
     )
     assert static.hook_load_n == pytest.approx(weight - case.operation.weight_on_bit_n, rel=1e-12)
     assert result.vibration_severity_n == result.contact_severity_n  # F_static = 0
+
+
+@pytest.mark.parametrize("degrees", [10.0, 30.0, 60.0])
+def test_every_resting_stretch_lies_inside_its_window(degrees):
+    """model.windows: a span's window covers its contact with room either side (its first
+    and last window stations carry no force), no regular station inside it is on, a span
+    that does not rest keeps its window off, and the resting force is the regular
+    stations' to 2 % (the wall carries the span's weight either way)."""
+    case = _case(degrees)
+    model = built_model(case)
+    plain = case_parameters(case, model)
+    p = placed_parameters(case, model, plain)
+    data, reduced = model.data(p)
+    _, force = station_state(model, p, solve_static(model, data, degrees).q, reduced)
+    hertz, _ = station_contact(model.layout, p)
+    heights = station_heights(model, p)
+    spans, count = model.layout.station_span, model.layout.window_stations
+    regular = len(model.layout.stations)
+    static = run_modes(case).static
+    for j, span in enumerate(static.spans):
+        window = np.arange(regular + j * count, regular + (j + 1) * count)
+        if span.resting_wall_force_n == 0:
+            assert not hertz[window].any()
+            continue
+        assert force[window[0]] == force[window[-1]] == 0.0 and force[window].sum() > 0
+        low, high = heights[window].min(), heights[window].max()
+        inside = (spans[:regular] == j) & (heights[:regular] > low) & (heights[:regular] < high)
+        assert inside.any() and not hertz[:regular][inside].any()
+    data, reduced = model.data(plain)
+    _, alone = station_state(model, plain, solve_static(model, data, degrees).q, reduced)
+    assert static.resting_wall_force_n == pytest.approx(alone.sum(), rel=0.02)
 
 
 def test_an_unexcited_bha_rests_on_the_low_side_without_vibrating():

@@ -1,11 +1,11 @@
 """The project's transient in an inclined hole against the independent FE transient
-(bench/fe_transient.py; MODEL.md 'Directional wells'): the shared case at 30 degrees, both
-models from their own static state with 24 contact stations per span placed the same way
-(the project's default placement; the bench's ``stations_per_span=24``), FE mesh 0.1 m,
-Newmark 1 ms. The FE model leaves out the axial-lateral coupling (its lateral model is
-linear but for the contact); with no initial displacement (the default in an inclined
-hole) the VARD force changes the project's vibration severity by 0.06 %, so the comparison
-is of like with like."""
+(bench/fe_transient.py; MODEL.md 'Directional wells'): the shared case at 30 degrees, the
+project at its default resolution (24 stations per span and, where a span rests, its 32
+window stations: model.windows) and the FE model with a station at every node of its
+0.1 m mesh, both from their own static state, Newmark 1 ms. The FE model leaves out the
+axial-lateral coupling (its lateral model is linear but for the contact); with no initial
+displacement (the default in an inclined hole) the VARD force changes the project's
+vibration severity by 0.06 %, so the comparison is of like with like."""
 
 from __future__ import annotations
 
@@ -20,20 +20,16 @@ from model.schema import parse_case
 
 SHARED = json.loads((CASES_DIR / "vertical-12in-vard.json").read_text())
 INCLINATION_DEG = 30.0
-STATIONS = 24
+STATIONS = 24  # per span: the FE runs at the project's regular placement
 
 
 def _document(inclination_deg: float = INCLINATION_DEG, unexcited: bool = False, **simulation):
     doc = fet.prepare_case(SHARED, inclination_deg, unexcited)
-    doc["simulation"] = {
-        **doc.get("simulation", {}),
-        "contact_stations_per_span": STATIONS,
-        **simulation,
-    }
+    doc["simulation"] = {**doc.get("simulation", {}), **simulation}
     return doc
 
 
-def _fe(doc: dict, stations: int | None = STATIONS) -> dict:
+def _fe(doc: dict, stations: int | None = None) -> dict:
     """FE transient of the case's duration and window (default: the second half)."""
     return fet.simulate(fet.build(doc, mesh_m=0.1, stations_per_span=stations), dt=1e-3)
 
@@ -60,7 +56,7 @@ def seeded_run():
 def test_the_same_spans_rest_and_stay_on_the_wall(default_run):
     """Spans 2 and 3 rest on the low side in both static states and stay on the wall the
     whole window in both transients (no start off equilibrium); spans 0 and 1 stay clear.
-    Static forces (FE 7667, 10465 N; project 7690, 10466 N) agree to 1 %."""
+    Static forces (FE 7680, 10443 N; project 7694, 10452 N) agree to 1 %."""
     ours, fe = default_run
     resting = [s.resting_wall_force_n > 0 for s in ours.static.spans]
     assert resting == [s["static_force_n"] > 0 for s in fe["spans"]] == [False, False, True, True]
@@ -72,7 +68,7 @@ def test_the_same_spans_rest_and_stay_on_the_wall(default_run):
 
 
 def test_contact_severity_within_15_percent(default_run):
-    """FE 18214 N, project 18237 N (MODEL.md, every node: about 18.4 kN)."""
+    """FE 18205 N, project 18227 N (MODEL.md, every node: about 18.4 kN)."""
     ours, fe = default_run
     assert ours.contact_severity_n == pytest.approx(fe["contact_severity_n"], rel=0.15)
     for mine, theirs in zip(ours.contact, fe["spans"], strict=True):
@@ -81,9 +77,10 @@ def test_contact_severity_within_15_percent(default_run):
 
 def test_vibration_severity_within_15_percent(default_run):
     """Driven by the mass eccentricity (and, in the project only, the VARD force: 0.06 %):
-    FE 767 N, project 797 N, span by span too. The FE figure is converged in the time step
-    (0.5 ms: same to 0.1 N); it grows with the station count (every node: 1152 N), which is
-    why both models use the same stations."""
+    FE 1152 N (span 2 388, span 3 764), project 1098 N (442, 656). The FE figure is
+    converged in the time step (0.5 ms: same to 0.1 N). A sum of |F - F_static| over
+    stations depends on how many share the contact: at 24 stations per span and no windows
+    the project gave 797 N and the FE model at the same 24 stations 767 N."""
     ours, fe = default_run
     assert ours.vibration_severity_n == pytest.approx(fe["vibration_severity_n"], rel=0.15)
     for mine, theirs in zip(ours.contact, fe["spans"], strict=True):
@@ -94,10 +91,10 @@ def test_vibration_severity_within_15_percent(default_run):
 
 def test_a_seed_lifts_resting_spans_off_the_wall(default_run, seeded_run):
     """Why an inclined hole has no seed by default. Without it the resting spans roll on
-    the wall (peak force within 10 % of the static force in both models: span 2 8381 /
-    7690 N, FE 8358 / 7666 N). An explicit 1 mm initial displacement lifts span 2 (static
-    penetration under 0.07 mm) off the wall in both and drops it: peaks of three to four
-    times the static force (project 30.6 kN, FE 23.4 kN), ringing down at the mud's
+    the wall (peak force within 10 % of the static force in both models: span 2 8346 /
+    7694 N, FE 8324 / 7680 N). An explicit 1 mm initial displacement lifts span 2 (static
+    penetration under 0.07 mm) off the wall in both and drops it: peaks of about five
+    times the static force (project 40.3 kN, FE 37.3 kN), ringing down at the mud's
     c/(2 m_lat) = 0.19 /s (time constant 5.3 s, the window's scale). The vibration severity
     then measures that ring-down and converges in neither model (README, "Directional
     wells"); both still agree on which spans rest and on the contact severity."""

@@ -9,8 +9,9 @@ import numpy as np
 import pytest
 
 from model.analysis import run_modes, run_simulation
-from model.build import built_model, case_parameters
+from model.build import built_model
 from model.schema import Case
+from model.windows import placed_case_parameters
 from optimizer.design import design_variables
 from optimizer.problem import build_problem
 from optimizer.request import OptimizeRequest
@@ -37,7 +38,7 @@ def _request(duration_s: float = 2.0, **sections) -> dict:
 def problem():
     req = OptimizeRequest.model_validate(_request())
     model = built_model(design_model_case(req))
-    p0 = case_parameters(req.case, model)
+    p0 = placed_case_parameters(req.case)
     variables = design_variables(req, model, p0)
     return req, variables, build_problem(model, req, p0, variables)
 
@@ -76,8 +77,12 @@ def test_the_constraints_are_the_simulated_static_state(problem):
 def test_a_design_that_holds_angle_and_vibrates_less():
     """At 30 degrees the shared BHA drops angle (bit side force -3.5 kN); asked to hold
     (|F_bit| <= 500 N) the optimizer moves stabilizer 1 up and lowers the vibration
-    severity; its case re-simulates to the reported figures."""
-    req = OptimizeRequest.model_validate(_request(2.0, options={"starts": 3, "max_evaluations": 5}))
+    severity; its case re-simulates to the reported figures. 6 s (window 3-6 s): the
+    forced response's start rings down at the mud's rate (time constant 5.3 s), and in a
+    2 s run the window measures that (baseline 2471 N, hold designs 2720-2750 N); at 6 s
+    the baseline is 1861 N and the design 1379 N."""
+    options = {"starts": 3, "max_evaluations": 5}
+    req = OptimizeRequest.model_validate(_request(6.0, options=options))
     result = optimize(req)
     assert result.status in ("optimal", "max_evaluations"), result.message
     assert result.objective["quantity"] == "vibration_severity_n"

@@ -23,6 +23,10 @@ class Simulation:
             Default: 1e-06.
         axial_modes (int | Unset): Number of axial assumed modes (count). Default: 8.
         contact_stations_per_span (int | Unset): Wall-contact check stations per span (count). Default: 24.
+        contact_window_stations (int | None | Unset): Extra wall-contact stations per span, spread over the stretch
+            where it rests on the wall in the static state (with one regular spacing either side); the regular stations in
+            that window are off (count). Default (null): 0 in a vertical well, 32 in an inclined hole, where a span lying on
+            the wall over a metre needs stations about 0.1 m apart to be held as the wall holds it.
         duration_s (float | Quantity | str | Unset): Simulated time, s (at most 3600). Default: 10.0.
         initial_lateral_displacement_m (float | None | Quantity | str | Unset): Initial displacement of each span's
             first lateral mode (v plane), m. Default (null): 0.001 in a vertical well, 0 in an inclined hole (there the sag
@@ -41,6 +45,7 @@ class Simulation:
     absolute_tolerance: float | Unset = 1e-06
     axial_modes: int | Unset = 8
     contact_stations_per_span: int | Unset = 24
+    contact_window_stations: int | None | Unset = UNSET
     duration_s: float | Quantity | str | Unset = 10.0
     initial_lateral_displacement_m: float | None | Quantity | str | Unset = UNSET
     lateral_modes: int | Unset = 16
@@ -57,6 +62,12 @@ class Simulation:
         axial_modes = self.axial_modes
 
         contact_stations_per_span = self.contact_stations_per_span
+
+        contact_window_stations: int | None | Unset
+        if isinstance(self.contact_window_stations, Unset):
+            contact_window_stations = UNSET
+        else:
+            contact_window_stations = self.contact_window_stations
 
         duration_s: dict[str, Any] | float | str | Unset
         if isinstance(self.duration_s, Unset):
@@ -105,6 +116,8 @@ class Simulation:
             field_dict["axial_modes"] = axial_modes
         if contact_stations_per_span is not UNSET:
             field_dict["contact_stations_per_span"] = contact_stations_per_span
+        if contact_window_stations is not UNSET:
+            field_dict["contact_window_stations"] = contact_window_stations
         if duration_s is not UNSET:
             field_dict["duration_s"] = duration_s
         if initial_lateral_displacement_m is not UNSET:
@@ -132,6 +145,15 @@ class Simulation:
         axial_modes = d.pop("axial_modes", UNSET)
 
         contact_stations_per_span = d.pop("contact_stations_per_span", UNSET)
+
+        def _parse_contact_window_stations(data: object) -> int | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(int | None | Unset, data)
+
+        contact_window_stations = _parse_contact_window_stations(d.pop("contact_window_stations", UNSET))
 
         def _parse_duration_s(data: object) -> float | Quantity | str | Unset:
             if isinstance(data, Unset):
@@ -209,6 +231,7 @@ class Simulation:
             absolute_tolerance=absolute_tolerance,
             axial_modes=axial_modes,
             contact_stations_per_span=contact_stations_per_span,
+            contact_window_stations=contact_window_stations,
             duration_s=duration_s,
             initial_lateral_displacement_m=initial_lateral_displacement_m,
             lateral_modes=lateral_modes,

@@ -1,0 +1,79 @@
+"""Contact windows: stations placed where a span rests on the wall in an inclined hole.
+
+MODEL.md checks contact at stations along every span, enough that the span's largest
+deflection is seen. A span resting on the low side is held by the wall over a stretch
+(0.6-1 m on the shared case at 30 degrees) that 24 stations per span (1.2 m apart on its
+long spans) see as one point: a pin where the wall clamps, which puts the frequencies
+about the resting state up to 11 % off and the vibration severity 30 % low. Each span
+has `Layout.window_stations` more stations whose span fractions are parameters: after a
+static solve with the regular stations alone, they are spread evenly over the stretch
+between the regular stations either side of the resting ones, and the regular stations
+there are switched off (k_H = 0), so every point of the span is seen once. A span that
+does not rest keeps its window off. The static state, the transient and the frequencies
+then all use the same stations.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from model.build import BuiltModel, built_model, case_parameters
+from model.layout import component_at, support_heights
+from model.parameters import section_hertz_stiffness, unpack
+from model.static import solve_static, station_heights, station_state
+
+
+def placed_parameters(case, model: BuiltModel, p: np.ndarray) -> np.ndarray:
+    """p with every resting span's window placed about its static contact (a copy; p as
+    it is when the layout has no window stations or no span rests)."""
+    lay = model.layout
+    if lay.window_stations == 0:
+        return p
+    data, reduced = model.data(p)
+    equilibrium = solve_static(model, data, case.wellbore.inclination_deg)
+    _, force = station_state(model, p, equilibrium.q, reduced)
+    heights = station_heights(model, p)
+    out = p.copy()
+    values = unpack(lay, out)  # views into out
+    hertz, clearance, xi = (
+        values[k] for k in ("hertz_stiffness_n_m1_5", "station_clearance_m", "window_xi")
+    )
+    lengths = np.asarray(values["lengths_m"], dtype=float)
+    supports = np.array(support_heights(lay, lengths), dtype=float)
+    count, regular = lay.window_stations, len(lay.stations)
+    for j in range(lay.span_count):
+        mine = np.flatnonzero(lay.station_span[:regular] == j)
+        resting = mine[force[mine] > 0]
+        if resting.size == 0:
+            continue
+        low, high = _window(heights[mine], heights[resting], supports[j], supports[j + 1])
+        hertz[mine[(heights[mine] >= low) & (heights[mine] <= high)]] = 0.0
+        at = low + (high - low) * (np.arange(count) + 0.5) / count
+        components = [component_at(lengths, s) for s in at]
+        window = slice(regular + j * count, regular + (j + 1) * count)
+        hertz[window] = [
+            0.0
+            if lay.sections[c].kind in ("bit", "stabilizer")
+            else section_hertz_stiffness(case.wellbore, lay, c)
+            for c in components
+        ]
+        clearance[window] = [
+            (lay.hole_diameter_m - lay.sections[c].outer_diameter_m) / 2 for c in components
+        ]
+        xi[j * count : (j + 1) * count] = (at - supports[j]) / (supports[j + 1] - supports[j])
+    return out
+
+
+def _window(span_stations, resting, bottom: float, top: float) -> tuple[float, float]:
+    """The stretch (m) from the regular station below the lowest resting one to the one
+    above the highest (the span's supports where there is none)."""
+    below = span_stations[span_stations < resting.min()]
+    above = span_stations[span_stations > resting.max()]
+    return (below.max() if below.size else bottom, above.min() if above.size else top)
+
+
+def placed_case_parameters(case) -> np.ndarray:
+    """The parameters of a case with its windows placed by the case's own model (the same
+    parameter layout as any model of the structure at another mode count)."""
+    model = built_model(case)
+    return placed_parameters(case, model, case_parameters(case, model))
