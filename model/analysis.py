@@ -23,7 +23,7 @@ from model.static import (
     station_heights,
     station_state,
 )
-from model.windows import placed_parameters
+from model.windows import place_windows
 
 
 def check_buckling(case, model: BuiltModel | None = None, p=None) -> float:
@@ -63,10 +63,10 @@ def _prepare(case) -> _Prepared:
     built = time.perf_counter()
     p = case_parameters(case, model)
     critical = check_buckling(case, model, p)
-    p = placed_parameters(case, model, p)
+    p, resting = place_windows(case, model, p)
     data, reduced = model.data(p)
     reduced_at = time.perf_counter()
-    equilibrium = solve_static(model, data, case.wellbore.inclination_deg)
+    equilibrium = solve_static(model, data, case.wellbore.inclination_deg, resting)
     stats = {
         "build_s": built - start,
         "reduce_s": reduced_at - built,

@@ -105,7 +105,9 @@ def observe(eq: Equations, q: np.ndarray, reduced: dict, hertz, clearance) -> di
     na, nl = eq.axial_count, eq.lateral_count
     shapes = reduced["lateral_station_shapes"]
     radius = radial_displacement(shapes.T @ q[:, na : na + nl].T, shapes.T @ q[:, na + nl :].T)
-    force = hertz_force(radius, clearance[:, None], hertz[:, None])
+    force = np.zeros_like(radius)
+    rows, cols = np.nonzero(radius > clearance[:, None])  # the stations in contact
+    force[rows, cols] = hertz_force(radius[rows, cols], clearance[rows], hertz[rows])
     bit = q[:, :na] @ reduced["axial_bit"].ravel()
     return {"bit": bit, "radius": radius, "force": force, "clearance": clearance}
 

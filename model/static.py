@@ -39,9 +39,11 @@ class Equilibrium:
     iterations: int
 
 
-def solve_static(model: BuiltModel, data: np.ndarray, inclination_deg: float) -> Equilibrium:
-    """The static equilibrium q of the reduced model for packed data; StaticStateError if
-    Newton's method does not converge.
+def solve_static(
+    model: BuiltModel, data: np.ndarray, inclination_deg: float, start: np.ndarray | None = None
+) -> Equilibrium:
+    """The static equilibrium q of the reduced model for packed data, from q = 0 or from
+    `start` (a nearby state); StaticStateError if Newton's method does not converge.
 
     Damped Newton with Deuflhard's natural monotonicity test: a step length is accepted
     when the simplified Newton step at the trial point (the same Jacobian) is shorter than
@@ -55,6 +57,10 @@ def solve_static(model: BuiltModel, data: np.ndarray, inclination_deg: float) ->
     scale = float(np.linalg.norm(force))  # at q = 0 the residual is the gravity load
     if scale == 0.0:
         return Equilibrium(q, 0)
+    if start is not None:
+        q, force = start.copy(), _residual(eq, start, data)
+        if np.linalg.norm(force) <= RESIDUAL_TOLERANCE * scale:
+            return Equilibrium(q, 0)
     for iteration in range(1, MAX_ITERATIONS + 1):
         lu = scipy.linalg.lu_factor(eq.static_jacobian(q=q, data=data)["j"].full())
         step = scipy.linalg.lu_solve(lu, -force)

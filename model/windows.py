@@ -26,9 +26,15 @@ from model.static import solve_static, station_heights, station_state
 def placed_parameters(case, model: BuiltModel, p: np.ndarray) -> np.ndarray:
     """p with every resting span's window placed about its static contact (a copy; p as
     it is when the layout has no window stations or no span rests)."""
+    return place_windows(case, model, p)[0]
+
+
+def place_windows(case, model: BuiltModel, p: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:
+    """`placed_parameters`, and the static state of the regular stations alone (the start
+    of the static solve with the windows; None without windows)."""
     lay = model.layout
     if lay.window_stations == 0:
-        return p
+        return p, None
     data, reduced = model.data(p)
     equilibrium = solve_static(model, data, case.wellbore.inclination_deg)
     _, force = station_state(model, p, equilibrium.q, reduced)
@@ -61,7 +67,7 @@ def placed_parameters(case, model: BuiltModel, p: np.ndarray) -> np.ndarray:
             (lay.hole_diameter_m - lay.sections[c].outer_diameter_m) / 2 for c in components
         ]
         xi[j * count : (j + 1) * count] = (at - supports[j]) / (supports[j + 1] - supports[j])
-    return out
+    return out, equilibrium.q
 
 
 def _window(span_stations, resting, bottom: float, top: float) -> tuple[float, float]:

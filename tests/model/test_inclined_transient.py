@@ -93,8 +93,8 @@ def test_a_seed_lifts_resting_spans_off_the_wall(default_run, seeded_run):
     """Why an inclined hole has no seed by default. Without it the resting spans roll on
     the wall (peak force within 10 % of the static force in both models: span 2 8346 /
     7694 N, FE 8324 / 7680 N). An explicit 1 mm initial displacement lifts span 2 (static
-    penetration under 0.07 mm) off the wall in both and drops it: peaks of about five
-    times the static force (project 40.3 kN, FE 37.3 kN), ringing down at the mud's
+    penetration under 0.07 mm) off the wall in both and drops it: peaks of five to seven
+    times the static force (project 56.9 kN, FE 37.3 kN), ringing down at the mud's
     c/(2 m_lat) = 0.19 /s (time constant 5.3 s, the window's scale). The vibration severity
     then measures that ring-down and converges in neither model (README, "Directional
     wells"); both still agree on which spans rest and on the contact severity."""
