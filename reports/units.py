@@ -48,6 +48,10 @@ FIELDS: dict[str, Quantity] = {
     "axial_modes": Quantity("axial modes"),
     "lateral_modes": Quantity("lateral modes per plane"),
     "contact_stations_per_span": Quantity("contact stations per span"),
+    "contact_window_stations": Quantity(
+        "contact window stations per span",
+        none="default (none in a vertical well, 32 in an inclined hole)",
+    ),
     "relative_tolerance": Quantity("integrator relative tolerance"),
     "absolute_tolerance": Quantity("integrator absolute tolerance"),
     "max_steps_per_sample": Quantity("integrator steps allowed per sample"),
