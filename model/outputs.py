@@ -8,6 +8,7 @@ import scipy.linalg
 
 from model.contact import hertz_force, radial_displacement
 from model.equations import Equations
+from model.margins import margin_pairs
 from model.results import (
     BitForce,
     NaturalFrequencies,
@@ -210,23 +211,29 @@ def distinct_indices(frequencies, tolerance: float = 1e-6) -> list[int]:
 
 
 def resonance(frequencies: NaturalFrequencies, settings, rpm: float, vard_hz: float | None):
-    """Every resonance margin of MODEL.md and the binding (smallest) one."""
+    """Every resonance margin of MODEL.md (model.margins) and the binding (smallest) one."""
     req = settings.margin
-    rotary = [(f"rotary x{k}", k * rpm / 60) for k in settings.rotary_harmonics]
-    axial_exc = ([("vard", vard_hz)] if vard_hz else []) + rotary
+    natural = {
+        "axial": frequencies.axial[: settings.modes],
+        "lateral": frequencies.lateral_per_mode[: settings.modes],
+    }
+    pairs = margin_pairs(
+        len(natural["axial"]), len(natural["lateral"]), settings.rotary_harmonics, bool(vard_hz)
+    )
     margins = []
-
-    def add(mode, fn, name, fe, ref):
-        m = abs(fn - fe) / ref
-        margins.append(ResonanceMargin(mode, fn, name, fe, m, req, bool(m >= req)))
-
-    for i, fn in enumerate(frequencies.axial[: settings.modes]):
-        for name, fe in axial_exc:
-            add(f"axial {i + 1}", fn, name, fe, fn)
-    for i, fn in enumerate(frequencies.lateral_per_mode[: settings.modes]):
-        for name, fe in rotary:
-            add(f"lateral {i + 1}", fn, name, fe, fn)
-        if vard_hz:  # principal parametric resonance: f_V near twice a lateral frequency
-            add(f"lateral {i + 1}", fn, "vard vs 2 x lateral", vard_hz, 2 * fn)
+    for pair in pairs:
+        fn = natural[pair.family][pair.mode - 1]
+        m = abs(pair.gap(fn, rpm, vard_hz))
+        margins.append(
+            ResonanceMargin(
+                pair.mode_label,
+                fn,
+                pair.excitation_label,
+                pair.excitation_hz(rpm, vard_hz),
+                m,
+                req,
+                bool(m >= req),
+            )
+        )
     binding = min(margins, key=lambda m: m.margin) if margins else None
     return ResonanceCheck(req, all(m.satisfied for m in margins), binding, margins)

@@ -22,6 +22,7 @@ import casadi as ca
 import numpy as np
 
 from model.build import BuiltModel, built_model
+from model.margins import MarginPair, margin_pairs
 from model.outputs import distinct_indices, lateral_stiffness
 from model.parameters import unpack
 from model.reduction import Reducer, guess_vector, numeric_eigen, refined_eigenpairs
@@ -148,17 +149,20 @@ def static_expressions(request, p, p0: np.ndarray, count: int) -> StaticExpressi
 
 @dataclass(frozen=True)
 class Margin:
-    """A resonance margin: natural frequency index into `frequencies`, excitation, factor."""
+    """A resonance margin (model.margins) and where its natural frequency stands in the
+    `frequencies` output (axial first; a stacked problem's samples one after the other)."""
 
-    label: str
+    pair: MarginPair
     natural: int
-    excitation: str  # "vard" or "rotary xk"
-    factor: float  # 2 for the parametric margin (f_V against twice a lateral frequency)
+
+    @property
+    def label(self) -> str:
+        return self.pair.mode_label
 
     @property
     def against(self) -> str:
-        """What the natural frequency is held away from, as the result names it."""
-        return self.excitation if self.factor == 1 else f"{self.excitation} (2 f_n)"
+        """What the natural frequency is held away from, as the results name it."""
+        return self.pair.excitation_label
 
 
 @dataclass
@@ -181,20 +185,6 @@ def _frequencies(reduced: dict, modes: int, axial_eigen: int):
     ax = ca.sqrt(ca.diag(reduced["axial_stiffness"])[: min(modes, axial_eigen)]) / (2 * np.pi)
     lat = ca.sqrt(ca.diag(reduced["lateral_stiffness"])[:modes]) / (2 * np.pi)
     return ax, lat
-
-
-def _margins(ax_count: int, lat_count: int, harmonics, has_vard: bool) -> list[Margin]:
-    rotary = [f"rotary x{k}" for k in harmonics]
-    out = []
-    for i in range(ax_count):
-        for e in (["vard"] if has_vard else []) + rotary:
-            out.append(Margin(f"axial {i + 1}", i, e, 1.0))
-    for j in range(lat_count):
-        for e in rotary:
-            out.append(Margin(f"lateral {j + 1}", ax_count + j, e, 1.0))
-        if has_vard:
-            out.append(Margin(f"lateral {j + 1}", ax_count + j, "vard", 2.0))
-    return out
 
 
 def bit_amplitude(reduced: dict, values: dict, vard_hz):
@@ -238,14 +228,12 @@ def build_problem(model: BuiltModel, request, p0: np.ndarray, variables) -> Desi
     rpm = float(values["rotary_speed_rpm"][0])
     has_vard = model.layout.vard_tool is not None
     vard = symbolic["vard_frequency_hz"]
-    excitation = {f"rotary x{k}": k * rpm / 60 for k in cons.rotary_harmonics}
-    margins = _margins(ax.shape[0], lat.shape[0], cons.rotary_harmonics, has_vard)
-    gaps = []  # (natural - excitation) / natural, by margin: side * gap >= margin
-    for m in margins:
-        fn = m.factor * freqs[m.natural]
-        fe = vard if m.excitation == "vard" else excitation[m.excitation]
-        gaps.append((fn - fe) / fn)
-    gaps = ca.vertcat(*gaps)
+    margins = [
+        Margin(pair, pair.mode - 1 + (ax.shape[0] if pair.family == "lateral" else 0))
+        for pair in margin_pairs(ax.shape[0], lat.shape[0], cons.rotary_harmonics, has_vard)
+    ]
+    # (factor f_n - f_e) / (factor f_n), by margin: side * gap >= margin
+    gaps = ca.vertcat(*[m.pair.gap(freqs[m.natural], rpm, vard) for m in margins])
     amplitude = bit_amplitude(reduced, symbolic, vard) if has_vard else ca.MX(0)
 
     sides = ca.MX.sym("sides", len(margins))  # +1: natural above its excitation, -1 below
