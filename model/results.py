@@ -92,7 +92,13 @@ class ResonanceMargin(_Document):
     natural_frequency_hz: Annotated[float, _("Its natural frequency, Hz.")]
     excitation: Annotated[str, _("The excitation, e.g. 'rotary x3' or 'vard' (text).")]
     excitation_frequency_hz: Annotated[float, _("The excitation frequency, Hz.")]
-    margin: Annotated[float, _("|f_n - f_e| / f_n (ratio).")]
+    margin: Annotated[
+        float,
+        _(
+            "|f_n - f_e| / f_n (ratio); for 'vard vs 2 x lateral', the principal parametric "
+            "resonance, |2 f_n - f_V| / (2 f_n)."
+        ),
+    ]
     required: Annotated[float, _("The margin required (ratio).")]
     satisfied: Annotated[bool, _("margin >= required.")]
 

@@ -16,7 +16,8 @@ class ResonanceMargin:
     Attributes:
         excitation (str): The excitation, e.g. 'rotary x3' or 'vard' (text).
         excitation_frequency_hz (float): The excitation frequency, Hz.
-        margin (float): |f_n - f_e| / f_n (ratio).
+        margin (float): |f_n - f_e| / f_n (ratio); for 'vard vs 2 x lateral', the principal parametric resonance, |2 f_n
+            - f_V| / (2 f_n).
         mode (str): The mode, e.g. 'lateral 2' (text).
         natural_frequency_hz (float): Its natural frequency, Hz.
         required (float): The margin required (ratio).
