@@ -227,10 +227,11 @@ def build_problem(model: BuiltModel, request, p0: np.ndarray, variables) -> Desi
     freqs = ca.vertcat(ax, lat)
     rpm = float(values["rotary_speed_rpm"][0])
     has_vard = model.layout.vard_tool is not None
+    excites = has_vard and float(values["vard_force_amplitude_n"][0]) > 0  # as the results
     vard = symbolic["vard_frequency_hz"]
     margins = [
         Margin(pair, pair.mode - 1 + (ax.shape[0] if pair.family == "lateral" else 0))
-        for pair in margin_pairs(ax.shape[0], lat.shape[0], cons.rotary_harmonics, has_vard)
+        for pair in margin_pairs(ax.shape[0], lat.shape[0], cons.rotary_harmonics, excites)
     ]
     # (factor f_n - f_e) / (factor f_n), by margin: side * gap >= margin
     gaps = ca.vertcat(*[m.pair.gap(freqs[m.natural], rpm, vard) for m in margins])

@@ -50,14 +50,18 @@ def test_pairs_are_axial_first_in_mode_order():
     ]
 
 
-def test_the_optimizer_holds_the_margins_the_model_reports():
+@pytest.mark.parametrize("vard_force_amplitude_n", [20e3, 0.0])
+def test_the_optimizer_holds_the_margins_the_model_reports(vard_force_amplitude_n):
     """The shared case's baseline: every margin the optimizer constrains is one `bha
-    modes` reports, by the same name, frequency and value."""
+    modes` reports, by the same name, frequency and value; a VARD tool that does not
+    excite (force amplitude 0) has its frequency held from nothing in either."""
     case = short_case()
+    for component in case["string"]:
+        if component["kind"] == "vard_tool":
+            component["force_amplitude_n"] = vard_force_amplitude_n
     variables = {"vard_frequency_hz": {"min": 5, "max": 60}}
-    req = OptimizeRequest.model_validate(
-        request(case, variables, constraints={"resonance_modes": 2, "rotary_harmonics": [1, 2]})
-    )
+    constraints = {"resonance_modes": 2, "rotary_harmonics": [1, 2]}
+    req = OptimizeRequest.model_validate(request(case, variables, constraints=constraints))
     model = built_model(design_model_case(req))
     p0 = case_parameters(req.case, model)
     variables = design_variables(req, model, p0)
@@ -65,11 +69,10 @@ def test_the_optimizer_holds_the_margins_the_model_reports():
     ours = margins_at(problem, np.array([v.baseline for v in variables]), 0.1)
     doc = req.case.model_dump()
     doc["resonance"] = {"margin": 0.1, "modes": 2, "rotary_harmonics": [1, 2]}
-    reported = {
-        (m.mode, m.excitation): m
-        for m in run_modes(type(req.case).model_validate(doc)).resonance.margins
-    }
+    modes = run_modes(type(req.case).model_validate(doc))
+    reported = {(m.mode, m.excitation): m for m in modes.resonance.margins}
     assert {(m["mode"], m["excitation"]) for m in ours} == set(reported)
+    assert any(m["excitation"] == "vard" for m in ours) == (vard_force_amplitude_n > 0)
     for m in ours:
         theirs = reported[(m["mode"], m["excitation"])]
         assert m["natural_frequency_hz"] == pytest.approx(theirs.natural_frequency_hz, rel=1e-5)
