@@ -90,7 +90,7 @@ def station_values(case, layout: Layout) -> dict[str, np.ndarray]:
     """Hertz stiffness (N/m^1.5) and clearance (m) of every station, and the window
     stations' span fractions: the regular stations on, the windows off (k_H = 0, spread
     evenly over their span, clearance of the span's first station) until
-    `model.windows.placed_parameters` places them."""
+    `model.windows.place_windows` places them."""
     regular = [
         section_hertz_stiffness(case.wellbore, layout, st.component) for st in layout.stations
     ]

@@ -23,15 +23,10 @@ from model.parameters import section_hertz_stiffness, unpack
 from model.static import solve_static, station_heights, station_state
 
 
-def placed_parameters(case, model: BuiltModel, p: np.ndarray) -> np.ndarray:
-    """p with every resting span's window placed about its static contact (a copy; p as
-    it is when the layout has no window stations or no span rests)."""
-    return place_windows(case, model, p)[0]
-
-
 def place_windows(case, model: BuiltModel, p: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:
-    """`placed_parameters`, and the static state of the regular stations alone (the start
-    of the static solve with the windows; None without windows)."""
+    """p with every resting span's window placed about its static contact (a copy; p as it
+    is when the layout has no window stations), and the static state of the regular
+    stations alone (the start of the static solve with the windows; None without them)."""
     lay = model.layout
     if lay.window_stations == 0:
         return p, None
@@ -47,8 +42,9 @@ def place_windows(case, model: BuiltModel, p: np.ndarray) -> tuple[np.ndarray, n
     lengths = np.asarray(values["lengths_m"], dtype=float)
     supports = np.array(support_heights(lay, lengths), dtype=float)
     count, regular = lay.window_stations, len(lay.stations)
+    span_of = lay.station_span[:regular]
     for j in range(lay.span_count):
-        mine = np.flatnonzero(lay.station_span[:regular] == j)
+        mine = np.flatnonzero(span_of == j)
         resting = mine[force[mine] > 0]
         if resting.size == 0:
             continue
@@ -82,4 +78,4 @@ def placed_case_parameters(case) -> np.ndarray:
     """The parameters of a case with its windows placed by the case's own model (the same
     parameter layout as any model of the structure at another mode count)."""
     model = built_model(case)
-    return placed_parameters(case, model, case_parameters(case, model))
+    return place_windows(case, model, case_parameters(case, model))[0]

@@ -13,7 +13,7 @@ from model.examples import CASES_DIR, example_case
 from model.parameters import pack, station_contact, unpack
 from model.schema import parse_case
 from model.simulate import initial_state, integrate
-from model.windows import placed_parameters
+from model.windows import place_windows
 
 
 def _model_and_parameters(**overrides):
@@ -123,7 +123,7 @@ def test_written_out_forces_are_the_derivatives_of_the_energies():
             component["force_amplitude_n"] = 0.0
     case = parse_case(doc)
     model = built_model(case)
-    p = placed_parameters(case, model, case_parameters(case, model))
+    p, _ = place_windows(case, model, case_parameters(case, model))
     eq = model.equations
     data, reduced = model.data(p)
     na, nl, n = eq.axial_count, eq.lateral_count, eq.coordinate_count

@@ -15,7 +15,7 @@ from model.layout import G
 from model.parameters import station_contact
 from model.schema import parse_case
 from model.static import solve_static, station_heights, station_state
-from model.windows import placed_parameters
+from model.windows import place_windows
 
 SHARED = json.loads((CASES_DIR / "vertical-12in-vard.json").read_text())
 
@@ -63,7 +63,7 @@ def test_every_resting_stretch_lies_inside_its_window(degrees):
     case = _case(degrees)
     model = built_model(case)
     plain = case_parameters(case, model)
-    p = placed_parameters(case, model, plain)
+    p, _ = place_windows(case, model, plain)
     data, reduced = model.data(p)
     _, force = station_state(model, p, solve_static(model, data, degrees).q, reduced)
     hertz, _ = station_contact(model.layout, p)
