@@ -99,19 +99,21 @@ def compare(path: Path, points: int, pool: LocalPool) -> dict:
     request = OptimizeRequest.model_validate(json.loads(path.read_text()))
     result = optimize(request, executor=pool)
     grid = grid_search(request, points, pool)
-    baseline = result.baseline["contact_severity_n"]
-    optimized = result.optimized["contact_severity_n"]
+    baseline = result.baseline.contact_severity_n
+    optimized = result.optimized.contact_severity_n
     best = grid["best"]["severity_n"] if grid["best"] else None
     return {
         "request": path.name,
         "status": result.status,
         "message": result.message,
-        "binding_margin": min(result.margins, key=lambda m: m["margin"], default=None),
+        "binding_margin": min(
+            (m.to_dict() for m in result.margins), key=lambda m: m["margin"], default=None
+        ),
         "baseline_severity_n": baseline,
         "optimized_severity_n": optimized,
-        "design": result.design,
+        "design": result.design.to_dict(),
         "optimizer_wall_time_s": result.wall_time_s,
-        "work": result.work,
+        "work": result.work.to_dict(),
         "grid": grid,
         "ratio": None if not best else optimized / best,
         "within_tolerance": best is None or optimized <= best * (1 + TOLERANCE) + 1e-9,

@@ -66,9 +66,9 @@ def main() -> None:
     if args.optimize:
         result = optimize(request)
         print(
-            f"optimizer: {result.status}, {result.work['simulations']} simulations, "
+            f"optimizer: {result.status}, {result.work.simulations} simulations, "
             f"{result.wall_time_s:.0f} s, design {result.design}, "
-            f"vibration {result.optimized['vibration_severity_n']:.0f} N"
+            f"vibration {result.optimized.vibration_severity_n:.0f} N"
         )
 
 

@@ -29,12 +29,12 @@ def main() -> None:
     print(f"status {result.status} ({result.message}), wall {result.wall_time_s:.1f} s")
     print(f"work {result.work}, IPOPT {result.iterations} iterations")
     print(
-        f"severity baseline {result.baseline['contact_severity_n']:.0f} N -> optimized "
-        f"{result.optimized['contact_severity_n']:.0f} N; objective {result.objective}; "
+        f"severity baseline {result.baseline.contact_severity_n:.0f} N -> optimized "
+        f"{result.optimized.contact_severity_n:.0f} N; objective {result.objective}; "
         f"design {result.design}"
     )
     if result.margins:
-        binding = min(result.margins, key=lambda m: m["margin"])
+        binding = min(result.margins, key=lambda m: m.margin)
         print(f"binding margin of the request {binding}")
 
 

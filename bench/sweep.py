@@ -43,9 +43,9 @@ def main() -> None:
     results = {}
     for name in names:
         if name == "serial":
-            results[name] = run_sweep(request, Serial())
+            results[name] = run_sweep(request, Serial()).to_dict()
         elif name == "pool":
-            results[name] = run_sweep(request, LocalPool(workers=args.workers))
+            results[name] = run_sweep(request, LocalPool(workers=args.workers)).to_dict()
         else:
             from distributed import LocalCluster
 
@@ -55,7 +55,7 @@ def main() -> None:
                 host="127.0.0.1",
                 dashboard_address=None,
             ) as cluster:
-                results[name] = run_sweep(request, DaskCluster(cluster.scheduler_address))
+                results[name] = run_sweep(request, DaskCluster(cluster.scheduler_address)).to_dict()
     points = args.size**2
     base = results.get("serial")
     print(f"{args.size} x {args.size} map of the shared case ({points} simulations of 10 s)")

@@ -12,7 +12,6 @@ from model import outputs, series
 from model.build import BuiltModel, built_model, case_parameters
 from model.layout import boundaries
 from model.parameters import station_contact, unpack
-from model.results import ModeShapes, ModesResult, SimulationResult, StaticState
 from model.schema import CaseError
 from model.simulate import initial_state, integrate
 from model.stability import critical_weight_on_bit
@@ -24,6 +23,7 @@ from model.static import (
     station_state,
 )
 from model.windows import place_windows
+from results.simulation import ModeShapes, ModesResult, SimulationResult, StaticState
 
 
 def check_buckling(case, model: BuiltModel | None = None, p=None) -> float:
@@ -215,11 +215,13 @@ def run_simulation(case, with_series: bool = False, detail: bool = True):
         status="ok" if traj.success else "integration_failed",
         message=traj.message,
         case=case.name,
-        input=case.model_dump(mode="json"),
+        input=case,
         natural_frequencies_hz=freqs,
         critical_weight_on_bit_n=ready.critical_wob_n,
         static=ready.static,
-        mode_shapes=mode_shapes(model, p, reduced) if detail else ModeShapes([], [], [], []),
+        mode_shapes=mode_shapes(model, p, reduced)
+        if detail
+        else ModeShapes(lateral_heights_m=[], lateral=[], axial_heights_m=[], axial=[]),
         **response,
         resonance=outputs.resonance(
             freqs, case.resonance, case.operation.rotary_speed_rpm, vard_hz

@@ -13,6 +13,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from results.simulation import Excitation, ResonanceMargin
+
 
 @dataclass(frozen=True)
 class MarginPair:
@@ -20,19 +22,13 @@ class MarginPair:
 
     family: str  # "axial" or "lateral"
     mode: int  # 1-based, within the family
-    excitation: str  # "vard" or "rotary"
-    harmonic: int | None  # k of a rotary excitation
-    factor: float  # 2 for the parametric margin (f_V against twice a lateral f_n), else 1
+    excitation: str  # "rotary", "vard" or "vard_parametric" (f_V against 2 f_n)
+    harmonic: int | None = None  # k of a rotary excitation
 
     @property
-    def mode_label(self) -> str:
-        return f"{self.family} {self.mode}"
-
-    @property
-    def excitation_label(self) -> str:
-        if self.excitation == "rotary":
-            return f"rotary x{self.harmonic}"
-        return "vard vs 2 x lateral" if self.factor == 2 else "vard"
+    def factor(self) -> float:
+        """2 for the parametric margin (f_V against twice a lateral f_n), else 1."""
+        return 2.0 if self.excitation == "vard_parametric" else 1.0
 
     def excitation_hz(self, rpm, vard_hz):
         """The excitation's frequency, Hz (numbers, or CasADi expressions)."""
@@ -43,17 +39,30 @@ class MarginPair:
         held = self.factor * natural_hz
         return (held - self.excitation_hz(rpm, vard_hz)) / held
 
+    def document(
+        self, natural_hz: float, excitation_hz: float, margin: float, required: float, met: bool
+    ) -> ResonanceMargin:
+        """This pair's margin as the results state it."""
+        return ResonanceMargin(
+            family=self.family,
+            mode=self.mode,
+            natural_frequency_hz=float(natural_hz),
+            excitation=Excitation(kind=self.excitation, harmonic=self.harmonic),
+            excitation_frequency_hz=float(excitation_hz),
+            margin=float(margin),
+            required=float(required),
+            satisfied=bool(met),
+        )
+
 
 def margin_pairs(axial: int, lateral: int, harmonics, vard: bool) -> list[MarginPair]:
     """Every pair checked for `axial` and `lateral` modes, the rotary `harmonics` and a
     VARD tool that excites (`vard`), axial modes first, in mode order."""
     rotary = [("rotary", k) for k in harmonics]
     axial_exc = ([("vard", None)] if vard else []) + rotary
-    pairs = [
-        MarginPair("axial", i + 1, kind, k, 1.0) for i in range(axial) for kind, k in axial_exc
-    ]
+    pairs = [MarginPair("axial", i + 1, kind, k) for i in range(axial) for kind, k in axial_exc]
     for j in range(lateral):
-        pairs += [MarginPair("lateral", j + 1, kind, k, 1.0) for kind, k in rotary]
+        pairs += [MarginPair("lateral", j + 1, kind, k) for kind, k in rotary]
         if vard:
-            pairs.append(MarginPair("lateral", j + 1, "vard", None, 2.0))
+            pairs.append(MarginPair("lateral", j + 1, "vard_parametric"))
     return pairs

@@ -9,11 +9,10 @@ import scipy.linalg
 from model.contact import hertz_force, radial_displacement
 from model.equations import Equations
 from model.margins import margin_pairs
-from model.results import (
+from results.simulation import (
     BitForce,
     NaturalFrequencies,
     ResonanceCheck,
-    ResonanceMargin,
     SpanContact,
 )
 
@@ -224,16 +223,11 @@ def resonance(frequencies: NaturalFrequencies, settings, rpm: float, vard_hz: fl
     for pair in pairs:
         fn = natural[pair.family][pair.mode - 1]
         m = abs(pair.gap(fn, rpm, vard_hz))
-        margins.append(
-            ResonanceMargin(
-                pair.mode_label,
-                fn,
-                pair.excitation_label,
-                pair.excitation_hz(rpm, vard_hz),
-                m,
-                req,
-                bool(m >= req),
-            )
-        )
+        margins.append(pair.document(fn, pair.excitation_hz(rpm, vard_hz), m, req, m >= req))
     binding = min(margins, key=lambda m: m.margin) if margins else None
-    return ResonanceCheck(req, all(m.satisfied for m in margins), binding, margins)
+    return ResonanceCheck(
+        required_margin=req,
+        satisfied=all(m.satisfied for m in margins),
+        binding=binding,
+        margins=margins,
+    )

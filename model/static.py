@@ -19,8 +19,8 @@ from model.build import BuiltModel
 from model.contact import hertz_force, radial_displacement
 from model.layout import G, boundaries, support_heights
 from model.parameters import station_contact, unpack
-from model.results import SpanStatic, StaticState, SupportForce
 from model.schema import CaseError
+from results.simulation import SpanStatic, StaticState, SupportForce
 
 MAX_ITERATIONS = 60
 MAX_HALVINGS = 40
@@ -117,7 +117,9 @@ def static_state(
     for j in range(lay.span_count):
         mine = eq.station_span == j
         sag = float(max(0.0, -station_v[mine].min())) if mine.any() else 0.0
-        spans.append(SpanStatic(j, sag, float(force[mine].sum())))
+        spans.append(
+            SpanStatic(span=j, max_sag_m=sag, resting_wall_force_n=float(force[mine].sum()))
+        )
     heights = np.concatenate([heights, station_heights(model, p)])
     shape = np.concatenate([np.zeros(lay.span_count + 1), station_v])
     order = np.argsort(heights, kind="stable")
@@ -131,7 +133,7 @@ def static_state(
     return StaticState(
         inclination_deg=alpha,
         supports=[
-            SupportForce(float(h), float(f))
+            SupportForce(height_m=float(h), side_force_n=float(f))
             for h, f in zip(heights[: lay.span_count + 1], side_forces, strict=True)
         ],
         bit_tilt_rad=float(supports["bit_tilt_rad"]),

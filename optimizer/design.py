@@ -14,6 +14,7 @@ import numpy as np
 from model.build import BuiltModel
 from model.parameters import parameter_offsets
 from model.schema import Case
+from results.optimization import Design
 
 
 @dataclass(frozen=True)
@@ -107,11 +108,11 @@ def design_document(variables: list[DesignVariable], x) -> dict:
     return out
 
 
-def design_vector(variables: list[DesignVariable], design: dict) -> np.ndarray:
-    """The physical design x of a design document (inverse of `design_document`)."""
-    stabs = {s["stabilizer"]: s["position_m"] for s in design.get("stabilizer_positions_m", [])}
+def design_vector(variables: list[DesignVariable], design: Design) -> np.ndarray:
+    """The physical design x of a result's design (inverse of `design_document`)."""
+    stabs = {s.stabilizer: s.position_m for s in design.stabilizer_positions_m}
     return np.array(
-        [design[v.key] if v.stabilizer is None else stabs[v.stabilizer] for v in variables]
+        [getattr(design, v.key) if v.stabilizer is None else stabs[v.stabilizer] for v in variables]
     )
 
 

@@ -5,8 +5,8 @@ from __future__ import annotations
 from pydantic import ValidationError
 
 from model.analysis import run_simulation
-from model.results import SimulationResult
 from model.schema import Case, CaseError
+from results.simulation import SimulationResult
 
 
 def simulate_design(case: dict) -> SimulationResult | str:

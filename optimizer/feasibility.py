@@ -16,6 +16,7 @@ import numpy as np
 from scipy.stats import qmc
 
 from optimizer.problem import DesignProblem, side_force_slack
+from results.simulation import Excitation
 
 SCREEN_POINTS = 128  # Sobol points screened for start points (a power of 2), besides corners
 FEASIBLE = 1e-6  # largest scaled constraint violation of a feasible design
@@ -150,9 +151,10 @@ def diagnosis(problem: DesignProblem, x: np.ndarray, request) -> dict:
         movers = [v.name for v, s in zip(problem.variables, moves, strict=True) if s > UNMOVED]
         out = {
             "constraint": "resonance_margin",
-            "mode": m.label,
+            "family": m.pair.family,
+            "mode": m.pair.mode,
             "natural_frequency_hz": float(freqs[m.natural]),
-            "excitation": m.against,
+            "excitation": {"kind": m.pair.excitation, "harmonic": m.pair.harmonic},
             "margin": float(abs(gaps[worst])),
             "required": cons.resonance_margin,
             "moved_by": movers,
@@ -198,8 +200,9 @@ def describe(diag: dict) -> str:
     moved = ", ".join(diag["moved_by"]) if diag["moved_by"] else "no variable of the request"
     if diag["constraint"] == "resonance_margin":
         return (
-            f"{diag['mode']} ({diag['natural_frequency_hz']:.4g} Hz) stays within "
-            f"{diag['margin']:.1%} of {diag['excitation']} (required {diag['required']:.0%}); "
+            f"{diag['family']} {diag['mode']} ({diag['natural_frequency_hz']:.4g} Hz) stays "
+            f"within {diag['margin']:.1%} of {Excitation(**diag['excitation']).words} "
+            f"(required {diag['required']:.0%}); "
             f"moved by {moved}"
         )
     if diag["constraint"] == "min_stabilizer_spacing_m":

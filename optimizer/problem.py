@@ -155,15 +155,6 @@ class Margin:
     pair: MarginPair
     natural: int
 
-    @property
-    def label(self) -> str:
-        return self.pair.mode_label
-
-    @property
-    def against(self) -> str:
-        """What the natural frequency is held away from, as the results name it."""
-        return self.pair.excitation_label
-
 
 @dataclass
 class DesignProblem:

@@ -17,10 +17,8 @@ simulation at the case's own resolution. Statuses:
 
 from __future__ import annotations
 
-import dataclasses
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
 
 import numpy as np
 
@@ -32,50 +30,12 @@ from optimizer.design import design_case, design_document, design_variables
 from optimizer.feasibility import FEASIBLE, physical
 from optimizer.problem import build_problem
 from optimizer.search import Sample, Search, to_severity
+from results.optimization import EvaluationRecord, OptimizationResult
+from results.simulation import ResonanceMargin
+from results.statistics import statistics
 from sweeps.executors import Executor, executor_from_env
-from sweeps.run import statistics
 
 DESIGN_AXIAL_MODES, DESIGN_LATERAL_MODES = 4, 8
-
-
-@dataclass(frozen=True)
-class EvaluationRecord:
-    """One fully simulated design of the search."""
-
-    design: dict
-    source: str  # baseline, screened, surrogate minimum, exploration
-    severity_n: float | None  # the objective's severity of its nominal full simulation, N
-    objective_n: float | None  # what is minimised: that, or the statistic over the sample, N
-    sample: dict | None  # robust design: mean, p50, p90, worst severity of its sample (N)
-    predicted_n: float | None  # the surrogate's objective there before it was simulated, N
-    bit_dynamic_amplitude_n: float | None  # of its full simulation, N
-    violation: float  # largest scaled violation of margins and spacing (0: met)
-    feasible: bool  # every constraint met, the bit-force floor on the full simulation
-    in_box: bool  # inside the request's bounds (the baseline may not be)
-    message: str
-
-
-@dataclass(frozen=True)
-class OptimizationResult:
-    success: bool
-    status: str  # optimal, max_evaluations, infeasible, failed
-    message: str
-    objective: dict  # what was minimised, its value and the full simulation's at the design
-    ipopt_status: str  # of the last IPOPT run on the surrogate
-    iterations: int  # IPOPT iterations, all runs
-    wall_time_s: float
-    design: dict
-    baseline_design: dict  # the request case's values of the same variables
-    baseline: dict  # the full simulation result of the request's case (model.results)
-    optimized: dict | None  # that of the design; None when it cannot be simulated
-    margins: list[dict]  # every margin of the request at the design chosen
-    infeasibility: dict | None  # the binding constraint when none can be met
-    case: dict
-    evaluations: list[EvaluationRecord]
-    work: dict
-
-    def to_dict(self) -> dict:
-        return dataclasses.asdict(self)
 
 
 def design_model_case(request) -> Case:
@@ -94,21 +54,17 @@ def design_model_case(request) -> Case:
     return Case.model_validate(doc)
 
 
-def margins_at(problem, x: np.ndarray, required: float) -> list[dict]:
+def margins_at(problem, x: np.ndarray, required: float) -> list[ResonanceMargin]:
     """The request's resonance margins at design x: |f_n - f_e| / f_n against the required."""
     modal = problem.modal(x=x)
     freqs, gaps = (modal[k].full().ravel() for k in ("frequencies", "gaps"))
-    return [
-        {
-            "mode": m.label,
-            "natural_frequency_hz": float(freqs[m.natural]),
-            "excitation": m.against,
-            "margin": float(abs(gap)),
-            "required": required,
-            "satisfied": bool(abs(gap) >= required * (1 - FEASIBLE)),
-        }
-        for m, gap in zip(problem.margins, gaps, strict=True)
-    ]
+    out = []
+    for m, gap in zip(problem.margins, gaps, strict=True):
+        natural = float(freqs[m.natural])
+        excitation = m.pair.factor * natural * (1 - gap)  # gap = (factor f_n - f_e) / (factor f_n)
+        met = abs(gap) >= required * (1 - FEASIBLE)
+        out.append(m.pair.document(natural, excitation, abs(gap), required, met))
+    return out
 
 
 class Progress:
@@ -286,11 +242,11 @@ def _result(request, search: Search, nominal, model, status, t0, settled) -> Opt
     infeasibility = None
     if best is None:  # nothing feasible simulated: the closest design in the box
         chosen = min((s for s in samples if s.in_box), key=lambda s: -s.slack, default=samples[0])
-        infeasibility = feasibility.diagnosis(search.problem, chosen.x, request)
+        infeasibility = feasibility.diagnosis(search.problem, chosen.x, request) or None
         status = "infeasible" if status in ("infeasible", "max_evaluations") else status
         message = (
             "no design in the box meets the constraints (reduced model, screened and by "
-            f"IPOPT): {feasibility.describe(infeasibility)}; the closest design is reported"
+            f"IPOPT): {feasibility.describe(infeasibility or {})}; the closest design is reported"
         )
     else:
         chosen = best
@@ -307,8 +263,8 @@ def _result(request, search: Search, nominal, model, status, t0, settled) -> Opt
         wall_time_s=time.perf_counter() - t0,
         design=design_document(variables, chosen.x),
         baseline_design=design_document(variables, [v.baseline for v in variables]),
-        baseline={} if isinstance(baseline, str) else baseline.to_dict(),
-        optimized=None if isinstance(run, str) else run.to_dict(),
+        baseline=None if isinstance(baseline, str) else baseline,
+        optimized=None if isinstance(run, str) else run,
         margins=margins_at(nominal, chosen.x, cons.resonance_margin),
         infeasibility=infeasibility,
         case=design_case(case, model, variables, chosen.x).model_dump(),

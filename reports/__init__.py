@@ -3,36 +3,57 @@
     render_html(result) -> str     # inline SVG figures, no external reference
     render_pdf(result) -> bytes    # the same HTML through WeasyPrint (A4)
 
-`result` is a `bha simulate`, `bha optimize` or `bha sweep` result document (a dict loaded
-from JSON); anything else raises `ReportError` with a one-line message. Failed or partial
-results (success false, no series, no optimized simulation, sweep points all invalid) give
-a report that says so.
+`result` is a `bha simulate`, `bha optimize` or `bha sweep` result: a typed result
+(results/) or its JSON document, read once by results.documents.read_result (older
+documents upgraded; `job_kind` is a stored job's kind where the document has none);
+anything else raises `ReportError` with a one-line message. Failed or partial results
+(success false, no series, no optimized simulation, sweep points all invalid) give a report
+that says so.
 """
 
 from __future__ import annotations
 
 from reports.document import MALFORMED, render_document
 from reports.pdf import html_to_pdf
-from reports.source import ReportError, read_result
-from reports.sweep import is_sweep, read_sweep, render_sweep
+from reports.source import ReportError, source_of
+from reports.sweep import read_sweep, render_sweep
+from results.base import Document
+from results.documents import ResultError, read_result
+from results.simulation import ModesResult
+from results.sweep import SweepResult
 
 __all__ = ["ReportError", "render_html", "render_pdf"]
 
 
-def render_html(result: dict) -> str:
-    """The report of a result document as one HTML document (text)."""
-    if is_sweep(result):
-        return _rendered(render_sweep, read_sweep(result))
-    return _rendered(render_document, read_result(result))
+def _typed(result, job_kind: str | None):
+    if isinstance(result, Document):
+        return result
+    try:
+        return read_result(result, job_kind)
+    except ResultError as exc:
+        raise ReportError(str(exc)) from None
+
+
+def render_html(result, job_kind: str | None = None) -> str:
+    """The report of a result as one HTML document (text)."""
+    typed = _typed(result, job_kind)
+    if isinstance(typed, SweepResult):
+        return _rendered(render_sweep, read_sweep(typed))
+    if isinstance(typed, ModesResult):
+        raise ReportError(
+            "this is a modes result (bha modes): a report needs a simulation, optimization "
+            "or sweep result (bha simulate / bha optimize / bha sweep)"
+        )
+    return _rendered(render_document, source_of(typed))
 
 
 def _rendered(render, source) -> str:
     try:
         return render(source)
-    except MALFORMED as exc:  # a part the checks let through, of the wrong shape
+    except MALFORMED as exc:  # a part of the document the report cannot draw
         raise ReportError(f"malformed result document: {type(exc).__name__}: {exc}") from exc
 
 
-def render_pdf(result: dict) -> bytes:
-    """The report of a result document as PDF bytes (A4, a page per section)."""
-    return html_to_pdf(render_html(result))
+def render_pdf(result, job_kind: str | None = None) -> bytes:
+    """The report of a result as PDF bytes (A4, a page per section)."""
+    return html_to_pdf(render_html(result, job_kind))

@@ -122,8 +122,8 @@ def _static(source: Source) -> list[str]:
 
 def _resonance(source: Source) -> list[str]:
     out = [figure(source, "fig-critical-speed"), html.table(tables.frequencies_table(source))]
-    if source.kind == "optimization" and source.optimization.get("margins"):
-        out.append(html.table(tables.request_margins_table(source.optimization)))
+    if source.request_margins:
+        out.append(html.table(tables.request_margins_table(source.request_margins)))
     out.append(html.table(tables.margins_table(source)))
     return out
 

@@ -99,18 +99,18 @@ def _margins(run: Run) -> Point | None:
     margins = run.margins
     if not margins:
         return None
-    unmet = [m for m in margins if not m["satisfied"]]
+    unmet = [m for m in margins if not m.satisfied]
     required = percent(run.required_margin)
     if not unmet:
-        binding = min(margins, key=lambda m: m["margin"])
+        binding = min(margins, key=lambda m: m.margin)
         return Point(
             f"{_who(run)}all {len(margins)} resonance margins are met (required "
-            f"{required}); the closest is {binding['mode']} against {binding['excitation']} at "
-            f"{percent(binding['margin'])}.",
+            f"{required}); the closest is {binding.mode_words} against "
+            f"{binding.excitation.words} at {percent(binding.margin)}.",
             "good",
         )
     named = ", ".join(
-        f"{m['mode']} against {m['excitation']} ({percent(m['margin'])})" for m in unmet
+        f"{m.mode_words} against {m.excitation.words} ({percent(m.margin)})" for m in unmet
     )
     return Point(
         f"{_who(run)}{len(unmet)} of {len(margins)} resonance margins are not met "
@@ -186,17 +186,17 @@ def _optimization(source: Source) -> list[Point]:
         changes.append(f"{name} {was} → {shown(unit_key, value)}")
     if changes:
         points.append(Point("Design: " + "; ".join(changes) + "."))
-    request = opt.get("margins") or []
-    unmet = [m for m in request if not m["satisfied"]]
+    request = source.request_margins
+    unmet = [m for m in request if not m.satisfied]
     if request:
         text = (
             f"All {len(request)} resonance margins of the request are met at the optimized design"
             if not unmet
             else f"{len(unmet)} of {len(request)} resonance margins of the request are NOT met"
         )
-        binding = min(request, key=lambda m: m["margin"])
-        text += f" (closest: {binding['mode']} against {binding['excitation']}, "
-        text += f"{percent(binding['margin'])}, required {percent(binding['required'])})."
+        binding = min(request, key=lambda m: m.margin)
+        text += f" (closest: {binding.mode_words} against {binding.excitation.words}, "
+        text += f"{percent(binding.margin)}, required {percent(binding.required)})."
         points.append(Point(text, "bad" if unmet else "good"))
     return points
 

@@ -6,6 +6,7 @@ from dataclasses import dataclass, field
 
 from reports.source import Run, Source, components, design_values
 from reports.units import axis_label, kind_name, label, number, percent, scale, shown
+from results.simulation import ResonanceMargin
 
 COMPONENT_FIELDS = ("length_m", "outer_diameter_m", "inner_diameter_m", "mass_eccentricity_m")
 KIND_FIELDS = {
@@ -101,7 +102,7 @@ def frequencies_table(source: Source) -> Table:
 def margins_table(source: Source) -> Table:
     """Every resonance margin of the simulation(s), unmet ones flagged."""
     runs = source.runs
-    keyed = [{(m["mode"], m["excitation"]): m for m in r.margins} for r in runs]
+    keyed = [{(m.mode_words, m.excitation.words): m for m in r.margins} for r in runs]
     order = list(dict.fromkeys(k for d in keyed for k in d))
     rows, flagged = [], set()
     for i, key in enumerate(order):
@@ -112,12 +113,12 @@ def margins_table(source: Source) -> Table:
                 cells += ["–"] * 4
                 continue
             cells += [
-                number(m["natural_frequency_hz"]),
-                number(m.get("excitation_frequency_hz")),
-                percent(m["margin"]),
-                "met" if m["satisfied"] else "NOT MET",
+                number(m.natural_frequency_hz),
+                number(m.excitation_frequency_hz),
+                percent(m.margin),
+                "met" if m.satisfied else "NOT MET",
             ]
-        if any(d.get(key) and not d[key]["satisfied"] for d in keyed[-1:]):
+        if any(d.get(key) and not d[key].satisfied for d in keyed[-1:]):
             flagged.add(i)
         rows.append(tuple(cells))
     head = ["mode", "excitation"]
@@ -135,21 +136,21 @@ def margins_table(source: Source) -> Table:
     )
 
 
-def request_margins_table(opt: dict) -> Table:
+def request_margins_table(margins: tuple[ResonanceMargin, ...]) -> Table:
     """The optimizer's margins (its request's constraints) at the chosen design."""
     rows, flagged = [], set()
-    for i, m in enumerate(opt.get("margins") or []):
+    for i, m in enumerate(margins):
         rows.append(
             (
-                str(m["mode"]),
-                str(m["excitation"]),
-                number(m["natural_frequency_hz"]),
-                percent(m["margin"]),
-                percent(m["required"]),
-                "met" if m["satisfied"] else "NOT MET",
+                m.mode_words,
+                m.excitation.words,
+                number(m.natural_frequency_hz),
+                percent(m.margin),
+                percent(m.required),
+                "met" if m.satisfied else "NOT MET",
             )
         )
-        if not m["satisfied"]:
+        if not m.satisfied:
             flagged.add(i)
     return Table(
         "tab-request-margins",

@@ -40,7 +40,7 @@ def main() -> None:
     result, _ = run_simulation(example_case())
     _write("vertical-12in-vard-simulation", result.to_dict())
     sweep = SweepRequest.model_validate(json.loads(MAP.read_text()))
-    _write("vertical-12in-vard-map", run_sweep(sweep))
+    _write("vertical-12in-vard-map", run_sweep(sweep).to_dict())
     if not args.skip_optimization:
         request = OptimizeRequest.model_validate(json.loads(REQUEST.read_text()))
         _write("vertical-12in-vard-optimization", optimize(request).to_dict())

@@ -21,10 +21,10 @@ from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
 from pydantic.json_schema import models_json_schema
 from sqlalchemy import Engine
 
-from model.results import ModesResult, SimulationResult
 from model.schema import Case, CaseError
 from optimizer.request import OptimizeRequest
 from reports import render_html, render_pdf
+from results.simulation import ModesResult, SimulationResult
 from service import documents, errors, store
 from service.analysis import AnalysisFailed, AnalysisPool, TimeLimitExceeded
 from service.schemas import (
@@ -355,9 +355,9 @@ async def get_job_report(
     if format is None:
         format = "pdf" if "application/pdf" in request.headers.get("accept", "") else "html"
     if format == "pdf":
-        content = await asyncio.to_thread(render_pdf, job.result)
+        content = await asyncio.to_thread(render_pdf, job.result, job.kind)
     else:
-        content = (await asyncio.to_thread(render_html, job.result)).encode()
+        content = (await asyncio.to_thread(render_html, job.result, job.kind)).encode()
     return Response(content, media_type=_REPORT_TYPES[format])
 
 

@@ -191,7 +191,7 @@ def _sweep(args) -> int:
             bar.update(done - bar.n)
 
         result = run_sweep(request, progress=progress)
-    _write(result, args.output, args.units)
+    _write(result.to_dict(), args.output, args.units)
     return 0
 
 

@@ -2,16 +2,23 @@
 
 from __future__ import annotations
 
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
 from model.schema import Case
+from results.documents import read_result
+from results.optimization import OptimizationResult
+from results.simulation import SimulationResult
+from results.sweep import SweepResult
 from service.store import Job
 
 JobStatus = Literal["queued", "running", "succeeded", "failed", "cancelled"]
 JobKind = Literal["optimize", "sweep", "simulate"]
 PROGRESS_UNIT = {"optimize": "evaluations", "sweep": "points", "simulate": "runs"}
+JobResult = Annotated[
+    OptimizationResult | SweepResult | SimulationResult, Field(discriminator="kind")
+]
 
 
 class _Response(BaseModel):
@@ -98,11 +105,10 @@ class JobSummary(_Response):
 
 
 class JobDetail(JobSummary):
-    result: dict[str, Any] | None = Field(
-        description="The optimization result (optimizer/solve.py OptimizationResult), the "
-        "sweep result (sweeps/run.py) or the simulation result (model/results.py "
-        "SimulationResult), SI units as named in their fields, once the job finished with "
-        "one; null otherwise."
+    result: JobResult | None = Field(
+        description="The job's result once it finished with one, told apart by its kind: "
+        "an optimization (optimize), a sweep (sweep) or a simulation (simulate); SI units "
+        "as named in their fields; null otherwise."
     )
 
 
@@ -142,4 +148,6 @@ def summary(job: Job) -> dict[str, Any]:
 
 
 def detail(job: Job) -> JobDetail:
-    return JobDetail(**summary(job), result=job.result)
+    """The job with its typed result (a stored older document upgraded, results.legacy)."""
+    result = None if job.result is None else read_result(job.result, job.kind)
+    return JobDetail(**summary(job), result=result)

@@ -205,7 +205,8 @@ def _execute(
             from sweeps.request import SweepRequest
             from sweeps.run import run_sweep
 
-            result = run_sweep(SweepRequest.model_validate_json(request_json), progress=progress)
+            request = SweepRequest.model_validate_json(request_json)
+            result = run_sweep(request, progress=progress).to_dict()
         else:
             from optimizer.request import OptimizeRequest
             from optimizer.solve import optimize

@@ -22,7 +22,15 @@ import httpx
 from bha_client import AuthenticatedClient, Client
 from bha_client.api.analysis import simulate
 from bha_client.api.jobs import cancel_job, get_job, optimize
-from bha_client.models import Case, ErrorBody, JobDetail, OptimizeRequest
+from bha_client.models import (
+    Case,
+    Design,
+    ErrorBody,
+    JobDetail,
+    OptimizationResult,
+    OptimizeRequest,
+    SimulationResult,
+)
 from bha_client.types import Response
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -71,9 +79,25 @@ def _progress(job: JobDetail) -> str:
     return line
 
 
-def _severity(summary: dict | None) -> str:
-    value = (summary or {}).get("contact_severity_n")
-    return "n/a" if value is None else f"{value:.1f} N"
+def _severity(run: SimulationResult | None) -> str:
+    """The contact severity of a simulation, N; n/a when it has none."""
+    value = None if run is None else run.contact_severity_n
+    return f"{value:.1f} N" if isinstance(value, float) else "n/a"
+
+
+def _design(design: Design) -> str:
+    """The design variables in words, SI units."""
+    parts = []
+    if isinstance(design.shock_sub_stiffness_n_m, float):
+        parts.append(f"shock sub {design.shock_sub_stiffness_n_m / 1e6:.3g} MN/m")
+    if isinstance(design.vard_frequency_hz, float):
+        parts.append(f"VARD {design.vard_frequency_hz:.3g} Hz")
+    if isinstance(design.stabilizer_positions_m, list):
+        parts += [
+            f"stabilizer {s.stabilizer} at {s.position_m:.2f} m"
+            for s in design.stabilizer_positions_m
+        ]
+    return ", ".join(parts)
 
 
 def run(args: argparse.Namespace) -> None:
@@ -88,8 +112,7 @@ def run(args: argparse.Namespace) -> None:
         result = _parsed("simulate", simulate.sync_detailed(client=client, body=case), 200)
         if not result.success:
             raise Failure(f"simulate: {result.status}: {result.message}")
-        severity = _severity({"contact_severity_n": result.contact_severity_n})
-        print(f"simulate {case.name}: contact severity {severity}")
+        print(f"simulate {case.name}: contact severity {_severity(result)}")
 
         job = _parsed("optimize", optimize.sync_detailed(client=client, body=request), 202)
         cached = f" (the result of job {job.cached_from})" if job.cached_from else ""
@@ -111,17 +134,27 @@ def run(args: argparse.Namespace) -> None:
 
     if job.status != "succeeded":
         raise Failure(f"job {job.id} {job.status}: {job.error or 'no reason given'}")
-    outcome = job.result.additional_properties if job.result else {}
+    outcome = job.result
+    if not isinstance(outcome, OptimizationResult):
+        raise Failure(f"job {job.id}: expected an optimization result, got {type(outcome)}")
     print(
-        f"optimization {outcome.get('status')}: {outcome.get('message')} "
-        f"({len(outcome.get('evaluations') or [])} simulations, "
-        f"{outcome.get('wall_time_s', 0.0):.1f} s)"
+        f"optimization {outcome.status}: {outcome.message} "
+        f"({len(outcome.evaluations)} simulations, {outcome.wall_time_s:.1f} s)"
     )
-    print(f"design: {json.dumps(outcome.get('design'), sort_keys=True)}")
+    print(f"design: {_design(outcome.design)}")
     print(
-        f"contact severity: baseline {_severity(outcome.get('baseline'))}, "
-        f"optimized {_severity(outcome.get('optimized'))}"
+        f"contact severity: baseline {_severity(outcome.baseline)}, "
+        f"optimized {_severity(outcome.optimized)}"
     )
+    binding = min(outcome.margins, key=lambda m: m.margin, default=None)
+    if binding is not None:
+        excitation = binding.excitation
+        against = f"rotary x{excitation.harmonic}" if excitation.harmonic else excitation.kind
+        print(
+            f"binding margin: {binding.family} {binding.mode} vs {against}: "
+            f"{binding.margin:.1%} (required {binding.required:.0%}, "
+            f"{'met' if binding.satisfied else 'NOT met'})"
+        )
 
 
 def main(argv: list[str] | None = None) -> int:

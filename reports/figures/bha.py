@@ -99,7 +99,7 @@ def draw_static(ax, case: dict, static: dict, half_width_mm: float) -> None:
 
 def _shape(run: Run | None) -> dict | None:
     """A run's static state if it has a shape to draw in an inclined hole."""
-    if run is None or not run.inclined or "shape_heights_m" not in run.static:
+    if run is None or not run.inclined or not run.static["shape_heights_m"]:
         return None
     return run.static
 

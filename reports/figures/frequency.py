@@ -23,9 +23,8 @@ MAX_SHAPES = 6  # mode shapes drawn per family
 
 def required_margin(source: Source) -> float:
     """The margin the design is held to: the optimizer's request, else the case's."""
-    request = (source.optimization or {}).get("margins") or []
-    if request:
-        return float(request[0]["required"])
+    if source.request_margins:
+        return source.request_margins[0].required
     return source.latest.required_margin
 
 
@@ -33,7 +32,7 @@ def harmonics(source: Source) -> list[int]:
     orders = set()
     for run in source.runs:
         orders.update(run.harmonics())
-    orders |= rotary_orders((source.optimization or {}).get("margins") or [])
+    orders |= rotary_orders(list(source.request_margins))
     return sorted(orders) or [1]
 
 
@@ -43,8 +42,7 @@ def _rpm_range(rpm: float) -> float:
 
 def _natural_frequencies(ax, source: Source, margin: float, rpm_max: float) -> list[float]:
     """The checked f_n (Hz) as lines with their bands; the baseline's dashed beside them."""
-    request = (source.optimization or {}).get("margins") or []
-    checked = source.latest.checked_modes(request)
+    checked = source.latest.checked_modes(list(source.request_margins))
     for family, modes in checked.items():
         colour = FAMILY_COLOURS[family]
         for number, f in modes:
@@ -61,7 +59,7 @@ def _natural_frequencies(ax, source: Source, margin: float, rpm_max: float) -> l
                 color=colour,
             )
     if source.optimized is not None:
-        for family, modes in source.baseline.checked_modes(request).items():
+        for family, modes in source.baseline.checked_modes(list(source.request_margins)).items():
             for _, f in modes:
                 ax.axhline(f, color=FAMILY_COLOURS[family], linewidth=0.8, linestyle="--")
     return [f for family in checked.values() for _, f in family]
@@ -145,15 +143,14 @@ def critical_speed_figure(source: Source) -> Figure:
 def _mark_unmet(ax, run: Run, rpm: float, rpm_max: float) -> None:
     """Ring and name every unmet margin at its excitation (rotary at the operating speed)."""
     for m in run.margins:
-        if m.get("satisfied", True) or "excitation_frequency_hz" not in m:
+        if m.satisfied:
             continue
-        rotary = str(m["excitation"]).startswith("rotary")
-        x = rpm if rotary else 0.85 * rpm_max
-        y = float(m["excitation_frequency_hz"])
-        y = y / 2 if "2 x lateral" in str(m["excitation"]) else y  # parametric: f_V / 2 vs f_n
+        x = rpm if m.excitation.kind == "rotary" else 0.85 * rpm_max
+        y = m.excitation_frequency_hz
+        y = y / 2 if m.excitation.kind == "vard_parametric" else y  # f_V / 2 against f_n
         ax.plot([x], [y], "o", ms=9, markerfacecolor="none", markeredgecolor=OPERATING_COLOUR)
         ax.annotate(
-            f"{m['mode']} vs {m['excitation']}: {100 * float(m['margin']):.2g} %",
+            f"{m.mode_words} vs {m.excitation.words}: {100 * m.margin:.2g} %",
             (x, y),
             xytext=(7, -3),
             textcoords="offset points",

@@ -3,6 +3,6 @@ lines and the safe window (in an inclined hole the vibration severity, and a map
 side force), the spread over a Monte Carlo sample, and the points' tables."""
 
 from reports.sweep.document import render_sweep
-from reports.sweep.source import Sweep, is_sweep, read_sweep
+from reports.sweep.source import Sweep, read_sweep
 
-__all__ = ["Sweep", "is_sweep", "read_sweep", "render_sweep"]
+__all__ = ["Sweep", "read_sweep", "render_sweep"]

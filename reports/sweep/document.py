@@ -140,7 +140,7 @@ def _base_case(sweep: Sweep) -> list[str]:
     case = sweep.case
     settings = {**case.get("simulation", {}), **case.get("resonance", {})}
     base = Source(
-        "simulation", (Run("simulation", {"input": case, "case": sweep.name}),), None, None
+        "simulation", (Run("simulation", None, {"input": case, "case": sweep.name}),), None, None
     )
     caption = (
         SPECS["fig-bha"].caption + " The base case: no grid or sampled input moves a component."

@@ -66,7 +66,7 @@ def test_spectral_peaks_show_the_excitations(reference_run):
 
 def test_report_series_keeps_every_peak_of_the_full_series(reference_run):
     result, series = reference_run
-    report = result.series
+    report = result.series.to_dict()
     t = np.array(series["time_s"])
     window = t >= example_case().simulation.analysis_start_s
     assert report["sample_rate_hz"] == pytest.approx(200.0)
@@ -89,8 +89,8 @@ def test_bit_force_spectrum_peaks_at_the_vard_frequency_with_the_harmonic_amplit
 ):
     result, _ = reference_run
     report, bit = result.series, result.bit_force
-    frequency = np.array(report["spectrum_frequency_hz"])
-    amplitude = np.array(report["bit_force_spectrum_n"])
+    frequency = np.array(report.spectrum_frequency_hz)
+    amplitude = np.array(report.bit_force_spectrum_n)
     assert frequency[amplitude.argmax()] == pytest.approx(bit.amplitude_frequency_hz, abs=0.2)
     assert amplitude.max() == pytest.approx(bit.dynamic_amplitude_n, rel=0.02)
 

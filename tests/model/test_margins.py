@@ -10,12 +10,12 @@ from model.analysis import run_modes
 from model.build import built_model, case_parameters
 from model.margins import margin_pairs
 from model.outputs import resonance
-from model.results import NaturalFrequencies
 from model.schema import Resonance
 from optimizer.design import design_variables
 from optimizer.problem import build_problem
 from optimizer.request import OptimizeRequest
 from optimizer.solve import design_model_case, margins_at
+from results.simulation import NaturalFrequencies
 from tests.optimizer.requests import request, short_case
 
 
@@ -26,27 +26,33 @@ def test_margins_by_hand():
     VARD and 0.9, 0.8 from rotary x1, x2."""
     freqs = NaturalFrequencies(axial=[10.0], lateral=[2.0, 2.0], lateral_per_mode=[2.0])
     check = resonance(freqs, Resonance(modes=1, rotary_harmonics=[1, 2]), 60.0, 4.0)
-    got = {(m.mode, m.excitation): (m.excitation_frequency_hz, m.margin) for m in check.margins}
+    got = {
+        (m.family, m.mode, m.excitation.kind, m.excitation.harmonic): (
+            m.excitation_frequency_hz,
+            m.margin,
+        )
+        for m in check.margins
+    }
     assert got == {
-        ("axial 1", "vard"): (4.0, pytest.approx(0.6)),
-        ("axial 1", "rotary x1"): (1.0, pytest.approx(0.9)),
-        ("axial 1", "rotary x2"): (2.0, pytest.approx(0.8)),
-        ("lateral 1", "rotary x1"): (1.0, pytest.approx(0.5)),
-        ("lateral 1", "rotary x2"): (2.0, 0.0),
-        ("lateral 1", "vard vs 2 x lateral"): (4.0, 0.0),
+        ("axial", 1, "vard", None): (4.0, pytest.approx(0.6)),
+        ("axial", 1, "rotary", 1): (1.0, pytest.approx(0.9)),
+        ("axial", 1, "rotary", 2): (2.0, pytest.approx(0.8)),
+        ("lateral", 1, "rotary", 1): (1.0, pytest.approx(0.5)),
+        ("lateral", 1, "rotary", 2): (2.0, 0.0),
+        ("lateral", 1, "vard_parametric", None): (4.0, 0.0),
     }
     assert not check.satisfied and check.binding.margin == 0.0
 
 
 def test_pairs_are_axial_first_in_mode_order():
     pairs = margin_pairs(2, 1, [3], vard=True)
-    assert [(p.mode_label, p.excitation_label, p.factor) for p in pairs] == [
-        ("axial 1", "vard", 1.0),
-        ("axial 1", "rotary x3", 1.0),
-        ("axial 2", "vard", 1.0),
-        ("axial 2", "rotary x3", 1.0),
-        ("lateral 1", "rotary x3", 1.0),
-        ("lateral 1", "vard vs 2 x lateral", 2.0),
+    assert [(p.family, p.mode, p.excitation, p.harmonic, p.factor) for p in pairs] == [
+        ("axial", 1, "vard", None, 1.0),
+        ("axial", 1, "rotary", 3, 1.0),
+        ("axial", 2, "vard", None, 1.0),
+        ("axial", 2, "rotary", 3, 1.0),
+        ("lateral", 1, "rotary", 3, 1.0),
+        ("lateral", 1, "vard_parametric", None, 2.0),
     ]
 
 
@@ -70,10 +76,11 @@ def test_the_optimizer_holds_the_margins_the_model_reports(vard_force_amplitude_
     doc = req.case.model_dump()
     doc["resonance"] = {"margin": 0.1, "modes": 2, "rotary_harmonics": [1, 2]}
     modes = run_modes(type(req.case).model_validate(doc))
-    reported = {(m.mode, m.excitation): m for m in modes.resonance.margins}
-    assert {(m["mode"], m["excitation"]) for m in ours} == set(reported)
-    assert any(m["excitation"] == "vard" for m in ours) == (vard_force_amplitude_n > 0)
+    reported = {(m.family, m.mode, m.excitation): m for m in modes.resonance.margins}
+    assert {(m.family, m.mode, m.excitation) for m in ours} == set(reported)
+    assert any(m.excitation.kind == "vard" for m in ours) == (vard_force_amplitude_n > 0)
     for m in ours:
-        theirs = reported[(m["mode"], m["excitation"])]
-        assert m["natural_frequency_hz"] == pytest.approx(theirs.natural_frequency_hz, rel=1e-5)
-        assert m["margin"] == pytest.approx(theirs.margin, rel=1e-4)
+        theirs = reported[(m.family, m.mode, m.excitation)]
+        assert m.natural_frequency_hz == pytest.approx(theirs.natural_frequency_hz, rel=1e-5)
+        assert m.excitation_frequency_hz == pytest.approx(theirs.excitation_frequency_hz)
+        assert m.margin == pytest.approx(theirs.margin, rel=1e-4)

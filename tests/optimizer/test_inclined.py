@@ -10,7 +10,6 @@ import pytest
 
 from model.analysis import run_modes, run_simulation
 from model.build import built_model
-from model.schema import Case
 from model.windows import placed_case_parameters
 from optimizer.design import design_variables
 from optimizer.problem import build_problem
@@ -85,12 +84,12 @@ def test_a_design_that_holds_angle_and_vibrates_less():
     req = OptimizeRequest.model_validate(_request(6.0, options=options))
     result = optimize(req)
     assert result.status in ("optimal", "max_evaluations"), result.message
-    assert result.objective["quantity"] == "vibration_severity_n"
+    assert result.objective.quantity == "vibration_severity_n"
     baseline, optimized = result.baseline, result.optimized
-    assert baseline["static"]["supports"][0]["side_force_n"] < -2000  # drops angle
-    side = optimized["static"]["supports"][0]["side_force_n"]
+    assert baseline.static.supports[0].side_force_n < -2000  # drops angle
+    side = optimized.static.supports[0].side_force_n
     assert HOLD["min"] * (1 + 1e-6) <= side <= HOLD["max"] * (1 + 1e-6)
-    assert optimized["vibration_severity_n"] < baseline["vibration_severity_n"]
-    again, _ = run_simulation(Case.model_validate(result.case))
+    assert optimized.vibration_severity_n < baseline.vibration_severity_n
+    again, _ = run_simulation(result.case)
     assert again.static.supports[0].side_force_n == pytest.approx(side, rel=1e-9)
-    assert again.vibration_severity_n == pytest.approx(optimized["vibration_severity_n"], rel=0.01)
+    assert again.vibration_severity_n == pytest.approx(optimized.vibration_severity_n, rel=0.01)

@@ -36,13 +36,13 @@ def test_an_infeasible_request_is_said_in_its_own_terms_and_quickly():
     assert result.status == "infeasible" and not result.success
     assert "closest design" in result.message and "axial 1" in result.message
     why = result.infeasibility
-    assert why["mode"] == "axial 1" and why["excitation"] == "vard"
-    assert why["margin"] < why["required"] == 0.10
-    assert why["natural_frequency_hz"] == pytest.approx(1.44, abs=0.01)
-    assert why["moved_by"] == ["vard_frequency_hz"]
-    assert 1.40 <= result.design["vard_frequency_hz"] <= 1.48
-    assert result.optimized["success"] and result.baseline["success"]
-    assert result.work["simulations"] <= 2
+    assert (why.family, why.mode, why.excitation.kind) == ("axial", 1, "vard")
+    assert why.margin < why.required == 0.10
+    assert why.natural_frequency_hz == pytest.approx(1.44, abs=0.01)
+    assert why.moved_by == ["vard_frequency_hz"]
+    assert 1.40 <= result.design.vard_frequency_hz <= 1.48
+    assert result.optimized.success and result.baseline.success
+    assert result.work.simulations <= 2
 
 
 def test_a_margin_no_variable_moves_is_said_so():
@@ -58,7 +58,7 @@ def test_a_margin_no_variable_moves_is_said_so():
             comp["frequency_hz"] = 1.44  # on the first axial mode
     result = optimize(OptimizeRequest.model_validate(doc), executor=Serial())
     assert result.status == "infeasible"
-    assert result.infeasibility["moved_by"] == []
+    assert result.infeasibility.moved_by == []
     assert "moved by no variable of the request" in result.message
 
 
@@ -90,18 +90,18 @@ def contact_result():
 def test_the_design_is_the_best_simulated_and_its_status_is_honest(contact_result):
     _, result = contact_result
     feasible = [e for e in result.evaluations if e.feasible]
-    assert result.optimized["contact_severity_n"] == min(e.severity_n for e in feasible)
-    assert result.objective["full_simulation_n"] == result.optimized["contact_severity_n"]
-    assert result.baseline["contact_severity_n"] > 0  # a design with wellbore contact
-    assert 4 <= result.work["simulations"] <= 7  # the baseline, 3 screened, proposals
+    assert result.optimized.contact_severity_n == min(e.severity_n for e in feasible)
+    assert result.objective.full_simulation_n == result.optimized.contact_severity_n
+    assert result.baseline.contact_severity_n > 0  # a design with wellbore contact
+    assert 4 <= result.work.simulations <= 7  # the baseline, 3 screened, proposals
     assert result.status in ("optimal", "max_evaluations")
-    if result.status == "optimal" and result.optimized["contact_severity_n"] > 0:
-        minimum = result.objective["surrogate_minimum"]
-        design = result.design["shock_sub_stiffness_n_m"]
-        k_min = minimum["design"]["shock_sub_stiffness_n_m"]
+    if result.status == "optimal" and result.optimized.contact_severity_n > 0:
+        minimum = result.objective.surrogate_minimum
+        design = result.design.shock_sub_stiffness_n_m
+        k_min = minimum.design.shock_sub_stiffness_n_m
         near = abs(np.log(k_min / design) / np.log(100)) <= SAME  # log axis, 5e5 to 5e7
-        known = min(result.objective["full_simulation_n"], result.objective["surrogate_n"])
-        assert near or minimum["surrogate_n"] >= (1 - IMPROVEMENT) * known
+        known = min(result.objective.full_simulation_n, result.objective.surrogate_n)
+        assert near or minimum.surrogate_n >= (1 - IMPROVEMENT) * known
     sources = [e.source for e in result.evaluations]
     assert sources[0] == "baseline" and sources[1:4] == ["screened"] * 3
     assert all(e.predicted_n is not None for e in result.evaluations[4:])
@@ -112,25 +112,24 @@ def test_optimized_case_resimulates_to_the_reported_severity(contact_result, tmp
     and every margin of the request holds there."""
     _, result = contact_result
     path = tmp_path / "optimized.json"
-    path.write_text(json.dumps(result.case))
+    path.write_text(json.dumps(result.case.model_dump(mode="json")))
     run = bha("simulate", str(path))
     assert run.returncode == 0, run.stderr
     resimulated = json.loads(run.stdout)
-    reported = result.optimized["contact_severity_n"]
+    reported = result.optimized.contact_severity_n
     assert resimulated["contact_severity_n"] == pytest.approx(reported, rel=0.01, abs=1e-6)
-    assert result.case["string"][2]["axial_stiffness_n_m"] == pytest.approx(
-        result.design["shock_sub_stiffness_n_m"]
+    assert result.case.string[2].axial_stiffness_n_m == pytest.approx(
+        result.design.shock_sub_stiffness_n_m
     )
     assert len(result.margins) == 4  # axial 1 and lateral 1, against the VARD and rotary x5
-    assert all(m["satisfied"] for m in result.margins)
+    assert all(m.satisfied for m in result.margins)
     # the margins' frequencies are the full model's (the optimizer iterates on fewer modes);
     # 1e-5: the optimizer's margins leave out the torque's plane coupling, which the
     # reported frequencies include (measured 1e-6 here, 5 kN m torque on bit)
     lateral = resimulated["natural_frequencies_hz"]["lateral"][::2]
     for m in result.margins:
-        if m["mode"].startswith("lateral"):
-            index = int(m["mode"].split()[1]) - 1
-            assert m["natural_frequency_hz"] == pytest.approx(lateral[index], rel=1e-5)
+        if m.family == "lateral":
+            assert m.natural_frequency_hz == pytest.approx(lateral[m.mode - 1], rel=1e-5)
 
 
 def test_the_search_on_a_dask_cluster_gives_the_pool_result(contact_result):

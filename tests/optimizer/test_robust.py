@@ -130,6 +130,6 @@ def test_the_robust_design_has_a_lower_p90_on_a_fresh_sample_than_the_nominal_on
         robust = optimize(robust_req, executor=pool)
         assert robust.status in ("optimal", "max_evaluations")
         chosen = [e for e in robust.evaluations if e.design == robust.design][0]
-        assert chosen.sample["p90_n"] == pytest.approx(robust.objective["full_simulation_n"])
-        assert robust.evaluations[0].sample["count"] == 6  # the baseline's spread too
+        assert chosen.sample.p90_n == pytest.approx(robust.objective.full_simulation_n)
+        assert robust.evaluations[0].sample.count == 6  # the baseline's spread too
         assert _fresh_p90(robust_req, robust, 11, pool) < _fresh_p90(robust_req, nominal, 11, pool)

@@ -13,6 +13,8 @@ import json
 from model.analysis import run_simulation
 from model.examples import example_case
 from model.schema import parse_case
+from reports.source import Source, source_of
+from results.documents import read_result
 
 SHORT = {"duration_s": 1.0, "axial_modes": 6, "lateral_modes": 6}
 MOVE_M = 3.0  # the optimized design moves stabilizer 1 up by this much
@@ -80,16 +82,13 @@ def _design(case: dict) -> dict:
 
 
 def optimization_doc(baseline: dict, optimized: dict | None) -> dict:
-    """An optimization result (optimizer/solve.py OptimizationResult) around two simulations."""
+    """An optimization result (results/optimization.py) around two simulations."""
     base_case = baseline["input"]
     case = optimized["input"] if optimized else design_case_doc(base_case)
-    margins = [
-        {k: m[k] for k in ("mode", "natural_frequency_hz", "excitation", "margin", "required")}
-        | {"satisfied": m["satisfied"]}
-        for m in (optimized or baseline)["resonance"]["margins"]
-    ]
+    margins = (optimized or baseline)["resonance"]["margins"]
     severity = optimized["contact_severity_n"] if optimized else None
     return {
+        "kind": "optimization",
         "success": optimized is not None,
         "status": "optimal" if optimized else "infeasible",
         "message": "the best of 2 fully simulated designs, a local minimum of the surrogate"
@@ -97,6 +96,7 @@ def optimization_doc(baseline: dict, optimized: dict | None) -> dict:
         else "no design in the box meets the constraints",
         "objective": {
             "quantity": "contact_severity_n",
+            "statistic": "nominal",
             "minimised": "Gaussian-process mean of the full-simulation contact severity",
             "surrogate_n": severity,
             "full_simulation_n": severity,
@@ -140,5 +140,10 @@ def optimization_doc(baseline: dict, optimized: dict | None) -> dict:
                 "message": "integration finished",
             },
         ],
-        "work": {"simulations": 2, "ipopt_runs": 3, "ipopt_iterations": 7},
+        "work": {"designs": 2, "simulations": 2, "ipopt_runs": 3, "ipopt_iterations": 7},
     }
+
+
+def source(doc: dict) -> Source:
+    """The report's view of a simulation or optimization result document."""
+    return source_of(read_result(doc))

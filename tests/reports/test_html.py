@@ -12,9 +12,8 @@ import pytest
 from reports import ReportError, render_html
 from reports.document import figure
 from reports.figures import SPECS
-from reports.source import read_result
 from reports.summary import summary
-from tests.reports.documents import optimization_doc
+from tests.reports.documents import optimization_doc, source
 
 # Per figure: its title (start of) and the axis labels, each with its unit.
 LABELS = {
@@ -177,7 +176,7 @@ def test_an_optimization_without_an_optimized_simulation(simulation):
 def test_a_baseline_without_series(optimization):
     doc = copy.deepcopy(optimization)
     doc["baseline"]["series"] = None
-    report = Report(figure(read_result(doc), "fig-bit-force"))
+    report = Report(figure(source(doc), "fig-bit-force"))
     drawn = report.figures["fig-bit-force"]
     assert drawn["svg"] and "Not available for: baseline" in drawn["caption"]
 
@@ -188,7 +187,7 @@ def test_contact_is_summarised_in_words(simulation):
     span.update(mean_force_n=1500.0, peak_force_n=11700.0, contact_time_fraction=0.36)
     span["impact_count"] = 11
     doc["contact_severity_n"] = 1500.0
-    text = " ".join(point.text for point in summary(read_result(doc)))
+    text = " ".join(point.text for point in summary(source(doc)))
     assert "Contact severity 1500 N. The worst span is span 2" in text
     assert "11 impacts" in text
 
@@ -201,14 +200,17 @@ def test_same_document_same_bytes_and_small(pages, failed):
 def test_a_figure_whose_data_does_not_fit_says_so(simulation):
     doc = copy.deepcopy(simulation)
     doc["series"]["spans"][0]["orbit_v_m"] = doc["series"]["spans"][0]["orbit_v_m"][:3]
-    report = Report(figure(read_result(doc), "fig-orbits"))
+    report = Report(figure(source(doc), "fig-orbits"))
     assert report.figures["fig-orbits"]["class"] == "missing"
 
 
-def test_a_malformed_part_is_a_one_line_report_error(simulation):
+def test_a_malformed_part_is_a_one_line_report_error_naming_it(simulation):
     doc = copy.deepcopy(simulation)
     doc["contact"] = [{"span": 0}]
-    with pytest.raises(ReportError, match="^malformed result document: KeyError"):
+    with pytest.raises(
+        ReportError,
+        match=r"^simulation result: contact\[0\]\.bottom_m: required field is missing \(and 9",
+    ):
         render_html(doc)
 
 

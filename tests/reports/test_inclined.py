@@ -9,16 +9,16 @@ import pytest
 
 from reports import render_html
 from reports.document import figure
-from reports.source import HOLD_N, read_result
+from reports.source import HOLD_N
 from reports.summary import summary
-from tests.reports.documents import optimization_doc
+from tests.reports.documents import optimization_doc, source
 from tests.reports.test_html import Report, _figure_texts
 
 VERTICAL = ("simulation", "optimization", "failed")
 
 
 def _summary(doc: dict) -> str:
-    return " ".join(point.text for point in summary(read_result(doc)))
+    return " ".join(point.text for point in summary(source(doc)))
 
 
 def _before_inclined_holes(doc: dict) -> dict:
@@ -86,7 +86,7 @@ def test_a_vertical_report_has_no_tendency_and_no_static_section(pages, kind):
 
 def test_the_vertical_bha_figure_is_the_one_drawn_before_inclined_holes(simulation):
     before = _before_inclined_holes(simulation)
-    assert figure(read_result(simulation), "fig-bha") == figure(read_result(before), "fig-bha")
+    assert figure(source(simulation), "fig-bha") == figure(source(before), "fig-bha")
 
 
 @pytest.mark.parametrize("kind", ["simulation", "inclined"])
@@ -101,25 +101,24 @@ def test_a_document_without_static_still_renders(request, kind):
 def test_an_inclined_document_without_the_static_shape(inclined):
     doc = copy.deepcopy(inclined)  # as written before the shape was stored
     del doc["static"]["shape_heights_m"], doc["static"]["shape_high_side_m"]
-    source = read_result(doc)
-    report = Report(figure(source, "fig-bha") + figure(source, "fig-side-force"))
+    view = source(doc)
+    report = Report(figure(view, "fig-bha") + figure(view, "fig-side-force"))
     assert "static centreline" not in _figure_texts(report, "fig-bha")
     assert "sag toward the low side" not in report.figures["fig-bha"]["caption"]
     assert report.figures["fig-side-force"]["svg"]
 
 
 def test_an_inclined_optimization_shows_both_designs_side_forces(inclined):
-    source = read_result(optimization_doc(inclined, inclined))
-    texts = " ".join(_figure_texts(Report(figure(source, "fig-side-force")), "fig-side-force"))
+    view = source(optimization_doc(inclined, inclined))
+    texts = " ".join(_figure_texts(Report(figure(view, "fig-side-force")), "fig-side-force"))
     assert "baseline: bit side force" in texts and "optimized: bit side force" in texts
     text = _summary(optimization_doc(inclined, inclined))
     assert "Baseline: directional tendency" in text and "Optimized: directional tendency" in text
 
 
 def test_the_checked_frequencies_are_the_ones_the_margins_state(inclined):
-    run = read_result(inclined).baseline  # in the inclined hole the two planes differ
+    run = source(inclined).baseline  # in the inclined hole the two planes differ
     checked = dict(run.checked_modes()["lateral"])
     for m in inclined["resonance"]["margins"]:
-        family, _, number = m["mode"].partition(" ")
-        if family == "lateral":
-            assert checked[int(number)] == m["natural_frequency_hz"], m["mode"]
+        if m["family"] == "lateral":
+            assert checked[m["mode"]] == m["natural_frequency_hz"], m["mode"]

@@ -13,7 +13,8 @@ from reports.sweep import read_sweep
 from reports.sweep.maps import map_figure
 from reports.sweep.tables import points_table
 from reports.units import number
-from sweeps.run import statistics, vibration_statistics
+from results.documents import read_result
+from results.statistics import statistics, vibration_statistics
 from tests.optimizer.requests import short_case
 from tests.reports.test_html import Report
 from tests.reports.test_sweep_report import _before_vibration, _sweep, _texts
@@ -85,7 +86,7 @@ def test_the_bit_side_force_map(page, doc):
 
 
 def test_the_points_table_and_summary_speak_of_vibration(page, doc):
-    table = points_table(read_sweep(doc))
+    table = points_table(read_sweep(read_result(doc)))
     assert table.head[3:5] == ("vibration severity (N)", "bit side force (kN)")
     for row, p in zip(table.rows, doc["points"], strict=True):
         assert row[3:5] == (number(p["vibration_severity_n"]), number(p["bit_side_force_n"] / 1e3))
@@ -102,7 +103,7 @@ def test_the_points_table_and_summary_speak_of_vibration(page, doc):
 
 def test_samples_of_an_inclined_hole_show_the_vibration_statistics(doc):
     sampled = _sampled(doc)
-    sweep = read_sweep(sampled)
+    sweep = read_sweep(read_result(sampled))
     for gp, s in zip(sweep.grid_points, sampled["statistics"], strict=True):
         assert gp.statistics["p90_n"] == s["vibration_p90_n"]
     assert sampled["statistics"][1]["vibration_p90_n"] != sampled["statistics"][1]["p90_n"]
@@ -110,7 +111,9 @@ def test_samples_of_an_inclined_hole_show_the_vibration_statistics(doc):
     for s in older["statistics"]:
         for key in vibration_statistics([]):
             del s[key]
-    computed = [gp.statistics for gp in read_sweep(older).grid_points]  # from the points
+    computed = [
+        gp.statistics for gp in read_sweep(read_result(older)).grid_points
+    ]  # from the points
     assert computed == [gp.statistics for gp in sweep.grid_points]
     assert map_figure(sweep).axes[0].get_ylabel() == "p90 vibration severity over the samples (N)"
     page = render_html(sampled)
@@ -132,5 +135,7 @@ def test_a_document_from_before_the_vibration_fields_renders(doc):
 def test_a_malformed_vibration_severity_is_a_one_line_report_error(doc):
     bad = copy.deepcopy(doc)
     bad["points"][1]["vibration_severity_n"] = "x"
-    with pytest.raises(ReportError, match=r"points\[1\]\.vibration_severity_n: must be a number"):
+    with pytest.raises(
+        ReportError, match=r"points\[1\]\.vibration_severity_n: must be a valid number"
+    ):
         render_html(bad)

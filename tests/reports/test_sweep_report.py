@@ -20,9 +20,11 @@ from reports.sweep import read_sweep
 from reports.sweep.maps import map_figure
 from reports.sweep.tables import points_table
 from reports.units import number
+from results.documents import read_result
+from results.statistics import vibration_statistics
 from sweeps.executors import Serial
 from sweeps.request import SweepRequest
-from sweeps.run import run_sweep, vibration_statistics
+from sweeps.run import run_sweep
 from tests.optimizer.requests import short_case
 from tests.reports.test_html import EXTERNAL_TAGS, Report
 
@@ -50,7 +52,7 @@ def _case(rpm: float | None = None) -> dict:
 
 def _sweep(case: dict, **sections) -> dict:
     request = SweepRequest.model_validate({"case": case, **sections})
-    return json.loads(json.dumps(run_sweep(request, Serial())))
+    return json.loads(json.dumps(run_sweep(request, Serial()).to_dict()))
 
 
 @pytest.fixture(scope="module")
@@ -198,19 +200,19 @@ def _regrid(doc: dict, axes: dict[str, list[float]]) -> dict:
 def test_a_large_sweep_lists_the_worst_and_the_safe(docs):
     axes = {"rotary_speed_rpm": [float(v) for v in range(20, 121)]}
     doc = _regrid(docs["grid"], axes | {"weight_on_bit_n": GRID["weight_on_bit_n"]})
-    table = points_table(read_sweep(doc))
+    table = points_table(read_sweep(read_result(doc)))
     assert len(doc["points"]) == 202 and len(table.rows) <= 170
     assert "the 50 worst" in table.caption and "the rest are in the JSON document" in table.caption
 
 
 def test_a_third_input_gives_a_panel_per_value_and_vard_lines(docs):
     axes = GRID | {"shock_sub_stiffness_n_m": [1e6, 5e6, 2e7]}
-    fig = map_figure(read_sweep(_regrid(docs["grid"], axes)))
+    fig = map_figure(read_sweep(read_result(_regrid(docs["grid"], axes))))
     titles = {ax.get_title() for ax in fig.axes if ax.get_visible()}
     assert {"shock-sub stiffness 1 MN/m", "shock-sub stiffness 20 MN/m"} <= titles
     axial_hz = docs["grid"]["points"][0]["natural_frequencies_hz"]["axial"]
     vard = {"rotary_speed_rpm": [22.0, 100.0], "vard_frequency_hz": [1.0, 1.6, 2.2, 2.8]}
-    fig = map_figure(read_sweep(_regrid(docs["grid"], vard)))
+    fig = map_figure(read_sweep(read_result(_regrid(docs["grid"], vard))))
     labels = {t.get_text() for t in fig.axes[0].texts}
     assert 1.0 < axial_hz[0] < 2.8 and "A1" in labels  # the line VARD = f_n of axial 1
 
@@ -224,17 +226,20 @@ def _broken(doc: dict, change) -> dict:
 @pytest.mark.parametrize(
     "change, words",
     [
-        (lambda d: d.pop("points"), "points: missing"),
-        (lambda d: d["points"].pop(), "points: 5 points, expected 6 (grid 3 × 2"),
+        (lambda d: d.pop("points"), "sweep result: points: required field is missing"),
+        (lambda d: d["points"].pop(), "sweep result: points: 5 points, expected 6 (grid 3 × 2"),
         (lambda d: d["points"][2]["inputs"].update(rotary_speed_rpm=1.0), "points[2].inputs"),
         (
             lambda d: d["points"][1]["natural_frequencies_hz"].update(axial=3),
-            "points[1].natural_frequencies_hz.axial: must be a list",
+            "points[1].natural_frequencies_hz.axial: must be a valid list",
         ),
-        (lambda d: d["points"][0].pop("status"), "points[0].status: missing"),
+        (lambda d: d["points"][0].pop("status"), "points[0].status: required field is missing"),
         (lambda d: d["grid"].update(weight_on_bit_n=["50 kN"]), "grid.weight_on_bit_n[0]"),
-        (lambda d: d["input"].pop("string"), "input.string: missing"),
-        (lambda d: d.update(statistics=[]), "statistics: 0 entries, expected one per grid"),
+        (lambda d: d["input"].pop("string"), "input.string: required field is missing"),
+        (
+            lambda d: d.update(statistics=[]),
+            "sweep result: statistics: 0 entries, expected one per grid",
+        ),
         (lambda d: d["points"][3].update(contact_severity_n="x"), "contact_severity_n: must be"),
     ],
 )

@@ -35,7 +35,8 @@ def test_modes_prints_frequencies_and_shapes():
     assert (
         len(doc["natural_frequencies_hz"]["lateral"]) == 2 * doc["stats"]["lateral_modes_per_plane"]
     )
-    assert doc["resonance"]["binding"]["mode"] == "lateral 2"  # 53 rpm near 0.877 Hz
+    binding = doc["resonance"]["binding"]
+    assert (binding["family"], binding["mode"]) == ("lateral", 2)  # 53 rpm near 0.877 Hz
     assert len(doc["mode_shapes"]["lateral"][0]) == len(doc["mode_shapes"]["lateral_heights_m"])
 
 

@@ -103,14 +103,15 @@ def test_example_script_simulates_optimizes_and_waits(server_factory, tmp_path):
     assert any(
         line.startswith(f"job {job_id}: succeeded, evaluations 3/3 (100%)") for line in lines
     )
-    assert lines[-3].split(":")[0] in (
+    assert lines[-4].split(":")[0] in (
         "optimization optimal",
         "optimization max_evaluations",
         "optimization infeasible",
     )
-    assert " simulations, " in lines[-3]
-    assert lines[-2].startswith('design: {"shock_sub_stiffness_n_m": ')
-    assert lines[-1].startswith("contact severity: baseline ")
+    assert " simulations, " in lines[-4]
+    assert lines[-3].startswith("design: shock sub ") and lines[-3].endswith(" MN/m")
+    assert lines[-2].startswith("contact severity: baseline ")
+    assert lines[-1].startswith("binding margin: ") and "(required 10%" in lines[-1]
 
     # Without the token: one line on stderr, exit status 1.
     refused = _run_script(server, tmp_path)

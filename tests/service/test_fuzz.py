@@ -30,9 +30,14 @@ from schemathesis.specs.openapi.checks import (
     status_code_conformance,
 )
 
+from service import store
 from service.app import create_app
 from service.settings import Settings
+from sweeps.executors import Serial
+from sweeps.request import SweepRequest
+from sweeps.run import run_sweep
 from tests.optimizer.requests import short_case
+from tests.results.documents import legacy_document
 from tests.service.conftest import optimize_request
 
 MAX_EXAMPLES = 100  # fuzzing-phase requests per operation, besides the coverage phase's
@@ -152,3 +157,32 @@ def test_valid_requests_conform(client):
         assert _validate(case, client).status_code == status
     case = SCHEMA["/v1/jobs"]["GET"].Case(query={"status": "cancelled"}, headers=AUTH)
     assert _validate(case, client).json()["total"] >= 1
+
+
+def test_finished_jobs_conform(client):
+    """A job's typed result as the document states it, for each kind: a sweep just run, an
+    optimization stored by an earlier version (no kind, margins as labels: upgraded when
+    read), a simulation kept by /v1/simulate; their reports too."""
+    engine = client.app.state.engine
+    sweep = SweepRequest.model_validate({"case": _tiny_case(), "grid": {"rotary_speed_rpm": [50]}})
+    stored = {
+        "sweep": run_sweep(sweep, Serial()).to_dict(),
+        "optimize": legacy_document("67b7cac-optimization"),
+    }
+    ids = {kind: store.record(engine, kind, {}, kind * 8, doc) for kind, doc in stored.items()}
+    simulated = _validate(
+        SCHEMA["/v1/simulate"]["POST"].Case(body=_tiny_case(), headers=AUTH), client
+    )
+    ids["simulate"] = simulated.headers["content-location"][0].rsplit("/", 1)[1]
+    for kind, job_id in ids.items():
+        case = SCHEMA["/v1/jobs/{job_id}"]["GET"].Case(
+            path_parameters={"job_id": job_id}, headers=AUTH
+        )
+        result = _validate(case, client).json()["result"]
+        assert result["kind"] == {"simulate": "simulation", "optimize": "optimization"}.get(
+            kind, kind
+        )
+        report = SCHEMA["/v1/jobs/{job_id}/report"]["GET"].Case(
+            path_parameters={"job_id": job_id}, headers=AUTH
+        )
+        assert _validate(report, client).status_code == 200

@@ -80,7 +80,7 @@ def test_request_errors_name_the_field():
 @pytest.fixture(scope="module")
 def serial():
     request = _request(grid=GRID, samples=SAMPLES)
-    return request, run_sweep(request, Serial())
+    return request, run_sweep(request, Serial()).to_dict()
 
 
 def test_serial_points_are_the_model_s_own_simulations(serial):
@@ -105,7 +105,7 @@ def test_process_pool_and_dask_give_exactly_the_serial_results(serial):
     from sweeps.executors import DaskCluster
 
     request, expected = serial
-    pooled = run_sweep(request, LocalPool(workers=2))
+    pooled = run_sweep(request, LocalPool(workers=2)).to_dict()
     assert _without_build_time(pooled) == _without_build_time(expected)
     with LocalCluster(
         n_workers=2, threads_per_worker=1, host="127.0.0.1", dashboard_address=None
@@ -113,7 +113,7 @@ def test_process_pool_and_dask_give_exactly_the_serial_results(serial):
         progress = []
         dask = run_sweep(
             request, DaskCluster(cluster.scheduler_address), lambda *p: progress.append(p)
-        )
+        ).to_dict()
     assert progress[-1] == (8, 8) and len(progress) == 8
     assert _without_build_time(dask) == _without_build_time(expected)
     assert dask["work"]["workers"] == 2 and dask["work"]["executor"] == "dask"
@@ -123,7 +123,7 @@ def test_process_pool_and_dask_give_exactly_the_serial_results(serial):
 
 def test_a_point_that_buckles_is_reported_not_fatal():
     request = _request(grid={"weight_on_bit_n": [50e3, 5e6]})
-    result = run_sweep(request, Serial())
+    result = run_sweep(request, Serial()).to_dict()
     good, bad = result["points"]
     assert good["success"] and bad["status"] == "invalid"
     assert bad["error"].startswith("operation.weight_on_bit_n: ")
@@ -145,7 +145,7 @@ def test_cli_sweep_prints_json_and_refuses_bad_requests(tmp_path):
 def test_a_map_over_the_inclination():
     """Inclination as a grid input: each point is its own hole (vertical: no side force, the
     vibration severity is the contact severity; 30 degrees: the BHA drops angle and rests)."""
-    result = run_sweep(_request(grid={"inclination_deg": [0.0, 30.0]}), Serial())
+    result = run_sweep(_request(grid={"inclination_deg": [0.0, 30.0]}), Serial()).to_dict()
     vertical, inclined = result["points"]
     assert [p["inputs"] for p in result["points"]] == [
         {"inclination_deg": 0.0},
@@ -164,7 +164,8 @@ def test_statistics_summarise_the_vibration_severity_too(serial):
     for s in result["statistics"]:
         for key in ("mean_n", "p50_n", "p90_n", "worst_n"):
             assert s[f"vibration_{key}"] == s[key]
-    inclined = run_sweep(_request(grid={"inclination_deg": [30.0]}, samples=SAMPLES), Serial())
+    request = _request(grid={"inclination_deg": [30.0]}, samples=SAMPLES)
+    inclined = run_sweep(request, Serial()).to_dict()
     (s,) = inclined["statistics"]
     vibration = [p["vibration_severity_n"] for p in inclined["points"]]
     contact = [p["contact_severity_n"] for p in inclined["points"]]

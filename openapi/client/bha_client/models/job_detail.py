@@ -10,8 +10,10 @@ from ..models.job_detail_kind import JobDetailKind, check_job_detail_kind
 from ..models.job_detail_status import JobDetailStatus, check_job_detail_status
 
 if TYPE_CHECKING:
-    from ..models.job_detail_result_type_0 import JobDetailResultType0
+    from ..models.optimization_result import OptimizationResult
     from ..models.progress import Progress
+    from ..models.simulation_result import SimulationResult
+    from ..models.sweep_result import SweepResult
 
 
 T = TypeVar("T", bound="JobDetail")
@@ -33,9 +35,9 @@ class JobDetail:
             for its report) (text).
         progress (Progress):
         request_sha256 (str): SHA-256 of the canonical JSON of the validated request (hex).
-        result (JobDetailResultType0 | None): The optimization result (optimizer/solve.py OptimizationResult), the sweep
-            result (sweeps/run.py) or the simulation result (model/results.py SimulationResult), SI units as named in their
-            fields, once the job finished with one; null otherwise.
+        result (None | OptimizationResult | SimulationResult | SweepResult): The job's result once it finished with one,
+            told apart by its kind: an optimization (optimize), a sweep (sweep) or a simulation (simulate); SI units as
+            named in their fields; null otherwise.
         started_at (None | str): When the current run started, ISO 8601 UTC.
         status (JobDetailStatus): queued, running, succeeded, failed or cancelled (text).
     """
@@ -50,13 +52,15 @@ class JobDetail:
     kind: JobDetailKind
     progress: Progress
     request_sha256: str
-    result: JobDetailResultType0 | None
+    result: None | OptimizationResult | SimulationResult | SweepResult
     started_at: None | str
     status: JobDetailStatus
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
-        from ..models.job_detail_result_type_0 import JobDetailResultType0  # noqa: PLC0415
+        from ..models.optimization_result import OptimizationResult  # noqa: PLC0415
+        from ..models.simulation_result import SimulationResult  # noqa: PLC0415
+        from ..models.sweep_result import SweepResult  # noqa: PLC0415
 
         attempts = self.attempts
 
@@ -82,7 +86,11 @@ class JobDetail:
         request_sha256 = self.request_sha256
 
         result: dict[str, Any] | None
-        if isinstance(self.result, JobDetailResultType0):
+        if isinstance(self.result, OptimizationResult):
+            result = self.result.to_dict()
+        elif isinstance(self.result, SweepResult):
+            result = self.result.to_dict()
+        elif isinstance(self.result, SimulationResult):
             result = self.result.to_dict()
         else:
             result = self.result
@@ -116,8 +124,10 @@ class JobDetail:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.job_detail_result_type_0 import JobDetailResultType0  # noqa: PLC0415
+        from ..models.optimization_result import OptimizationResult  # noqa: PLC0415
         from ..models.progress import Progress  # noqa: PLC0415
+        from ..models.simulation_result import SimulationResult  # noqa: PLC0415
+        from ..models.sweep_result import SweepResult  # noqa: PLC0415
 
         d = dict(src_dict)
         attempts = d.pop("attempts")
@@ -155,18 +165,34 @@ class JobDetail:
 
         request_sha256 = d.pop("request_sha256")
 
-        def _parse_result(data: object) -> JobDetailResultType0 | None:
+        def _parse_result(data: object) -> None | OptimizationResult | SimulationResult | SweepResult:
             if data is None:
                 return data
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                result_type_0 = JobDetailResultType0.from_dict(data)
+                result_type_0_type_0 = OptimizationResult.from_dict(data)
 
-                return result_type_0
+                return result_type_0_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(JobDetailResultType0 | None, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                result_type_0_type_1 = SweepResult.from_dict(data)
+
+                return result_type_0_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                result_type_0_type_2 = SimulationResult.from_dict(data)
+
+                return result_type_0_type_2
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | OptimizationResult | SimulationResult | SweepResult, data)
 
         result = _parse_result(d.pop("result"))
 

@@ -1,10 +1,12 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import TYPE_CHECKING, Any, TypeVar
+from typing import TYPE_CHECKING, Any, Literal, TypeVar, cast
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
+
+from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
     from ..models.mode_shapes import ModeShapes
@@ -34,6 +36,7 @@ class ModesResult:
         stats (ModesResultStats): Solver statistics: build, reduce and integrate times (s), steps, counts.
         status (str): ok, or why not (e.g. integration_failed) (text).
         success (bool): The analysis finished.
+        kind (Literal['modes'] | Unset): The result's kind (text). Default: 'modes'.
     """
 
     case: str
@@ -46,6 +49,7 @@ class ModesResult:
     stats: ModesResultStats
     status: str
     success: bool
+    kind: Literal["modes"] | Unset = "modes"
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -69,6 +73,8 @@ class ModesResult:
 
         success = self.success
 
+        kind = self.kind
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -85,6 +91,8 @@ class ModesResult:
                 "success": success,
             }
         )
+        if kind is not UNSET:
+            field_dict["kind"] = kind
 
         return field_dict
 
@@ -117,6 +125,10 @@ class ModesResult:
 
         success = d.pop("success")
 
+        kind = cast(Literal["modes"] | Unset, d.pop("kind", UNSET))
+        if kind != "modes" and not isinstance(kind, Unset):
+            raise ValueError(f"kind must match const 'modes', got '{kind}'")
+
         modes_result = cls(
             case=case,
             critical_weight_on_bit_n=critical_weight_on_bit_n,
@@ -128,6 +140,7 @@ class ModesResult:
             stats=stats,
             status=status,
             success=success,
+            kind=kind,
         )
 
         modes_result.additional_properties = d

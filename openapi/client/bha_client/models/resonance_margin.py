@@ -1,42 +1,52 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any, TypeVar
+from typing import TYPE_CHECKING, Any, TypeVar
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
+
+from ..models.resonance_margin_family import ResonanceMarginFamily, check_resonance_margin_family
+
+if TYPE_CHECKING:
+    from ..models.excitation import Excitation
+
 
 T = TypeVar("T", bound="ResonanceMargin")
 
 
 @_attrs_define
 class ResonanceMargin:
-    """Relative distance of a natural frequency from an excitation.
+    """Relative distance of a natural frequency from an excitation (model/margins.py).
 
     Attributes:
-        excitation (str): The excitation, e.g. 'rotary x3' or 'vard' (text).
+        excitation (Excitation): What a natural frequency is held away from.
         excitation_frequency_hz (float): The excitation frequency, Hz.
-        margin (float): |f_n - f_e| / f_n (ratio); for 'vard vs 2 x lateral', the principal parametric resonance, |2 f_n
-            - f_V| / (2 f_n).
-        mode (str): The mode, e.g. 'lateral 2' (text).
+        family (ResonanceMarginFamily): The mode's family (text).
+        margin (float): |f_n - f_e| / f_n (ratio); for vard_parametric, the principal parametric resonance, |2 f_n -
+            f_V| / (2 f_n).
+        mode (int): The mode's number within its family, from 1 (count).
         natural_frequency_hz (float): Its natural frequency, Hz.
         required (float): The margin required (ratio).
         satisfied (bool): margin >= required.
     """
 
-    excitation: str
+    excitation: Excitation
     excitation_frequency_hz: float
+    family: ResonanceMarginFamily
     margin: float
-    mode: str
+    mode: int
     natural_frequency_hz: float
     required: float
     satisfied: bool
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
-        excitation = self.excitation
+        excitation = self.excitation.to_dict()
 
         excitation_frequency_hz = self.excitation_frequency_hz
+
+        family: str = self.family
 
         margin = self.margin
 
@@ -54,6 +64,7 @@ class ResonanceMargin:
             {
                 "excitation": excitation,
                 "excitation_frequency_hz": excitation_frequency_hz,
+                "family": family,
                 "margin": margin,
                 "mode": mode,
                 "natural_frequency_hz": natural_frequency_hz,
@@ -66,10 +77,14 @@ class ResonanceMargin:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.excitation import Excitation  # noqa: PLC0415
+
         d = dict(src_dict)
-        excitation = d.pop("excitation")
+        excitation = Excitation.from_dict(d.pop("excitation"))
 
         excitation_frequency_hz = d.pop("excitation_frequency_hz")
+
+        family = check_resonance_margin_family(d.pop("family"))
 
         margin = d.pop("margin")
 
@@ -84,6 +99,7 @@ class ResonanceMargin:
         resonance_margin = cls(
             excitation=excitation,
             excitation_frequency_hz=excitation_frequency_hz,
+            family=family,
             margin=margin,
             mode=mode,
             natural_frequency_hz=natural_frequency_hz,

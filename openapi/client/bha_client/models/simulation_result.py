@@ -1,18 +1,20 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import TYPE_CHECKING, Any, TypeVar, cast
+from typing import TYPE_CHECKING, Any, Literal, TypeVar, cast
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..types import UNSET, Unset
+
 if TYPE_CHECKING:
     from ..models.bit_force import BitForce
+    from ..models.case import Case
     from ..models.mode_shapes import ModeShapes
     from ..models.natural_frequencies import NaturalFrequencies
     from ..models.resonance_check import ResonanceCheck
-    from ..models.simulation_result_input import SimulationResultInput
-    from ..models.simulation_result_series_type_0 import SimulationResultSeriesType0
+    from ..models.series import Series
     from ..models.simulation_result_spectral_peaks_hz import SimulationResultSpectralPeaksHz
     from ..models.simulation_result_stats import SimulationResultStats
     from ..models.span_contact import SpanContact
@@ -31,7 +33,7 @@ class SimulationResult:
         contact (list[SpanContact]): Wellbore contact of each span.
         contact_severity_n (float | None): Sum of the spans' mean contact force, N.
         critical_weight_on_bit_n (float): Weight on bit that buckles the BHA, N.
-        input_ (SimulationResultInput): The case document as validated (defaults filled in).
+        input_ (Case): A drillstring case: wellbore, string from the bit upward, operation and settings.
         message (str): What happened, in words (text).
         mode_shapes (ModeShapes): Mode shapes normalised to a largest |value| of 1, sampled at heights (m).
         natural_frequencies_hz (NaturalFrequencies): Of the linearized reduced model about the static state, ascending
@@ -39,16 +41,17 @@ class SimulationResult:
 
             `lateral` lists both planes together: each frequency appears once per plane.
         resonance (ResonanceCheck):
-        series (None | SimulationResultSeriesType0): What a report draws (model/series.py): the analysis window at 200
-            Hz, spectra; forces N, displacements m, times s, frequencies Hz.
+        series (None | Series): What a report draws; null for a failed integration or a summary simulation.
         spectral_peaks_hz (SimulationResultSpectralPeaksHz): FFT peaks of every generalized coordinate per family, Hz;
             empty, and the next four null or empty, if the integration failed.
-        static (StaticState): The equilibrium under gravity in the inclined hole (MODEL.md, 'Directional wells').
         stats (SimulationResultStats): Solver statistics: build, reduce and integrate times (s), steps, counts.
         status (str): ok, or why not (e.g. integration_failed) (text).
         success (bool): The analysis finished.
         vibration_severity_n (float | None): Sum of the spans' vibration severity: the wall force that changes, N
             (equals contact_severity_n in a vertical well).
+        kind (Literal['simulation'] | Unset): The result's kind (text). Default: 'simulation'.
+        static (None | StaticState | Unset): The static state in the hole (all zeros but the hook load if vertical);
+            null in documents written before inclined holes.
     """
 
     bit_force: BitForce | None
@@ -56,23 +59,25 @@ class SimulationResult:
     contact: list[SpanContact]
     contact_severity_n: float | None
     critical_weight_on_bit_n: float
-    input_: SimulationResultInput
+    input_: Case
     message: str
     mode_shapes: ModeShapes
     natural_frequencies_hz: NaturalFrequencies
     resonance: ResonanceCheck
-    series: None | SimulationResultSeriesType0
+    series: None | Series
     spectral_peaks_hz: SimulationResultSpectralPeaksHz
-    static: StaticState
     stats: SimulationResultStats
     status: str
     success: bool
     vibration_severity_n: float | None
+    kind: Literal["simulation"] | Unset = "simulation"
+    static: None | StaticState | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.bit_force import BitForce  # noqa: PLC0415
-        from ..models.simulation_result_series_type_0 import SimulationResultSeriesType0  # noqa: PLC0415
+        from ..models.series import Series  # noqa: PLC0415
+        from ..models.static_state import StaticState  # noqa: PLC0415
 
         bit_force: dict[str, Any] | None
         if isinstance(self.bit_force, BitForce):
@@ -103,14 +108,12 @@ class SimulationResult:
         resonance = self.resonance.to_dict()
 
         series: dict[str, Any] | None
-        if isinstance(self.series, SimulationResultSeriesType0):
+        if isinstance(self.series, Series):
             series = self.series.to_dict()
         else:
             series = self.series
 
         spectral_peaks_hz = self.spectral_peaks_hz.to_dict()
-
-        static = self.static.to_dict()
 
         stats = self.stats.to_dict()
 
@@ -120,6 +123,16 @@ class SimulationResult:
 
         vibration_severity_n: float | None
         vibration_severity_n = self.vibration_severity_n
+
+        kind = self.kind
+
+        static: dict[str, Any] | None | Unset
+        if isinstance(self.static, Unset):
+            static = UNSET
+        elif isinstance(self.static, StaticState):
+            static = self.static.to_dict()
+        else:
+            static = self.static
 
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
@@ -137,24 +150,27 @@ class SimulationResult:
                 "resonance": resonance,
                 "series": series,
                 "spectral_peaks_hz": spectral_peaks_hz,
-                "static": static,
                 "stats": stats,
                 "status": status,
                 "success": success,
                 "vibration_severity_n": vibration_severity_n,
             }
         )
+        if kind is not UNSET:
+            field_dict["kind"] = kind
+        if static is not UNSET:
+            field_dict["static"] = static
 
         return field_dict
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.bit_force import BitForce  # noqa: PLC0415
+        from ..models.case import Case  # noqa: PLC0415
         from ..models.mode_shapes import ModeShapes  # noqa: PLC0415
         from ..models.natural_frequencies import NaturalFrequencies  # noqa: PLC0415
         from ..models.resonance_check import ResonanceCheck  # noqa: PLC0415
-        from ..models.simulation_result_input import SimulationResultInput  # noqa: PLC0415
-        from ..models.simulation_result_series_type_0 import SimulationResultSeriesType0  # noqa: PLC0415
+        from ..models.series import Series  # noqa: PLC0415
         from ..models.simulation_result_spectral_peaks_hz import SimulationResultSpectralPeaksHz  # noqa: PLC0415
         from ..models.simulation_result_stats import SimulationResultStats  # noqa: PLC0415
         from ..models.span_contact import SpanContact  # noqa: PLC0415
@@ -195,7 +211,7 @@ class SimulationResult:
 
         critical_weight_on_bit_n = d.pop("critical_weight_on_bit_n")
 
-        input_ = SimulationResultInput.from_dict(d.pop("input"))
+        input_ = Case.from_dict(d.pop("input"))
 
         message = d.pop("message")
 
@@ -205,24 +221,22 @@ class SimulationResult:
 
         resonance = ResonanceCheck.from_dict(d.pop("resonance"))
 
-        def _parse_series(data: object) -> None | SimulationResultSeriesType0:
+        def _parse_series(data: object) -> None | Series:
             if data is None:
                 return data
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                series_type_0 = SimulationResultSeriesType0.from_dict(data)
+                series_type_0 = Series.from_dict(data)
 
                 return series_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(None | SimulationResultSeriesType0, data)
+            return cast(None | Series, data)
 
         series = _parse_series(d.pop("series"))
 
         spectral_peaks_hz = SimulationResultSpectralPeaksHz.from_dict(d.pop("spectral_peaks_hz"))
-
-        static = StaticState.from_dict(d.pop("static"))
 
         stats = SimulationResultStats.from_dict(d.pop("stats"))
 
@@ -237,6 +251,27 @@ class SimulationResult:
 
         vibration_severity_n = _parse_vibration_severity_n(d.pop("vibration_severity_n"))
 
+        kind = cast(Literal["simulation"] | Unset, d.pop("kind", UNSET))
+        if kind != "simulation" and not isinstance(kind, Unset):
+            raise ValueError(f"kind must match const 'simulation', got '{kind}'")
+
+        def _parse_static(data: object) -> None | StaticState | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                static_type_0 = StaticState.from_dict(data)
+
+                return static_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | StaticState | Unset, data)
+
+        static = _parse_static(d.pop("static", UNSET))
+
         simulation_result = cls(
             bit_force=bit_force,
             case=case,
@@ -250,11 +285,12 @@ class SimulationResult:
             resonance=resonance,
             series=series,
             spectral_peaks_hz=spectral_peaks_hz,
-            static=static,
             stats=stats,
             status=status,
             success=success,
             vibration_severity_n=vibration_severity_n,
+            kind=kind,
+            static=static,
         )
 
         simulation_result.additional_properties = d

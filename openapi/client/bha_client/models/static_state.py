@@ -6,6 +6,8 @@ from typing import TYPE_CHECKING, Any, TypeVar, cast
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..types import UNSET, Unset
+
 if TYPE_CHECKING:
     from ..models.span_static import SpanStatic
     from ..models.support_force import SupportForce
@@ -24,10 +26,12 @@ class StaticState:
         inclination_deg (float): Inclination of the hole from vertical, degrees.
         newton_iterations (int): Newton iterations of the static solve (count).
         resting_wall_force_n (float): Sum of the spans' resting wall force, N.
-        shape_heights_m (list[float]): Heights of the supports and contact stations above the bit, m.
-        shape_high_side_m (list[float]): Static displacement v there, m, positive toward the high side (sag negative).
         spans (list[SpanStatic]): Sag and resting wall force of each span.
         supports (list[SupportForce]): Bit first, then every stabilizer upward.
+        shape_heights_m (list[float] | Unset): Heights of the supports and contact stations above the bit, m (empty in
+            documents written before the shape was kept).
+        shape_high_side_m (list[float] | Unset): Static displacement v there, m, positive toward the high side (sag
+            negative).
     """
 
     bit_tilt_rad: float
@@ -35,10 +39,10 @@ class StaticState:
     inclination_deg: float
     newton_iterations: int
     resting_wall_force_n: float
-    shape_heights_m: list[float]
-    shape_high_side_m: list[float]
     spans: list[SpanStatic]
     supports: list[SupportForce]
+    shape_heights_m: list[float] | Unset = UNSET
+    shape_high_side_m: list[float] | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -52,10 +56,6 @@ class StaticState:
 
         resting_wall_force_n = self.resting_wall_force_n
 
-        shape_heights_m = self.shape_heights_m
-
-        shape_high_side_m = self.shape_high_side_m
-
         spans = []
         for spans_item_data in self.spans:
             spans_item = spans_item_data.to_dict()
@@ -66,6 +66,14 @@ class StaticState:
             supports_item = supports_item_data.to_dict()
             supports.append(supports_item)
 
+        shape_heights_m: list[float] | Unset = UNSET
+        if not isinstance(self.shape_heights_m, Unset):
+            shape_heights_m = self.shape_heights_m
+
+        shape_high_side_m: list[float] | Unset = UNSET
+        if not isinstance(self.shape_high_side_m, Unset):
+            shape_high_side_m = self.shape_high_side_m
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -75,12 +83,14 @@ class StaticState:
                 "inclination_deg": inclination_deg,
                 "newton_iterations": newton_iterations,
                 "resting_wall_force_n": resting_wall_force_n,
-                "shape_heights_m": shape_heights_m,
-                "shape_high_side_m": shape_high_side_m,
                 "spans": spans,
                 "supports": supports,
             }
         )
+        if shape_heights_m is not UNSET:
+            field_dict["shape_heights_m"] = shape_heights_m
+        if shape_high_side_m is not UNSET:
+            field_dict["shape_high_side_m"] = shape_high_side_m
 
         return field_dict
 
@@ -100,10 +110,6 @@ class StaticState:
 
         resting_wall_force_n = d.pop("resting_wall_force_n")
 
-        shape_heights_m = cast(list[float], d.pop("shape_heights_m"))
-
-        shape_high_side_m = cast(list[float], d.pop("shape_high_side_m"))
-
         spans = []
         _spans = d.pop("spans")
         for spans_item_data in _spans:
@@ -118,16 +124,20 @@ class StaticState:
 
             supports.append(supports_item)
 
+        shape_heights_m = cast(list[float], d.pop("shape_heights_m", UNSET))
+
+        shape_high_side_m = cast(list[float], d.pop("shape_high_side_m", UNSET))
+
         static_state = cls(
             bit_tilt_rad=bit_tilt_rad,
             hook_load_n=hook_load_n,
             inclination_deg=inclination_deg,
             newton_iterations=newton_iterations,
             resting_wall_force_n=resting_wall_force_n,
-            shape_heights_m=shape_heights_m,
-            shape_high_side_m=shape_high_side_m,
             spans=spans,
             supports=supports,
+            shape_heights_m=shape_heights_m,
+            shape_high_side_m=shape_high_side_m,
         )
 
         static_state.additional_properties = d

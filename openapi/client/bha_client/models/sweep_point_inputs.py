@@ -6,12 +6,14 @@ from typing import Any, TypeVar
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
-T = TypeVar("T", bound="JobDetailResultType0")
+T = TypeVar("T", bound="SweepPointInputs")
 
 
 @_attrs_define
-class JobDetailResultType0:
-    additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
+class SweepPointInputs:
+    """The swept and sampled inputs, each in its unit."""
+
+    additional_properties: dict[str, float] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
 
@@ -23,19 +25,19 @@ class JobDetailResultType0:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         d = dict(src_dict)
-        job_detail_result_type_0 = cls()
+        sweep_point_inputs = cls()
 
-        job_detail_result_type_0.additional_properties = d
-        return job_detail_result_type_0
+        sweep_point_inputs.additional_properties = d
+        return sweep_point_inputs
 
     @property
     def additional_keys(self) -> list[str]:
         return list(self.additional_properties.keys())
 
-    def __getitem__(self, key: str) -> Any:
+    def __getitem__(self, key: str) -> float:
         return self.additional_properties[key]
 
-    def __setitem__(self, key: str, value: Any) -> None:
+    def __setitem__(self, key: str, value: float) -> None:
         self.additional_properties[key] = value
 
     def __delitem__(self, key: str) -> None:

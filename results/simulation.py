@@ -1,28 +1,18 @@
-"""Result documents: small frozen dataclasses with to_dict() (MODEL.md, 'Outputs').
+"""The simulation and modes results (`bha simulate`, `bha modes`; MODEL.md, 'Outputs').
 
 Each field's description (with its unit) is what the published OpenAPI document says of it.
 """
 
 from __future__ import annotations
 
-import dataclasses
-from dataclasses import dataclass
-from typing import Annotated, Any
+from typing import Annotated, Any, Literal
 
-from pydantic import Field
-
-
-def _(text: str) -> Any:
-    return Field(description=text)
+from model.schema import Case
+from results.base import Document
+from results.base import described as _
 
 
-class _Document:
-    def to_dict(self) -> dict:
-        return dataclasses.asdict(self)
-
-
-@dataclass(frozen=True)
-class NaturalFrequencies(_Document):
+class NaturalFrequencies(Document):
     """Of the linearized reduced model about the static state, ascending (Hz).
 
     `lateral` lists both planes together: each frequency appears once per plane.
@@ -42,8 +32,7 @@ class NaturalFrequencies(_Document):
     ]
 
 
-@dataclass(frozen=True)
-class SpanContact(_Document):
+class SpanContact(Document):
     """Wellbore contact of one span over the analysis window."""
 
     span: Annotated[int, _("Span index from the bit (0-based).")]
@@ -66,8 +55,7 @@ class SpanContact(_Document):
     impact_count: Annotated[int, _("Contacts that start in the window (count).")]
 
 
-@dataclass(frozen=True)
-class BitForce(_Document):
+class BitForce(Document):
     """Static weight on bit and the dynamic bit-formation force k_rock u(0, t) (N)."""
 
     weight_on_bit_n: Annotated[float, _("Static weight on bit, N.")]
@@ -84,35 +72,61 @@ class BitForce(_Document):
     ]
 
 
-@dataclass(frozen=True)
-class ResonanceMargin(_Document):
-    """Relative distance of a natural frequency from an excitation."""
+class Excitation(Document):
+    """What a natural frequency is held away from."""
 
-    mode: Annotated[str, _("The mode, e.g. 'lateral 2' (text).")]
+    kind: Annotated[
+        Literal["rotary", "vard", "vard_parametric"],
+        _(
+            "rotary: the rotary harmonic k rpm / 60; vard: the VARD frequency; "
+            "vard_parametric: the VARD frequency against twice the (lateral) natural "
+            "frequency, the principal parametric resonance (text)."
+        ),
+    ]
+    harmonic: Annotated[
+        int | None, _("k of a rotary harmonic (count); null for the VARD excitations.")
+    ] = None
+
+    @property
+    def words(self) -> str:
+        """'rotary x3', 'VARD' or 'VARD vs 2 x lateral'."""
+        if self.kind == "rotary":
+            return f"rotary x{self.harmonic}"
+        return "VARD" if self.kind == "vard" else "VARD vs 2 x lateral"
+
+
+class ResonanceMargin(Document):
+    """Relative distance of a natural frequency from an excitation (model/margins.py)."""
+
+    family: Annotated[Literal["axial", "lateral"], _("The mode's family (text).")]
+    mode: Annotated[int, _("The mode's number within its family, from 1 (count).")]
     natural_frequency_hz: Annotated[float, _("Its natural frequency, Hz.")]
-    excitation: Annotated[str, _("The excitation, e.g. 'rotary x3' or 'vard' (text).")]
+    excitation: Annotated[Excitation, _("What it is held away from.")]
     excitation_frequency_hz: Annotated[float, _("The excitation frequency, Hz.")]
     margin: Annotated[
         float,
         _(
-            "|f_n - f_e| / f_n (ratio); for 'vard vs 2 x lateral', the principal parametric "
+            "|f_n - f_e| / f_n (ratio); for vard_parametric, the principal parametric "
             "resonance, |2 f_n - f_V| / (2 f_n)."
         ),
     ]
     required: Annotated[float, _("The margin required (ratio).")]
     satisfied: Annotated[bool, _("margin >= required.")]
 
+    @property
+    def mode_words(self) -> str:
+        """'lateral 2'."""
+        return f"{self.family} {self.mode}"
 
-@dataclass(frozen=True)
-class ResonanceCheck(_Document):
+
+class ResonanceCheck(Document):
     required_margin: Annotated[float, _("Margin required of every pair (ratio).")]
     satisfied: Annotated[bool, _("Every margin is met.")]
     binding: Annotated[ResonanceMargin | None, _("The smallest margin; null: none checked.")]
     margins: Annotated[list[ResonanceMargin], _("Every mode-excitation pair checked.")]
 
 
-@dataclass(frozen=True)
-class ModeShapes(_Document):
+class ModeShapes(Document):
     """Mode shapes normalised to a largest |value| of 1, sampled at heights (m)."""
 
     lateral_heights_m: Annotated[list[float], _("Heights of the lateral samples above the bit, m.")]
@@ -125,8 +139,7 @@ class ModeShapes(_Document):
     ]
 
 
-@dataclass(frozen=True)
-class SupportForce(_Document):
+class SupportForce(Document):
     """The static side force at one lateral support (the bit or a stabilizer)."""
 
     height_m: Annotated[float, _("Height of the support above the bit, m.")]
@@ -139,8 +152,7 @@ class SupportForce(_Document):
     ]
 
 
-@dataclass(frozen=True)
-class SpanStatic(_Document):
+class SpanStatic(Document):
     """The static state of one span."""
 
     span: Annotated[int, _("Span index from the bit (0-based).")]
@@ -148,8 +160,7 @@ class SpanStatic(_Document):
     resting_wall_force_n: Annotated[float, _("Summed static Hertz force of its stations, N.")]
 
 
-@dataclass(frozen=True)
-class StaticState(_Document):
+class StaticState(Document):
     """The equilibrium under gravity in the inclined hole (MODEL.md, 'Directional wells')."""
 
     inclination_deg: Annotated[float, _("Inclination of the hole from vertical, degrees.")]
@@ -162,12 +173,16 @@ class StaticState(_Document):
     ]
     newton_iterations: Annotated[int, _("Newton iterations of the static solve (count).")]
     shape_heights_m: Annotated[
-        list[float], _("Heights of the supports and contact stations above the bit, m.")
-    ]
+        list[float],
+        _(
+            "Heights of the supports and contact stations above the bit, m (empty in "
+            "documents written before the shape was kept)."
+        ),
+    ] = []
     shape_high_side_m: Annotated[
         list[float],
         _("Static displacement v there, m, positive toward the high side (sag negative)."),
-    ]
+    ] = []
 
 
 _SUCCESS = _("The analysis finished.")
@@ -182,8 +197,38 @@ _STATS = _("Solver statistics: build, reduce and integrate times (s), steps, cou
 _STATIC = _("The static state in the inclined hole (all zeros but the hook load if vertical).")
 
 
-@dataclass(frozen=True)
-class ModesResult(_Document):
+class SpanSeries(Document):
+    """One span's histories over the analysis window and its lateral spectrum."""
+
+    span: Annotated[int, _("Span index from the bit (0-based).")]
+    clearance_m: Annotated[float | None, _("Smallest radial clearance, m; null: no station.")]
+    worst_station_height_m: Annotated[
+        float | None, _("Height above the bit of the station of largest radial displacement, m.")
+    ]
+    max_radial_displacement_m: Annotated[
+        list[float], _("Largest radial displacement of the span in each interval, m.")
+    ]
+    contact_force_n: Annotated[list[float], _("Largest contact force in each interval, N.")]
+    orbit_v_m: Annotated[list[float], _("Displacement v of the worst station, m.")]
+    orbit_w_m: Annotated[list[float], _("Displacement w of the worst station, m.")]
+    lateral_spectrum_m: Annotated[
+        list[float], _("Amplitude spectrum of v at the worst station, m, at spectrum_frequency_hz.")
+    ]
+
+
+class Series(Document):
+    """What a report draws (model/series.py): the analysis window at sample_rate_hz."""
+
+    sample_rate_hz: Annotated[float, _("Samples per second of the histories, Hz.")]
+    time_s: Annotated[list[float], _("Sample times, s.")]
+    bit_force_n: Annotated[list[float], _("Bit-formation force k_rock u(0, t), N.")]
+    spans: Annotated[list[SpanSeries], _("Per span, bit first.")]
+    spectrum_frequency_hz: Annotated[list[float], _("Frequencies of the spectra, Hz.")]
+    bit_force_spectrum_n: Annotated[list[float], _("Amplitude spectrum of the bit force, N.")]
+
+
+class ModesResult(Document):
+    kind: Annotated[Literal["modes"], _("The result's kind (text).")] = "modes"
     success: Annotated[bool, _SUCCESS]
     status: Annotated[str, _STATUS]
     message: Annotated[str, _MESSAGE]
@@ -193,22 +238,28 @@ class ModesResult(_Document):
     static: Annotated[StaticState, _STATIC]
     resonance: Annotated[ResonanceCheck, _RESONANCE]
     mode_shapes: Annotated[ModeShapes, _SHAPES]
-    stats: Annotated[dict, _STATS]
+    stats: Annotated[dict[str, Any], _STATS]
 
 
-@dataclass(frozen=True)
-class SimulationResult(_Document):
+class SimulationResult(Document):
+    kind: Annotated[Literal["simulation"], _("The result's kind (text).")] = "simulation"
     success: Annotated[bool, _SUCCESS]
     status: Annotated[str, _STATUS]
     message: Annotated[str, _MESSAGE]
     case: Annotated[str, _CASE]
-    input: Annotated[dict, _("The case document as validated (defaults filled in).")]
+    input: Annotated[Case, _("The case document as validated (defaults filled in), SI.")]
     natural_frequencies_hz: Annotated[NaturalFrequencies, _FREQUENCIES]
     critical_weight_on_bit_n: Annotated[float, _CRITICAL]
-    static: Annotated[StaticState, _STATIC]
+    static: Annotated[
+        StaticState | None,
+        _(
+            "The static state in the hole (all zeros but the hook load if vertical); null "
+            "in documents written before inclined holes."
+        ),
+    ] = None
     mode_shapes: Annotated[ModeShapes, _SHAPES]
     spectral_peaks_hz: Annotated[
-        dict,
+        dict[str, Any],
         _(
             "FFT peaks of every generalized coordinate per family, Hz; empty, and the "
             "next four null or empty, if the integration failed."
@@ -225,11 +276,8 @@ class SimulationResult(_Document):
     ]
     bit_force: Annotated[BitForce | None, _("Static and dynamic bit force, N.")]
     series: Annotated[
-        dict | None,
-        _(
-            "What a report draws (model/series.py): the analysis window at 200 Hz, "
-            "spectra; forces N, displacements m, times s, frequencies Hz."
-        ),
+        Series | None,
+        _("What a report draws; null for a failed integration or a summary simulation."),
     ]
     resonance: Annotated[ResonanceCheck, _RESONANCE]
-    stats: Annotated[dict, _STATS]
+    stats: Annotated[dict[str, Any], _STATS]

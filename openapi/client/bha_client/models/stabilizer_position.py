@@ -6,27 +6,51 @@ from typing import Any, TypeVar
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
-T = TypeVar("T", bound="SimulationResultSeriesType0")
+T = TypeVar("T", bound="StabilizerPosition")
 
 
 @_attrs_define
-class SimulationResultSeriesType0:
+class StabilizerPosition:
+    """
+    Attributes:
+        position_m (float): Its centre height above the bit, m.
+        stabilizer (int): Stabilizer index, counted from the bit (0-based).
+    """
+
+    position_m: float
+    stabilizer: int
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
+        position_m = self.position_m
+
+        stabilizer = self.stabilizer
 
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
+        field_dict.update(
+            {
+                "position_m": position_m,
+                "stabilizer": stabilizer,
+            }
+        )
 
         return field_dict
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         d = dict(src_dict)
-        simulation_result_series_type_0 = cls()
+        position_m = d.pop("position_m")
 
-        simulation_result_series_type_0.additional_properties = d
-        return simulation_result_series_type_0
+        stabilizer = d.pop("stabilizer")
+
+        stabilizer_position = cls(
+            position_m=position_m,
+            stabilizer=stabilizer,
+        )
+
+        stabilizer_position.additional_properties = d
+        return stabilizer_position
 
     @property
     def additional_keys(self) -> list[str]:

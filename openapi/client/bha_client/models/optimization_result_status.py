@@ -1,0 +1,16 @@
+from typing import Literal
+
+OptimizationResultStatus = Literal["failed", "infeasible", "max_evaluations", "optimal"]
+
+OPTIMIZATION_RESULT_STATUS_VALUES: set[OptimizationResultStatus] = {
+    "failed",
+    "infeasible",
+    "max_evaluations",
+    "optimal",
+}
+
+
+def check_optimization_result_status(value: str) -> OptimizationResultStatus:
+    if value in OPTIMIZATION_RESULT_STATUS_VALUES:
+        return value
+    raise TypeError(f"Unexpected value {value!r}. Expected one of {OPTIMIZATION_RESULT_STATUS_VALUES!r}")

@@ -1,0 +1,1 @@
+"""Typed result documents: every result that leaves a process, each with its `kind`."""
