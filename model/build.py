@@ -1,4 +1,8 @@
-"""Built models, cached per structure: the symbolic work is done once and reused."""
+"""Built models, cached per structure: the symbolic work is done once and reused.
+
+The cache is bounded (model/cache.py): the service sets its limits at process start
+(`limit_caches`); an evicted model, or integrator, keeps working for a caller holding it,
+and a rebuild is the same function (the same numbers)."""
 
 from __future__ import annotations
 
@@ -9,6 +13,7 @@ import casadi as ca
 import numpy as np
 
 from model import compiled
+from model.cache import MIB, CacheLimits, LruCache
 from model.equations import Equations, build_equations
 from model.layout import Layout, build_layout
 from model.parameters import case_values, pack, unpack
@@ -42,7 +47,7 @@ class BuiltModel:
         operation = {k: values[k] for k in self.equations.data_names if k in values}
         return self.equations.pack_symbolic(reduced, operation), reduced
 
-    integrators: dict = field(default_factory=dict, compare=False, repr=False)
+    integrators: LruCache[ca.Function] = field(compare=False, repr=False)  # by grid, tolerances
     residual: dict = field(default_factory=dict, compare=False, repr=False)
 
     def compiled_residual(self) -> ca.Function | None:
@@ -61,13 +66,13 @@ class BuiltModel:
         max_steps: int = 200_000,
         sensitivities: bool = False,
     ) -> tuple[ca.Function, bool]:
-        """IDAS integrator over an output grid of `samples` points in [0, duration_s] (cached),
-        and whether it runs the compiled residual. The compiled residual has no derivative
-        with respect to the data: `sensitivities=True` (derivatives of the response with
-        respect to parameters) gets the interpreted one."""
+        """IDAS integrator over an output grid of `samples` points in [0, duration_s] (cached,
+        LRU), and whether it runs the compiled residual. The compiled residual has no
+        derivative with respect to the data: `sensitivities=True` (derivatives of the
+        response with respect to parameters) gets the interpreted one."""
         function = None if sensitivities else self.compiled_residual()
-        key = (duration_s, samples, rtol, atol, max_steps, function is not None)
-        if key not in self.integrators:
+
+        def make() -> ca.Function:
             opts = {
                 "abstol": atol,
                 "reltol": rtol,
@@ -77,8 +82,25 @@ class BuiltModel:
             }
             grid = list(np.linspace(0.0, duration_s, samples))
             dae = self.equations.dae if function is None else function
-            self.integrators[key] = ca.integrator("drillstring", "idas", dae, 0.0, grid, opts)
-        return self.integrators[key], function is not None
+            return ca.integrator("drillstring", "idas", dae, 0.0, grid, opts)
+
+        key = (duration_s, samples, rtol, atol, max_steps, function is not None)
+        return self.integrators.get_or_put(key, make, integrator_bytes), function is not None
+
+
+def integrator_bytes(integrator: ca.Function) -> int:
+    """Estimated memory of an integrator, bytes: 8 per output nonzero (CasADi keeps each
+    output pattern's row indices: a resident 46 MB, 8.5 B per nonzero, for 60 s of the
+    reference case at 1 kHz; its serialized form is twice that and takes 0.6 s) and 1 MiB
+    for IDAS and its residual (0.6-2 MB resident for short grids)."""
+    return MIB + 8 * sum(integrator.nnz_out(i) for i in range(integrator.n_out()))
+
+
+def model_bytes(model: BuiltModel) -> int:
+    """Estimated memory of a built model, bytes: 100 per instruction of its Ritz SX
+    function, most of the model (the serialized Functions of the five example cases are
+    96-102% of it, 42-51 MB; serializing them would take 0.4 s, 40% of a build)."""
+    return 100 * model.reducer.ritz.n_instructions()
 
 
 def resolution_of(case, layout: Layout) -> Resolution:
@@ -96,29 +118,64 @@ def resolution_of(case, layout: Layout) -> Resolution:
     )
 
 
-_BUILT: dict[tuple, BuiltModel] = {}
+class ModelCache:
+    """Built models keyed on their structure (the frozen Layout and Resolution), LRU by
+    count and estimated bytes (`model_bytes`); each model's integrators likewise, per
+    model (`integrator_bytes`). At most about model_bytes + models x integrator_bytes."""
+
+    def __init__(self, limits: CacheLimits | None = None) -> None:
+        self.models: LruCache[BuiltModel] = LruCache(0)
+        self.limit(CacheLimits() if limits is None else limits)
+
+    def limit(self, limits: CacheLimits) -> None:
+        """New limits, for the models kept and those built from now on."""
+        self.limits = limits
+        self.models.limit(limits.models, limits.model_bytes)
+        for model in self.models.values():
+            model.integrators.limit(limits.integrators, limits.integrator_bytes)
+
+    def get(self, layout: Layout, resolution: Resolution) -> BuiltModel:
+        """The built model of a structure, built if it is not kept."""
+        return self.models.get_or_put(
+            (layout, resolution), lambda: _build(layout, resolution, self.limits), model_bytes
+        )
+
+    def clear(self) -> None:
+        self.models.clear()
+
+
+_BUILT = ModelCache()  # this process's
+
+
+def limit_caches(limits: CacheLimits) -> None:
+    """Bound this process's built models and their integrators (the service's settings)."""
+    _BUILT.limit(limits)
 
 
 def built_model(case) -> BuiltModel:
     """The built model of a case's structure, built on first use and then reused."""
     layout = build_layout(case)
-    resolution = resolution_of(case, layout)
-    key = (layout, resolution)  # the structure: frozen, hashable
-    if key not in _BUILT:
-        _BUILT[key] = _build(layout, resolution)
-    return _BUILT[key]
+    return _BUILT.get(layout, resolution_of(case, layout))
 
 
 def case_parameters(case, model: BuiltModel) -> np.ndarray:
     return pack(model.layout, case_values(case, model.layout))
 
 
-def _build(layout: Layout, resolution: Resolution) -> BuiltModel:
+def _integrator_cache(limits: CacheLimits) -> LruCache[ca.Function]:
+    return LruCache(limits.integrators, limits.integrator_bytes)
+
+
+def _build(layout: Layout, resolution: Resolution, limits: CacheLimits | None = None) -> BuiltModel:
     reducer = build_reducer(layout, resolution)
     shapes = {
         reducer.reduce.name_out(i): reducer.reduce.size_out(i)
         for i in range(reducer.reduce.n_out())
     }
     return BuiltModel(
-        layout, resolution, reducer, build_equations(layout, shapes, resolution.nonlinear_order)
+        layout,
+        resolution,
+        reducer,
+        build_equations(layout, shapes, resolution.nonlinear_order),
+        _integrator_cache(CacheLimits() if limits is None else limits),
     )

@@ -1,10 +1,10 @@
 """Simulate and modes requests in a pool of analysis processes, each under a time limit.
 
 The API process validates the case; one of ``size`` spawned processes runs it, keeping
-its built models cached between requests (model/build.py), so the event loop never waits
-on CasADi and ``size`` requests run side by side. IDAS has no wall-clock stop, so a
-request over the time limit ends its integration by ending that process; the slot is
-refilled by a fresh process and the caller gets TimeLimitExceeded.
+its built models cached between requests (model/build.py, within ``cache_limits``), so
+the event loop never waits on CasADi and ``size`` requests run side by side. IDAS has no
+wall-clock stop, so a request over the time limit ends its integration by ending that
+process; the slot is refilled by a fresh process and the caller gets TimeLimitExceeded.
 """
 
 from __future__ import annotations
@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 from multiprocessing.connection import Connection
 from typing import Any
 
+from model.cache import CacheLimits
 from model.schema import Case, CaseError
 from service.processes import SPAWN, exit_when_orphaned, one_blas_thread_per_child, stop
 
@@ -37,11 +38,14 @@ class _Slot:
     connection: Connection | None = None
     ready: bool = False
 
-    def start(self) -> None:
+    def start(self, cache_limits: CacheLimits) -> None:
         one_blas_thread_per_child()
         parent_end, child_end = SPAWN.Pipe()
         self.process = SPAWN.Process(
-            target=_serve, args=(child_end, os.getpid()), name="bha-analysis", daemon=True
+            target=_serve,
+            args=(child_end, os.getpid(), cache_limits),
+            name="bha-analysis",
+            daemon=True,
         )
         self.process.start()
         child_end.close()
@@ -61,6 +65,7 @@ class AnalysisPool:
 
     size: int
     time_limit_s: float
+    cache_limits: CacheLimits = field(default_factory=CacheLimits)
     slots: asyncio.Queue = field(init=False)
 
     def __post_init__(self) -> None:
@@ -80,7 +85,7 @@ class AnalysisPool:
     def _call(self, slot: _Slot, kind: str, case_json: str) -> dict:
         if slot.process is None or not slot.process.is_alive():
             slot.close()
-            slot.start()
+            slot.start(self.cache_limits)
         try:
             if not slot.ready:  # imports, not the request: outside the time limit
                 slot.connection.recv()
@@ -105,13 +110,16 @@ class AnalysisPool:
             self.slots.get_nowait().close()
 
 
-def _serve(connection: Connection, parent_pid: int) -> None:
+def _serve(connection: Connection, parent_pid: int, cache_limits: CacheLimits) -> None:
     """The analysis process: answer (kind, case JSON) with ('ok', result document),
     ('case_error', 'field: reason') or ('error', why), until the pipe closes."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the service stops us
     exit_when_orphaned(parent_pid)
     from model.analysis import check_buckling, run_modes, run_simulation
+    from model.build import limit_caches
     from model.schema import parse_case
+
+    limit_caches(cache_limits)
 
     connection.send(("ready", None))
     while True:

@@ -402,7 +402,9 @@ async def _lifespan(app: FastAPI) -> AsyncIterator[None]:
     pool = WorkerPool(settings)
     pool.start()
     app.state.engine = engine
-    app.state.analysis = AnalysisPool(settings.analysis_processes, settings.simulate_time_limit_s)
+    app.state.analysis = AnalysisPool(
+        settings.analysis_processes, settings.simulate_time_limit_s, settings.cache_limits()
+    )
     try:
         yield
     finally:

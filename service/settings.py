@@ -9,6 +9,10 @@ from typing import Annotated, Literal
 from pydantic import Field, ValidationError, field_validator
 from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
 
+from model.cache import CacheLimits
+
+_LIMITS = CacheLimits()  # the model's defaults
+
 DEFAULT_DATABASE_URL = "sqlite:///data/bha.db"
 
 CommaList = Annotated[tuple[str, ...], NoDecode]
@@ -55,6 +59,26 @@ class Settings(BaseSettings):
         30.0, gt=0, description="a running job whose worker is silent this long is re-queued, s"
     )
 
+    max_built_models: int = Field(
+        _LIMITS.models, gt=0, description="built models an analysis or job process keeps (count)"
+    )
+    max_built_model_bytes: int = Field(
+        _LIMITS.model_bytes,
+        gt=0,
+        description="built models an analysis or job process keeps, estimated bytes",
+    )
+    max_integrators_per_model: int = Field(
+        _LIMITS.integrators,
+        gt=0,
+        description="IDAS integrators (one per output grid and tolerances) kept per built "
+        "model (count)",
+    )
+    max_integrator_bytes_per_model: int = Field(
+        _LIMITS.integrator_bytes,
+        gt=0,
+        description="IDAS integrators kept per built model, estimated bytes",
+    )
+
     compile: Literal["background", "wait", "off"] = Field(
         "background",
         description="compiled model per structure (model/compiled.py): compile in the "
@@ -63,6 +87,15 @@ class Settings(BaseSettings):
     cache_dir: str = Field(
         "", description="compiled-model cache directory (default: the user's cache directory)"
     )
+
+    def cache_limits(self) -> CacheLimits:
+        """The bounds of the model caches of analysis and job processes (model/build.py)."""
+        return CacheLimits(
+            models=self.max_built_models,
+            model_bytes=self.max_built_model_bytes,
+            integrators=self.max_integrators_per_model,
+            integrator_bytes=self.max_integrator_bytes_per_model,
+        )
 
     @field_validator("api_tokens", "cors_origins", mode="before")
     @classmethod

@@ -21,6 +21,7 @@ from typing import Any
 
 from sqlalchemy.exc import SQLAlchemyError
 
+from model.cache import CacheLimits
 from service import store
 from service.processes import SPAWN, exit_when_orphaned, one_blas_thread_per_child, stop
 from service.settings import Settings
@@ -120,21 +121,37 @@ def _next_job(engine: Any, settings: Settings, stopping: Any) -> bool:
         log.info("job %s: succeeded (result of job %s)", job.id, cached.id)
         return True
     log.info("job %s: running (attempt %d)", job.id, job.attempts)
-    outcome = run_job(engine, job, settings.poll_interval_s, stopping, settings.job_niceness)
+    outcome = run_job(
+        engine,
+        job,
+        settings.poll_interval_s,
+        stopping,
+        settings.job_niceness,
+        settings.cache_limits(),
+    )
     log.info("job %s: %s", job.id, outcome)
     return True
 
 
-def run_job(engine: Any, job: store.Job, poll_s: float, stopping: Any, niceness: int = 0) -> str:
+def run_job(
+    engine: Any,
+    job: store.Job,
+    poll_s: float,
+    stopping: Any,
+    niceness: int = 0,
+    cache_limits: CacheLimits | None = None,
+) -> str:
     """Run one claimed job in a child process and record the outcome; returns it in words.
 
     The child and its simulation pool run `niceness` below the service (os.nice), so a
     queue of optimizations and sweeps leaves the cores to the simulate and modes requests
-    a user waits for."""
+    a user waits for; the child keeps its built models within `cache_limits` (the model's
+    defaults if None)."""
     receiver, sender = SPAWN.Pipe(duplex=False)
+    limits = CacheLimits() if cache_limits is None else cache_limits
     child = SPAWN.Process(
         target=_execute,
-        args=(job.kind, json.dumps(job.request), sender, os.getpid(), niceness),
+        args=(job.kind, json.dumps(job.request), sender, os.getpid(), niceness, limits),
         name=f"bha-job-{job.id}",
     )
     child.start()
@@ -185,14 +202,22 @@ def _record(engine: Any, job: store.Job, kind: str, payload: Any) -> str:
 
 
 def _execute(
-    kind: str, request_json: str, sender: Connection, worker_pid: int, niceness: int
+    kind: str,
+    request_json: str,
+    sender: Connection,
+    worker_pid: int,
+    niceness: int,
+    cache_limits: CacheLimits,
 ) -> None:
     """The job process: validate the request, run it (optimize or sweep), send
     ('progress', steps done) as it goes, then ('ok', JSON) or ('error', why)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     os.nice(niceness)  # inherited by the simulation pool it starts
     exit_when_orphaned(worker_pid)
+    from model.build import limit_caches
     from model.schema import CaseError
+
+    limit_caches(cache_limits)
 
     def progress(done: int, *_total: int) -> None:
         sender.send(("progress", (done, None)))

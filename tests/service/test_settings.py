@@ -6,9 +6,14 @@ import os
 import re
 import subprocess
 import sys
+import threading
 
 import pytest
 
+from model import build
+from model.cache import CacheLimits
+from service import analysis, worker
+from service.processes import SPAWN
 from service.settings import Settings, SettingsError, load_settings
 
 
@@ -28,6 +33,49 @@ def test_defaults_and_environment(monkeypatch):
     settings = load_settings()
     assert settings.workers == 3 and settings.max_duration_s == 12.5
     assert settings.api_tokens == ("a", "b") and settings.database_url == "sqlite:///x.db"
+
+
+def test_cache_limits_from_the_environment(monkeypatch):
+    for name in list(os.environ):
+        if name.startswith("BHA_"):
+            monkeypatch.delenv(name)
+    assert Settings().cache_limits() == CacheLimits()  # the model's defaults
+    for name, value in {
+        "BHA_MAX_BUILT_MODELS": "2",
+        "BHA_MAX_BUILT_MODEL_BYTES": "100000000",
+        "BHA_MAX_INTEGRATORS_PER_MODEL": "3",
+        "BHA_MAX_INTEGRATOR_BYTES_PER_MODEL": "4000000",
+    }.items():
+        monkeypatch.setenv(name, value)
+    assert load_settings().cache_limits() == CacheLimits(2, 100_000_000, 3, 4_000_000)
+
+
+def test_the_analysis_pool_gets_the_cache_limits(make_client):
+    client = make_client(max_built_models=2, max_integrators_per_model=3)
+    limits = client.app.state.analysis.cache_limits
+    assert (limits.models, limits.integrators) == (2, 3)
+
+
+def test_analysis_and_job_processes_bound_their_model_caches(monkeypatch):
+    """Each process entry point applies the limits it is given before any request."""
+    monkeypatch.setattr(analysis.signal, "signal", lambda *args: None)  # not the main thread
+    for module in (analysis, worker):
+        monkeypatch.setattr(module, "exit_when_orphaned", lambda pid: None)
+    try:
+        limits = CacheLimits(models=2, integrators=3)
+        ours, theirs = SPAWN.Pipe()
+        serving = threading.Thread(target=analysis._serve, args=(theirs, 0, limits))
+        serving.start()
+        assert ours.recv() == ("ready", None)
+        ours.close()  # the pipe closes: the analysis process returns
+        serving.join(30.0)
+        assert not serving.is_alive() and build._BUILT.limits == limits
+        limits = CacheLimits(models=4, integrators=5)
+        receiver, sender = SPAWN.Pipe(duplex=False)
+        worker._execute("sweep", "{}", sender, 0, 0, limits)  # an invalid request: an error
+        assert receiver.recv()[0] == "error" and build._BUILT.limits == limits
+    finally:
+        build.limit_caches(CacheLimits())
 
 
 @pytest.mark.parametrize(
