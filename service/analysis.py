@@ -18,7 +18,8 @@ from multiprocessing.connection import Connection
 from typing import Any
 
 from model.schema import Case, CaseError
-from service.processes import SPAWN, exit_when_orphaned, one_blas_thread_per_child, stop
+from service.processes import SPAWN, one_blas_thread_per_child, stop
+from sweeps.orphans import exit_when_orphaned
 
 
 class TimeLimitExceeded(Exception):

@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import contextlib
 import multiprocessing
 import os
-import threading
+import signal
 import time
+from pathlib import Path
 from typing import Any
 
 SPAWN = multiprocessing.get_context("spawn")
@@ -29,12 +31,44 @@ def stop(child: Any) -> None:
         child.join(5.0)
 
 
-def exit_when_orphaned(parent_pid: int) -> None:
-    """In a child: end this process as soon as its parent is gone (checked every second)."""
+def stop_group(child: Any, grace_s: float = 5.0) -> None:
+    """End a child that leads its own process group (os.setsid) and every process of the
+    group: SIGTERM to the group, SIGKILL to what is left of it after ``grace_s``."""
+    pgid = child.pid
+    if not _signal_group(pgid, signal.SIGTERM):  # not yet leading its group
+        child.terminate()
+    deadline = time.monotonic() + grace_s
+    child.join(grace_s)
+    while group_members(pgid) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    _signal_group(pgid, signal.SIGKILL)
+    if child.is_alive():
+        child.kill()
+    child.join(5.0)
 
-    def watch() -> None:
-        while os.getppid() == parent_pid:
-            time.sleep(1.0)
-        os._exit(1)
 
-    threading.Thread(target=watch, daemon=True).start()
+def _signal_group(pgid: int, signum: int) -> bool:
+    with contextlib.suppress(ProcessLookupError):
+        os.killpg(pgid, signum)
+        return True
+    return False
+
+
+def group_members(pgid: int) -> list[int]:
+    """The pids of the live processes of group ``pgid`` (zombies, which have ended and
+    only wait for their parent to read their exit code, are not counted)."""
+    proc = Path("/proc")
+    if not proc.is_dir():  # not Linux: only whether the group has any process at all
+        return [pgid] if _signal_group(pgid, 0) else []
+    members = []
+    for entry in proc.iterdir():
+        if not entry.name.isdigit():
+            continue
+        try:
+            stat = (entry / "stat").read_text()
+        except OSError:  # ended meanwhile
+            continue
+        state, _ppid, group = stat.rpartition(")")[2].split()[:3]
+        if int(group) == pgid and state not in "ZX":
+            members.append(int(entry.name))
+    return members

@@ -4,10 +4,12 @@ from __future__ import annotations
 
 import os
 from functools import lru_cache
+from pathlib import Path
 from typing import Annotated, Literal
 
 from pydantic import Field, ValidationError, field_validator
 from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
+from sqlalchemy.engine import make_url
 
 DEFAULT_DATABASE_URL = "sqlite:///data/bha.db"
 
@@ -54,6 +56,17 @@ class Settings(BaseSettings):
     heartbeat_timeout_s: float = Field(
         30.0, gt=0, description="a running job whose worker is silent this long is re-queued, s"
     )
+    store_retry_s: float = Field(
+        20.0,
+        ge=0,
+        description="a job store write that fails (database locked or away) is retried this "
+        "long, s; then a heartbeat is skipped and a job's outcome is spooled to spool_dir",
+    )
+    spool_dir: str = Field(
+        "",
+        description="directory of job outcomes waiting for the database (default: `spool` "
+        "beside a SQLite database file, else data/spool)",
+    )
 
     compile: Literal["background", "wait", "off"] = Field(
         "background",
@@ -70,6 +83,15 @@ class Settings(BaseSettings):
         if isinstance(value, str):
             return tuple(part.strip() for part in value.split(",") if part.strip())
         return value
+
+    def spool_path(self) -> Path:
+        """The directory of spooled job outcomes: spool_dir, or its default."""
+        if self.spool_dir:
+            return Path(self.spool_dir)
+        url = make_url(self.database_url)
+        if url.get_backend_name() == "sqlite" and url.database not in (None, "", ":memory:"):
+            return Path(url.database).parent / "spool"
+        return Path("data/spool")
 
 
 def load_settings() -> Settings:

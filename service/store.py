@@ -285,6 +285,31 @@ def finish(engine: Engine, job: Job, result: dict) -> bool:
     )
 
 
+def conclude(
+    engine: Engine,
+    job_id: str,
+    status: str,
+    result: dict | None,
+    error: str | None,
+    finished_at: str,
+) -> bool:
+    """Record an outcome kept while the database was away (service/spool.py): ``status``
+    (succeeded or failed) with its result or reason, unless the job finished meanwhile.
+
+    Any run of the same request gives the same outcome, so it also settles a job that was
+    re-queued, or claimed again, since. False if the job finished (or is unknown)."""
+    values: dict[str, Any] = {
+        "status": status,
+        "result": None if result is None else json.dumps(result, allow_nan=False),
+        "error": error,
+        "finished_at": finished_at,
+    }
+    if status == "succeeded":
+        values["starts_done"] = jobs.c.starts_total
+    unfinished = (jobs.c.id == job_id, jobs.c.status.in_(("queued", "running")))
+    return _update(engine, unfinished, **values)
+
+
 def finish_cached(engine: Engine, job: Job, source: Job) -> bool:
     """Mark the claimed ``job`` succeeded with the result of ``source`` (same request hash)."""
     return _update(

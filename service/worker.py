@@ -1,11 +1,15 @@
 """Job worker processes: claim a queued job, run it in a child process, record the outcome.
 
-Each job runs in its own child (multiprocessing, spawn), so a cancellation terminates it
-and a crash of the optimizer never takes the worker down. The worker polls the child,
-the job's cancel flag, its stop event and its parent every ``poll_interval_s``, and
-writes the job's heartbeat; a job whose heartbeat is older than ``heartbeat_timeout_s``
-(its worker died, in this or another service process) is re-queued by any worker.
-The pool restarts a worker process that died.
+Each job runs in its own child (multiprocessing, spawn) leading its own process group, so
+a cancellation or a stop ends it and the simulation pool it started, and a crash of the
+optimizer never takes the worker down. The worker polls the child, the job's cancel flag,
+its stop event and its parent every ``poll_interval_s``, and writes the job's latest
+progress or its heartbeat; a job whose heartbeat is older than ``heartbeat_timeout_s``
+(its worker died, in this or another service process) is re-queued by any worker. A store
+write that fails is retried for ``store_retry_s``; then a heartbeat is skipped, and a
+job's outcome is kept in the spool directory until a worker loop can record it. The pool
+restarts a worker process that died, waiting longer after each death that follows a
+short run.
 """
 
 from __future__ import annotations
@@ -16,23 +20,33 @@ import os
 import signal
 import threading
 import time
+from functools import partial
 from multiprocessing.connection import Connection
 from typing import Any
 
-from sqlalchemy.exc import SQLAlchemyError
+from sqlalchemy.exc import OperationalError, SQLAlchemyError
 
-from service import store
-from service.processes import SPAWN, exit_when_orphaned, one_blas_thread_per_child, stop
+from service import spool, store
+from service.processes import SPAWN, group_members, one_blas_thread_per_child, stop, stop_group
+from service.retry import retried
 from service.settings import Settings
+from sweeps.orphans import exit_when_orphaned
 
 log = logging.getLogger("bha.worker")
 
 ACCEPTED_STATUSES = ("optimal", "max_evaluations", "infeasible")
+STEADY_RUN_S = 60.0  # a worker that ran this long before it died is restarted at once
+
+
+def restart_delay_s(quick_deaths: int) -> float:
+    """Wait before restarting a worker that died after ``quick_deaths`` short runs in a row
+    (s): none after the first, then 1, 2, 4 ... up to 60."""
+    return 0.0 if quick_deaths <= 1 else min(2.0 ** (quick_deaths - 2), 60.0)
 
 
 class WorkerPool:
     """``settings.workers`` worker processes on the job queue, started and stopped together;
-    a supervising thread restarts any that dies."""
+    a supervising thread restarts any that dies, later after each quick death in a row."""
 
     def __init__(self, settings: Settings) -> None:
         self.settings = settings
@@ -57,11 +71,24 @@ class WorkerPool:
             self.supervisor.start()
 
     def _supervise(self) -> None:
+        started = [time.monotonic() for _ in self.processes]
+        quick_deaths = [0 for _ in self.processes]
+        due: list[float | None] = [None for _ in self.processes]  # restart time of a dead one
         while not self.stop_event.wait(self.settings.poll_interval_s):
+            now = time.monotonic()
             for n, process in enumerate(self.processes):
-                if process.exitcode is not None and not self.stop_event.is_set():
-                    log.error("worker %d died (exit code %s); restarting", n, process.exitcode)
+                if process.exitcode is None:
+                    continue
+                if due[n] is None:
+                    steady = now - started[n] >= STEADY_RUN_S
+                    quick_deaths[n] = 1 if steady else quick_deaths[n] + 1
+                    delay = restart_delay_s(quick_deaths[n])
+                    due[n] = now + delay
+                    code = process.exitcode
+                    log.error("worker %d died (exit code %s); restart in %.0f s", n, code, delay)
+                if now >= due[n] and not self.stop_event.is_set():
                     self.processes[n] = self._spawn(n)
+                    started[n], due[n] = now, None
                     self.restarts += 1
 
     def stop(self, timeout_s: float = 10.0) -> None:
@@ -77,9 +104,15 @@ class WorkerPool:
         self.processes.clear()
 
 
+def _exit(signum: int, _frame: Any) -> None:
+    raise SystemExit(128 + signum)  # unwinds run_job, which ends the job's process group
+
+
 def run_worker(settings: Settings, stop_event: Any, parent_pid: int) -> None:
-    """The worker loop (its own process): claim, run, record, until stopped or orphaned."""
+    """The worker loop (its own process): record spooled outcomes, claim, run, record,
+    until stopped or orphaned."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the service stops us through stop_event
+    signal.signal(signal.SIGTERM, _exit)
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(levelname)s %(name)s %(message)s")
     engine = store.connect(settings.database_url)
 
@@ -90,6 +123,7 @@ def run_worker(settings: Settings, stop_event: Any, parent_pid: int) -> None:
     try:
         while not stopping():
             try:
+                spool.replay(engine, settings.spool_path())
                 if time.monotonic() - last_recovery > settings.heartbeat_timeout_s / 2:
                     _recover(engine, settings)
                     last_recovery = time.monotonic()
@@ -120,75 +154,137 @@ def _next_job(engine: Any, settings: Settings, stopping: Any) -> bool:
         log.info("job %s: succeeded (result of job %s)", job.id, cached.id)
         return True
     log.info("job %s: running (attempt %d)", job.id, job.attempts)
-    outcome = run_job(engine, job, settings.poll_interval_s, stopping, settings.job_niceness)
+    outcome = run_job(engine, job, settings, stopping)
     log.info("job %s: %s", job.id, outcome)
     return True
 
 
-def run_job(engine: Any, job: store.Job, poll_s: float, stopping: Any, niceness: int = 0) -> str:
+def run_job(engine: Any, job: store.Job, settings: Settings, stopping: Any) -> str:
     """Run one claimed job in a child process and record the outcome; returns it in words.
 
-    The child and its simulation pool run `niceness` below the service (os.nice), so a
-    queue of optimizations and sweeps leaves the cores to the simulate and modes requests
-    a user waits for."""
+    The child and its simulation pool run ``settings.job_niceness`` below the service
+    (os.nice), so a queue of optimizations and sweeps leaves the cores to the simulate and
+    modes requests a user waits for. They form one process group, ended as a whole; the
+    latest progress the child sent is written once a poll."""
     receiver, sender = SPAWN.Pipe(duplex=False)
     child = SPAWN.Process(
         target=_execute,
-        args=(job.kind, json.dumps(job.request), sender, os.getpid(), niceness),
+        args=(job.kind, json.dumps(job.request), sender, os.getpid(), settings.job_niceness),
         name=f"bha-job-{job.id}",
     )
     child.start()
     sender.close()  # the child holds the only sending end: EOF when it exits
+    tolerant = partial(_tolerant, settings.store_retry_s)
+    progress = None  # the latest progress the child sent, written at the next poll
+    next_poll = time.monotonic()
     try:
         while True:
-            store.heartbeat(engine, job)
-            if receiver.poll(poll_s):
-                try:
-                    kind, payload = receiver.recv()
-                except EOFError:
-                    child.join(5.0)
-                    reason = f"the job process ended without a result (exit code {child.exitcode})"
-                    store.fail(engine, job, reason)
-                    return f"failed: {reason}"
-                if kind == "progress":
-                    done, detail = payload
-                    store.set_progress(engine, job, done, detail)
-                    continue
+            if time.monotonic() >= next_poll:
+                verdict = _verdict(engine, job, stopping, tolerant, progress)
+                if verdict is not None:
+                    stop_group(child)
+                    write, words = ENDINGS[verdict]
+                    if write is not None:
+                        tolerant(partial(write, engine, job))
+                    return words
+                progress, next_poll = None, time.monotonic() + settings.poll_interval_s
+            if not receiver.poll(max(0.0, next_poll - time.monotonic())):
+                continue
+            try:
+                kind, payload = receiver.recv()
+            except EOFError:
                 child.join(5.0)
-                return _record(engine, job, kind, payload)
-            if store.cancel_requested(engine, job.id):
-                stop(child)
-                store.mark_cancelled(engine, job)
-                return "cancelled"
-            if stopping():
-                stop(child)
-                store.release(engine, job)  # the next start of the service runs it again
-                return "released to the queue (worker stopping)"
+                reason = f"the job process ended without a result (exit code {child.exitcode})"
+                return f"failed: {reason}" + _conclude(engine, job, settings, "failed", reason)
+            if kind == "progress":
+                progress = payload
+                continue
+            child.join(5.0)
+            if progress is not None:
+                tolerant(partial(store.set_progress, engine, job, *progress))
+            return _record(engine, job, settings, kind, payload)
     finally:
         receiver.close()
-        if child.is_alive():
-            stop(child)
+        if child.is_alive() or group_members(child.pid):
+            stop_group(child)
 
 
-def _record(engine: Any, job: store.Job, kind: str, payload: Any) -> str:
+# What ends a running job at a poll: the store write that says so, and the outcome in words.
+ENDINGS = {
+    "gone": (None, "stopped: the job was re-queued or finished meanwhile"),
+    "cancel": (store.mark_cancelled, "cancelled"),
+    "stop": (store.release, "released to the queue (worker stopping)"),  # runs again later
+}
+
+
+def _verdict(
+    engine: Any, job: store.Job, stopping: Any, tolerant: Any, progress: tuple | None
+) -> str | None:
+    """At a poll: write the job's progress (or heartbeat), then say whether it ends ('gone':
+    re-queued or finished by another worker, 'cancel', 'stop') or runs on (None)."""
+    if progress is None:
+        write = partial(store.heartbeat, engine, job)
+    else:
+        write = partial(store.set_progress, engine, job, *progress)
+    if tolerant(write) is False:
+        return "gone"
+    if tolerant(partial(store.cancel_requested, engine, job.id)):
+        return "cancel"
+    return "stop" if stopping() else None
+
+
+def _tolerant(within_s: float, call: Any) -> Any:
+    """``call()`` retried while the store fails (service/retry.py), None if it keeps failing:
+    the job runs on, and a write it missed is made again (heartbeat, progress) or by the
+    recovery of silent jobs (cancel, release)."""
+    try:
+        return retried(call, within_s)
+    except OperationalError as exc:
+        log.error("job store unavailable for %.1f s; carrying on: %s", within_s, exc.orig)
+        return None
+
+
+def _record(engine: Any, job: store.Job, settings: Settings, kind: str, payload: Any) -> str:
     if kind == "error":
-        store.fail(engine, job, payload)
-        return f"failed: {payload}"
+        return f"failed: {payload}" + _conclude(engine, job, settings, "failed", payload)
     result = json.loads(payload)
     status = result.get("status")
     if job.kind == "sweep" or status in ACCEPTED_STATUSES:  # a sweep's points carry theirs
-        store.finish(engine, job, result)
-        return f"succeeded ({status})"
+        return f"succeeded ({status})" + _conclude(engine, job, settings, "succeeded", None, result)
     reason = f"optimization {status}: {result.get('message', '')}".strip()
-    store.fail(engine, job, reason, result)
-    return f"failed: {reason}"
+    return f"failed: {reason}" + _conclude(engine, job, settings, "failed", reason, result)
+
+
+def _conclude(
+    engine: Any,
+    job: store.Job,
+    settings: Settings,
+    status: str,
+    error: str | None,
+    result: dict | None = None,
+) -> str:
+    """Record the outcome of this run (succeeded or failed), retried while the store fails,
+    else kept in the spool directory for a worker loop to record; '' or where it waits."""
+    if status == "succeeded":
+        write = partial(store.finish, engine, job, result)
+    else:
+        write = partial(store.fail, engine, job, error, result)
+    try:
+        retried(write, settings.store_retry_s)
+    except OperationalError:
+        path = spool.keep(settings.spool_path(), job, status, result, error)
+        log.error("job %s: job store unavailable; the outcome waits in %s", job.id, path)
+        return f" (kept in {path} until the job store is back)"
+    return ""
 
 
 def _execute(
     kind: str, request_json: str, sender: Connection, worker_pid: int, niceness: int
 ) -> None:
-    """The job process: validate the request, run it (optimize or sweep), send
-    ('progress', steps done) as it goes, then ('ok', JSON) or ('error', why)."""
+    """The job process, leading its own process group: validate the request, run it
+    (optimize or sweep), send ('progress', steps done) as it goes, then ('ok', JSON) or
+    ('error', why)."""
+    os.setsid()  # the group (and session) of the pool it starts: ended with it
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     os.nice(niceness)  # inherited by the simulation pool it starts
     exit_when_orphaned(worker_pid)

@@ -10,6 +10,8 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass, field
 from typing import Any, Protocol
 
+from sweeps.orphans import exit_when_orphaned
+
 Task = tuple[Any, ...]
 
 
@@ -49,7 +51,7 @@ class Serial(_Stateless):
 @dataclass
 class LocalPool:
     """A pool of ``workers`` spawned processes; each keeps its built models between points,
-    and between `run` calls inside a ``with`` block."""
+    and between `run` calls inside a ``with`` block, and exits when this process ends."""
 
     workers: int = os.cpu_count() or 1
     name: str = "process pool"
@@ -59,7 +61,12 @@ class LocalPool:
     def __enter__(self):
         if self._pool is None:
             context = multiprocessing.get_context("spawn")
-            self._pool = ProcessPoolExecutor(self.workers, mp_context=context)
+            self._pool = ProcessPoolExecutor(
+                self.workers,
+                mp_context=context,
+                initializer=exit_when_orphaned,
+                initargs=(os.getpid(),),
+            )
         self._depth += 1
         return self
 

@@ -130,7 +130,8 @@ class Server:
         raise AssertionError(f"job {job_id} still {doc['status']} after {timeout_s} s")
 
     def kill_all(self) -> None:
-        """SIGKILL the server and every process it started (a crash of the whole machine)."""
+        """SIGKILL the server and its workers (a crash of the whole machine); a running job's
+        process group ends itself within a second of its worker (service/worker.py)."""
         os.killpg(self.process.pid, signal.SIGKILL)
         self.process.wait(10)
 

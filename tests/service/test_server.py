@@ -56,8 +56,9 @@ def test_simulate_cancel_optimize_across_a_restart(server_factory):
 
 
 def test_a_job_survives_the_service_being_killed(server_factory):
-    # SIGKILL to the server, its workers and the job's process: nothing hands the running
-    # job back; the next service re-queues it once its heartbeat is 2 s old.
+    # SIGKILL to the server and its workers (the job's process group then ends itself):
+    # nothing hands the running job back; the next service re-queues it once its heartbeat
+    # is 2 s old.
     server = server_factory(BHA_HEARTBEAT_TIMEOUT_S="2")
     _, _, job = server.call("POST", "/v1/optimize", optimize_request(1, 2))
     server.wait(job["id"], {"running"})

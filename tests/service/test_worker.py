@@ -1,4 +1,5 @@
-"""The worker pool restarts a worker process that died; jobs run at a lower priority."""
+"""The worker pool restarts a worker process that died, later after each quick death;
+jobs run at a lower priority."""
 
 from __future__ import annotations
 
@@ -11,7 +12,7 @@ import time
 
 from service import documents, store
 from service.settings import Settings
-from service.worker import WorkerPool, run_job
+from service.worker import WorkerPool, restart_delay_s, run_job
 from tests.service.conftest import optimize_request
 
 
@@ -54,7 +55,23 @@ def test_a_job_runs_below_the_service_priority(tmp_path):
 
     watcher = threading.Thread(target=watch, daemon=True)
     watcher.start()
-    outcome = run_job(engine, job, 0.1, lambda: False, niceness=7)
+    settings = Settings(poll_interval_s=0.1, job_niceness=7)
+    outcome = run_job(engine, job, settings, lambda: False)
     watcher.join(5.0)
     assert outcome == "cancelled"
     assert seen and seen[-1] == base + 7
+
+
+def test_a_worker_that_keeps_dying_is_restarted_later_each_time(tmp_path):
+    """A worker that dies at its start (here: a database folder it cannot create) is
+    restarted at once, then after 1 s, 2 s, ...: not in a tight loop."""
+    assert [restart_delay_s(k) for k in range(1, 10)] == [0, 1, 2, 4, 8, 16, 32, 60, 60]
+    pool = WorkerPool(
+        Settings(database_url="sqlite:////proc/no-such-folder/jobs.db", poll_interval_s=0.1)
+    )
+    pool.start()
+    try:
+        time.sleep(4.0)
+        assert 1 <= pool.restarts <= 3
+    finally:
+        pool.stop()
