@@ -61,6 +61,7 @@ def test_analysis_and_job_processes_bound_their_model_caches(monkeypatch):
     monkeypatch.setattr(analysis.signal, "signal", lambda *args: None)  # not the main thread
     for module in (analysis, worker):
         monkeypatch.setattr(module, "exit_when_orphaned", lambda pid: None)
+    monkeypatch.setattr(worker.os, "setsid", lambda: None)  # keep the test's own session
     try:
         limits = CacheLimits(models=2, integrators=3)
         ours, theirs = SPAWN.Pipe()
