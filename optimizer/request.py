@@ -8,6 +8,7 @@ from pydantic import Field, ValidationError, model_validator
 
 from model.quantities import Bound, InUnits, Measure
 from model.schema import MAX_HARMONIC, Case, SchemaModel, field_error
+from results.units import UNITS_DESCRIPTION, Units
 from sweeps.request import Distribution, Distributions
 
 
@@ -155,6 +156,7 @@ class OptimizeRequest(SchemaModel):
         description="Robust design: minimise a statistic of the severity over a sample "
         "(null: the nominal case's severity).",
     )
+    units: Units = Field(default="si", description="The result's units: " + UNITS_DESCRIPTION)
 
     @model_validator(mode="after")
     def _consistent(self):

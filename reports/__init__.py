@@ -34,17 +34,19 @@ def _typed(result, job_kind: str | None):
         raise ReportError(str(exc)) from None
 
 
-def render_html(result, job_kind: str | None = None) -> str:
-    """The report of a result as one HTML document (text)."""
+def render_html(result, job_kind: str | None = None, units: str | None = None) -> str:
+    """The report of a result as one HTML document (text); its tables in `units` (si, or
+    field: the field unit first, SI after it), by default the document's own units."""
+    units = units or (result.get("units") if isinstance(result, dict) else None) or "si"
     typed = _typed(result, job_kind)
     if isinstance(typed, SweepResult):
-        return _rendered(render_sweep, read_sweep(typed))
+        return _rendered(render_sweep, read_sweep(typed, units))
     if isinstance(typed, ModesResult):
         raise ReportError(
             "this is a modes result (bha modes): a report needs a simulation, optimization "
             "or sweep result (bha simulate / bha optimize / bha sweep)"
         )
-    return _rendered(render_document, source_of(typed))
+    return _rendered(render_document, source_of(typed, units))
 
 
 def _rendered(render, source) -> str:
@@ -54,6 +56,6 @@ def _rendered(render, source) -> str:
         raise ReportError(f"malformed result document: {type(exc).__name__}: {exc}") from exc
 
 
-def render_pdf(result, job_kind: str | None = None) -> bytes:
+def render_pdf(result, job_kind: str | None = None, units: str | None = None) -> bytes:
     """The report of a result as PDF bytes (A4, a page per section)."""
-    return html_to_pdf(render_html(result, job_kind))
+    return html_to_pdf(render_html(result, job_kind, units))

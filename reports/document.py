@@ -82,20 +82,28 @@ def _inputs(source: Source) -> list[str]:
     case = source.baseline.case
     out = [
         html.table(
-            tables.settings_table("tab-wellbore", "Wellbore, mud and formation", case["wellbore"])
+            tables.settings_table(
+                "tab-wellbore", "Wellbore, mud and formation", case["wellbore"], source.units
+            )
         ),
-        html.table(tables.settings_table("tab-operation", "Operating point", case["operation"])),
+        html.table(
+            tables.settings_table(
+                "tab-operation", "Operating point", case["operation"], source.units
+            )
+        ),
     ]
     settings = {**case.get("simulation", {}), **case.get("resonance", {})}
     out.append(
         html.table(
-            tables.settings_table("tab-settings", "Simulation and resonance settings", settings)
+            tables.settings_table(
+                "tab-settings", "Simulation and resonance settings", settings, source.units
+            )
         )
     )
     if source.kind == "optimization":
-        out.append(html.table(tables.design_table(source.optimization)))
+        out.append(html.table(tables.design_table(source.optimization, source.units)))
     title = "Components from the bit up" + (" (baseline)" if source.kind == "optimization" else "")
-    out.append(html.table(tables.components_table("tab-components", title, case)))
+    out.append(html.table(tables.components_table("tab-components", title, case, source.units)))
     if source.optimized_case is not None:
         out.append(
             html.table(
@@ -103,6 +111,7 @@ def _inputs(source: Source) -> list[str]:
                     "tab-components-optimized",
                     "Components from the bit up (optimized)",
                     source.optimized_case,
+                    source.units,
                 )
             )
         )
@@ -116,7 +125,11 @@ def _static(source: Source) -> list[str]:
     for run in source.runs:
         if run.inclined:
             out.append(html.table(tables.static_table(run, f"tab-static-{run.label}")))
-            out.append(html.table(tables.static_totals_table(run, f"tab-static-all-{run.label}")))
+            out.append(
+                html.table(
+                    tables.static_totals_table(run, f"tab-static-all-{run.label}", source.units)
+                )
+            )
     return out
 
 
@@ -140,8 +153,8 @@ def _solver(source: Source) -> list[str]:
     out = []
     if source.kind == "optimization":
         out += [
-            html.table(tables.optimizer_table(source.optimization)),
-            html.table(tables.evaluations_table(source.optimization)),
+            html.table(tables.optimizer_table(source.optimization, source.units)),
+            html.table(tables.evaluations_table(source.optimization, source.units)),
         ]
     out.append(html.table(tables.stats_table(source)))
     return out

@@ -201,6 +201,7 @@ class Source:
     optimization: dict | None  # the optimization result's JSON form
     optimized_case: dict | None  # the optimized case document (even if not simulated)
     request_margins: tuple[ResonanceMargin, ...] = ()  # the optimization's, at its design
+    units: str = "si"  # the tables' units: "si", or "field" (field unit first, SI after)
 
     @property
     def name(self) -> str:
@@ -228,10 +229,11 @@ def _run(label: str, result: SimulationResult) -> Run:
     return Run(label, result, result.to_dict())
 
 
-def source_of(result: SimulationResult | OptimizationResult) -> Source:
-    """The runs of a simulation or optimization result; ReportError when there are none."""
+def source_of(result: SimulationResult | OptimizationResult, units: str = "si") -> Source:
+    """The runs of a simulation or optimization result, its tables in `units`; ReportError
+    when there are none."""
     if isinstance(result, SimulationResult):
-        return Source("simulation", (_run("simulation", result),), None, None)
+        return Source("simulation", (_run("simulation", result),), None, None, (), units)
     if result.baseline is None:
         raise ReportError(
             "optimization result: baseline: the request's case could not be simulated "
@@ -241,4 +243,4 @@ def source_of(result: SimulationResult | OptimizationResult) -> Source:
     if result.optimized is not None:
         runs.append(_run("optimized", result.optimized))
     doc = result.to_dict()
-    return Source("optimization", tuple(runs), doc, doc["case"], tuple(result.margins))
+    return Source("optimization", tuple(runs), doc, doc["case"], tuple(result.margins), units)

@@ -182,8 +182,8 @@ def _optimization(source: Source) -> list[Point]:
     base = design_values(opt.get("baseline_design") or {})
     changes = []
     for key, (name, value, unit_key) in design_values(opt.get("design") or {}).items():
-        was = shown(unit_key, base[key][1]) if key in base else "–"
-        changes.append(f"{name} {was} → {shown(unit_key, value)}")
+        was = shown(unit_key, base[key][1], source.units) if key in base else "–"
+        changes.append(f"{name} {was} → {shown(unit_key, value, source.units)}")
     if changes:
         points.append(Point("Design: " + "; ".join(changes) + "."))
     request = source.request_margins

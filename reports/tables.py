@@ -27,26 +27,28 @@ class Table:
     flagged: frozenset[int] = field(default_factory=frozenset)
 
 
-def settings_table(table_id: str, caption: str, section: dict) -> Table:
+def settings_table(table_id: str, caption: str, section: dict, units: str = "si") -> Table:
     """A section of the case (wellbore, operation, ...) as quantity / value rows."""
-    rows = [(label(k), shown(k, v)) for k, v in section.items()]
+    rows = [(label(k), shown(k, v, units)) for k, v in section.items()]
     return Table(table_id, caption, ("quantity", "value"), rows)
 
 
-def components_table(table_id: str, caption: str, case: dict) -> Table:
+def components_table(table_id: str, caption: str, case: dict, units: str = "si") -> Table:
     """The string from the bit up: kind, heights, sizes and the kind's own fields."""
     rows = []
     for comp in components(case):
         doc = comp.doc
         extra = [
-            f"{label(k)} {shown(k, doc[k])}" for k in KIND_FIELDS.get(comp.kind, ()) if k in doc
+            f"{label(k)} {shown(k, doc[k], units)}"
+            for k in KIND_FIELDS.get(comp.kind, ())
+            if k in doc
         ]
         rows.append(
             (
                 str(comp.index),
                 kind_name(comp.kind),
                 f"{comp.bottom_m:.2f}–{comp.top_m:.2f}",
-                *(shown(k, doc.get(k)) if k in doc else "–" for k in COMPONENT_FIELDS),
+                *(shown(k, doc.get(k), units) if k in doc else "–" for k in COMPONENT_FIELDS),
                 "; ".join(extra),
             )
         )
@@ -54,7 +56,7 @@ def components_table(table_id: str, caption: str, case: dict) -> Table:
     return Table(table_id, caption, (*head, "mass eccentricity", "details"), rows)
 
 
-def design_table(opt: dict) -> Table:
+def design_table(opt: dict, units: str = "si") -> Table:
     """Each design variable: baseline, optimized and the change."""
     base = design_values(opt.get("baseline_design") or {})
     rows = []
@@ -63,11 +65,11 @@ def design_table(opt: dict) -> Table:
         change = "–"
         if before is not None:
             sign = "+" if value >= before else ""
-            change = sign + shown(unit_key, value - before)
+            change = sign + shown(unit_key, value - before, units)
             if before != 0:
                 change += f" ({sign}{percent((value - before) / before)})"
-        was = "–" if before is None else shown(unit_key, before)
-        rows.append((name, was, shown(unit_key, value), change))
+        was = "–" if before is None else shown(unit_key, before, units)
+        rows.append((name, was, shown(unit_key, value, units), change))
     return Table(
         "tab-design",
         "Design changes: the optimizer's variables at the baseline and at the optimized design",
@@ -244,10 +246,10 @@ def static_table(run: Run, table_id: str) -> Table:
     )
 
 
-def static_totals_table(run: Run, table_id: str) -> Table:
+def static_totals_table(run: Run, table_id: str, units: str = "si") -> Table:
     """The static state of the whole string: inclination, bit tilt, resting force, hook load."""
     keys = ("inclination_deg", "bit_tilt_rad", "resting_wall_force_n", "hook_load_n")
-    rows = [(label(k), shown(k, run.static[k])) for k in keys]
+    rows = [(label(k), shown(k, run.static[k], units)) for k in keys]
     rows.append((label("newton_iterations"), number(run.static.get("newton_iterations"))))
     return Table(
         table_id,
@@ -274,7 +276,7 @@ def stats_table(source: Source) -> Table:
     )
 
 
-def optimizer_table(opt: dict) -> Table:
+def optimizer_table(opt: dict, units: str = "si") -> Table:
     """The optimizer's outcome: status, objective, IPOPT, wall time, work counters."""
     objective = opt.get("objective") or {}
     rows = [
@@ -283,11 +285,11 @@ def optimizer_table(opt: dict) -> Table:
         ("objective", str(objective.get("minimised", "–"))),
         (
             "surrogate severity at the design",
-            shown("contact_severity_n", objective.get("surrogate_n")),
+            shown("contact_severity_n", objective.get("surrogate_n"), units),
         ),
         (
             "full-simulation severity at the design",
-            shown("contact_severity_n", objective.get("full_simulation_n")),
+            shown("contact_severity_n", objective.get("full_simulation_n"), units),
         ),
         ("IPOPT status (last run on the surrogate)", str(opt.get("ipopt_status", "–"))),
         ("IPOPT iterations (all runs)", number(opt.get("iterations"))),
@@ -299,13 +301,13 @@ def optimizer_table(opt: dict) -> Table:
     return Table("tab-optimizer", "Optimizer statistics", ("quantity", "value"), rows)
 
 
-def evaluations_table(opt: dict) -> Table:
+def evaluations_table(opt: dict, units: str = "si") -> Table:
     """Every fully simulated design: where it came from, the surrogate's prediction there
     and the full simulation's severity."""
     rows = []
     for i, e in enumerate(opt.get("evaluations") or []):
         values = design_values(e.get("design") or {}).values()
-        design = "; ".join(f"{name} {shown(unit_key, v)}" for name, v, unit_key in values)
+        design = "; ".join(f"{name} {shown(unit_key, v, units)}" for name, v, unit_key in values)
         rows.append(
             (
                 str(i),

@@ -1,13 +1,17 @@
 """How numbers are shown: an explicit per-field unit map and a few number formats.
 
 The result documents are in SI (the field name carries the unit); a report shows some of
-them in the unit an engineer reads (kN, mm, MN/m). Every field is listed here by name, so
-no unit is guessed from a name fragment; an unknown field is shown as it is.
+them in the unit an engineer reads (kN, mm, MN/m), and in field units (`units="field"`) in
+the planner's unit first with the SI one after it: "8.000 in (203.2 mm)". Every field is
+listed here by name, so no unit is guessed from a name fragment; an unknown field is
+shown as it is.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+
+from results.units import factor
 
 IN_M = 0.0254  # one inch, m
 
@@ -21,30 +25,56 @@ class Quantity:
     scale: float = 1.0
     inches: bool = False  # a diameter: also given in inches
     none: str = "default"  # what a null value means
+    field: str = ""  # the field unit (pint's name), "" where field units change nothing
+    si: str = ""  # the SI unit of the document's value (pint's name), with `field`
+
+    @property
+    def field_scale(self) -> float:
+        """The factor from the SI value to the field unit."""
+        return factor(self.si, self.field)
+
+
+FIELD_NAMES = {"ft*lbf": "ft·lbf", "lbf/in": "lbf/in", "klbf/in": "klbf/in", "lbf*s/in": "lbf s/in"}
+
+
+def _diameter(words: str) -> Quantity:
+    return Quantity(words, "mm", 1e3, inches=True, field="in", si="m")
+
+
+def _length_mm(words: str) -> Quantity:
+    return Quantity(words, "mm", 1e3, field="in", si="m")
+
+
+def _kn(words: str, field: str = "klbf") -> Quantity:
+    return Quantity(words, "kN", 1e-3, field=field, si="N")
+
+
+def _stiffness(words: str) -> Quantity:
+    return Quantity(words, "MN/m", 1e-6, field="klbf/in", si="N/m")
 
 
 FIELDS: dict[str, Quantity] = {
     # wellbore
-    "hole_diameter_m": Quantity("hole diameter", "mm", 1e3, inches=True),
-    "mud_density_kg_m3": Quantity("mud density", "kg/m³"),
+    "hole_diameter_m": _diameter("hole diameter"),
+    "mud_density_kg_m3": Quantity("mud density", "kg/m³", field="ppg", si="kg/m**3"),
     "added_mass_coefficient": Quantity("added-mass coefficient"),
     "viscous_damping_n_s_m2": Quantity("viscous damping", "N s/m²"),
     "formation_youngs_modulus_pa": Quantity("formation Young's modulus", "GPa", 1e-9),
     "formation_poisson_ratio": Quantity("formation Poisson ratio"),
-    "formation_axial_stiffness_n_m": Quantity("formation axial stiffness", "MN/m", 1e-6),
+    "formation_axial_stiffness_n_m": _stiffness("formation axial stiffness"),
     "hertz_stiffness_n_m1_5": Quantity(
         "Hertz contact constant", "N/m^1.5", none="from the formation's elastic constants"
     ),
     "inclination_deg": Quantity("hole inclination", "°"),
     # operation
-    "weight_on_bit_n": Quantity("weight on bit", "kN", 1e-3),
+    "weight_on_bit_n": _kn("weight on bit"),
     "rotary_speed_rpm": Quantity("rotary speed", "rpm"),
-    "torque_on_bit_n_m": Quantity("torque on bit", "kN m", 1e-3),
+    "torque_on_bit_n_m": Quantity("torque on bit", "kN m", 1e-3, field="ft*lbf", si="N*m"),
     # simulation settings
     "duration_s": Quantity("simulated time", "s"),
     "output_sample_rate_hz": Quantity("output sample rate", "Hz"),
     "steady_state_start_s": Quantity("analysis window start", "s", none="half the duration"),
-    "initial_lateral_displacement_m": Quantity("initial lateral displacement", "mm", 1e3),
+    "initial_lateral_displacement_m": _length_mm("initial lateral displacement"),
     "axial_modes": Quantity("axial modes"),
     "lateral_modes": Quantity("lateral modes per plane"),
     "contact_stations_per_span": Quantity("contact stations per span"),
@@ -60,28 +90,30 @@ FIELDS: dict[str, Quantity] = {
     "modes": Quantity("modes checked (axial and lateral)"),
     "rotary_harmonics": Quantity("rotary harmonics k (f = k rpm / 60)"),
     # components
-    "length_m": Quantity("length", "m"),
-    "outer_diameter_m": Quantity("outer diameter", "mm", 1e3, inches=True),
-    "inner_diameter_m": Quantity("inner diameter", "mm", 1e3, inches=True),
-    "blade_diameter_m": Quantity("blade diameter", "mm", 1e3, inches=True),
+    "length_m": Quantity("length", "m", field="ft", si="m"),
+    "outer_diameter_m": _diameter("outer diameter"),
+    "inner_diameter_m": _diameter("inner diameter"),
+    "blade_diameter_m": _diameter("blade diameter"),
     "youngs_modulus_pa": Quantity("Young's modulus", "GPa", 1e-9),
     "density_kg_m3": Quantity("density", "kg/m³"),
-    "mass_eccentricity_m": Quantity("mass eccentricity", "mm", 1e3),
-    "force_amplitude_n": Quantity("VARD force amplitude", "kN", 1e-3),
+    "mass_eccentricity_m": _length_mm("mass eccentricity"),
+    "force_amplitude_n": _kn("VARD force amplitude"),
     "frequency_hz": Quantity("VARD frequency", "Hz"),
-    "axial_stiffness_n_m": Quantity("shock-sub stiffness", "MN/m", 1e-6),
-    "axial_damping_n_s_m": Quantity("shock-sub damping", "kN s/m", 1e-3),
+    "axial_stiffness_n_m": _stiffness("shock-sub stiffness"),
+    "axial_damping_n_s_m": Quantity(
+        "shock-sub damping", "kN s/m", 1e-3, field="lbf*s/in", si="N*s/m"
+    ),
     # design variables
-    "shock_sub_stiffness_n_m": Quantity("shock-sub stiffness", "MN/m", 1e-6),
+    "shock_sub_stiffness_n_m": _stiffness("shock-sub stiffness"),
     "vard_frequency_hz": Quantity("VARD frequency", "Hz"),
-    "vard_force_amplitude_n": Quantity("VARD force amplitude", "kN", 1e-3),
-    "position_m": Quantity("stabilizer centre height", "m"),
+    "vard_force_amplitude_n": _kn("VARD force amplitude"),
+    "position_m": Quantity("stabilizer centre height", "m", field="ft", si="m"),
     # static state in the hole
-    "side_force_n": Quantity("side force", "kN", 1e-3),
+    "side_force_n": _kn("side force", "lbf"),
     "bit_tilt_rad": Quantity("bit tilt (+ toward the high side)", "mrad", 1e3),
-    "max_sag_m": Quantity("largest sag", "mm", 1e3),
-    "resting_wall_force_n": Quantity("resting wall force", "kN", 1e-3),
-    "hook_load_n": Quantity("hook load", "kN", 1e-3),
+    "max_sag_m": _length_mm("largest sag"),
+    "resting_wall_force_n": _kn("resting wall force", "lbf"),
+    "hook_load_n": _kn("hook load"),
     "newton_iterations": Quantity("Newton iterations of the static solve"),
     # solver statistics
     "build_s": Quantity("model build", "s"),
@@ -95,6 +127,8 @@ FIELDS: dict[str, Quantity] = {
     "lateral_modes_per_plane": Quantity("lateral modes per plane"),
     "generalized_coordinates": Quantity("generalized coordinates"),
     "wall_time_s": Quantity("wall time", "s"),
+    # what the optimizer minimises
+    "contact_severity_n": Quantity("contact severity", "N", field="lbf", si="N"),
 }
 
 KIND_NAMES = {
@@ -149,8 +183,9 @@ def axis_label(key: str) -> str:
     return label(key) + (f" ({unit(key)})" if unit(key) else "")
 
 
-def shown(key: str, value) -> str:
-    """A field's value in its display unit, with the unit: '311.2 mm (12.25 in)'."""
+def shown(key: str, value, units: str = "si") -> str:
+    """A field's value in its display unit, with the unit: '311.2 mm (12.25 in)'; in field
+    units the field unit first: '12.250 in (311.2 mm)', '22.48 klbf (100 kN)'."""
     if isinstance(value, list):
         return ", ".join(v if isinstance(v, str) else number(v) for v in value)
     if value is None:
@@ -161,6 +196,10 @@ def shown(key: str, value) -> str:
     if q is None or isinstance(value, bool):
         return number(value)
     text = number(value * q.scale) + (f" {q.unit}" if q.unit else "")
+    if units == "field" and q.field:
+        field = value * q.field_scale
+        figure = f"{field:.3f}" if q.field == "in" else number(field)
+        return f"{figure} {FIELD_NAMES.get(q.field, q.field)} ({text})"
     if q.inches:
         text += f" ({number(value / IN_M, 4)} in)"
     return text

@@ -11,6 +11,7 @@ from results.legacy import upgrade
 from results.optimization import OptimizationResult
 from results.simulation import ModesResult, SimulationResult
 from results.sweep import SweepResult
+from results.units import to_si
 
 Result = Annotated[
     SimulationResult | ModesResult | OptimizationResult | SweepResult,
@@ -29,11 +30,11 @@ class ResultError(ValueError):
 
 
 def read_result(doc, job_kind: str | None = None) -> Result:
-    """The typed result of a JSON document (older documents upgraded, results.legacy);
-    ResultError naming the first bad field."""
+    """The typed result of a JSON document, SI (a field-units one converted back, older
+    documents upgraded: results.legacy); ResultError naming the first bad field."""
     if not isinstance(doc, dict):
         raise ResultError(f"a result document is a JSON object, not {type(doc).__name__}")
-    doc = upgrade(doc, job_kind)
+    doc = upgrade(to_si(doc), job_kind)
     kind = doc.get("kind")
     if kind not in MODELS:
         raise ResultError(

@@ -120,6 +120,9 @@ class OptimizationWork(Document):
 
 class OptimizationResult(Document):
     kind: Annotated[Literal["optimization"], _("The result's kind (text).")] = "optimization"
+    units: Annotated[
+        Literal["si"], _("The figures are in SI, the unit their field names say (text).")
+    ] = "si"
     success: Annotated[bool, _("status is optimal.")]
     status: Annotated[
         Literal["optimal", "max_evaluations", "infeasible", "failed"],

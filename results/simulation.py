@@ -229,6 +229,9 @@ class Series(Document):
 
 class ModesResult(Document):
     kind: Annotated[Literal["modes"], _("The result's kind (text).")] = "modes"
+    units: Annotated[
+        Literal["si"], _("The figures are in SI, the unit their field names say (text).")
+    ] = "si"
     success: Annotated[bool, _SUCCESS]
     status: Annotated[str, _STATUS]
     message: Annotated[str, _MESSAGE]
@@ -243,6 +246,9 @@ class ModesResult(Document):
 
 class SimulationResult(Document):
     kind: Annotated[Literal["simulation"], _("The result's kind (text).")] = "simulation"
+    units: Annotated[
+        Literal["si"], _("The figures are in SI, the unit their field names say (text).")
+    ] = "si"
     success: Annotated[bool, _SUCCESS]
     status: Annotated[str, _STATUS]
     message: Annotated[str, _MESSAGE]

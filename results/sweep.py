@@ -79,6 +79,9 @@ class SweepWork(Document):
 
 class SweepResult(Document):
     kind: Annotated[Literal["sweep"], _("The result's kind (text).")] = "sweep"
+    units: Annotated[
+        Literal["si"], _("The figures are in SI, the unit their field names say (text).")
+    ] = "si"
     case: Annotated[str, _("The base case's name (text).")]
     input: Annotated[Case, _("The base case document, SI.")]
     grid: Annotated[

@@ -25,6 +25,7 @@ from model.schema import Case, CaseError
 from optimizer.request import OptimizeRequest
 from reports import render_html, render_pdf
 from results.simulation import ModesResult, SimulationResult
+from results.units import UNITS_DESCRIPTION, FieldUnitsResult, Units, in_units
 from service import documents, errors, store
 from service.analysis import AnalysisFailed, AnalysisPool, TimeLimitExceeded
 from service.schemas import (
@@ -44,6 +45,7 @@ from service.worker import WorkerPool
 from sweeps.points import points
 from sweeps.request import SweepRequest
 
+UnitsQuery = Annotated[Units, Query(description="The result's units: " + UNITS_DESCRIPTION)]
 _bearer = HTTPBearer(auto_error=False, description="A token of BHA_API_TOKENS, when set.")
 _ERRORS: dict[int | str, dict[str, Any]] = {
     code: {"model": errors.ErrorBody, "description": text}
@@ -132,13 +134,18 @@ async def _analyse(pool: AnalysisPool, kind: str, case: Case, settings: Settings
 @v1.post(
     "/simulate",
     operation_id="simulate",
-    response_model=SimulationResult,
+    response_model=SimulationResult | FieldUnitsResult,
     responses=_ANALYSIS_ERRORS,
     openapi_extra=_body_schema("Case"),
     tags=["analysis"],
 )
 async def simulate(
-    raw: BodyDep, settings: SettingsDep, pool: AnalysisDep, engine: EngineDep, response: Response
+    raw: BodyDep,
+    settings: SettingsDep,
+    pool: AnalysisDep,
+    engine: EngineDep,
+    response: Response,
+    units: UnitsQuery = "si",
 ) -> dict[str, Any]:
     """Simulate a case document: the result document of MODEL.md (contact, bit force, ...).
 
@@ -153,21 +160,23 @@ async def simulate(
     )
     response.headers["Content-Location"] = f"/v1/jobs/{job_id}"
     response.headers["Link"] = f'</v1/jobs/{job_id}/report>; rel="report"'
-    return result
+    return in_units(result, units)
 
 
 @v1.post(
     "/modes",
     operation_id="modes",
-    response_model=ModesResult,
+    response_model=ModesResult | FieldUnitsResult,
     responses=_ANALYSIS_ERRORS,
     openapi_extra=_body_schema("Case"),
     tags=["analysis"],
 )
-async def modes(raw: BodyDep, settings: SettingsDep, pool: AnalysisDep) -> dict[str, Any]:
+async def modes(
+    raw: BodyDep, settings: SettingsDep, pool: AnalysisDep, units: UnitsQuery = "si"
+) -> dict[str, Any]:
     """Natural frequencies (Hz), critical WOB (N), resonance margins and mode shapes."""
     case = documents.read_case(raw, settings)
-    return await _analyse(pool, "modes", case, settings)
+    return in_units(await _analyse(pool, "modes", case, settings), units)
 
 
 _IMPORT_BODY = {
@@ -309,9 +318,20 @@ def _found(job: store.Job | None, job_id: str) -> store.Job:
     responses=_JOB_ERRORS,
     tags=["jobs"],
 )
-def get_job(job_id: JobId, engine: EngineDep) -> JobDetail:
+def get_job(
+    job_id: JobId,
+    engine: EngineDep,
+    units: Annotated[
+        Units | None,
+        Query(
+            description="The result's units; default: the request's (si for a simulate). "
+            + UNITS_DESCRIPTION
+        ),
+    ] = None,
+) -> JobDetail:
     """Status, progress, timestamps and, once finished, the result of a job."""
-    return detail(_found(store.get(engine, job_id), job_id))
+    job = _found(store.get(engine, job_id), job_id)
+    return detail(job, units or job.request.get("units") or "si")
 
 
 _REPORT_TYPES = {"html": "text/html; charset=utf-8", "pdf": "application/pdf"}
@@ -342,6 +362,13 @@ async def get_job_report(
         Literal["html", "pdf"] | None,
         Query(description="html or pdf; without it, the Accept header decides (html default)."),
     ] = None,
+    units: Annotated[
+        Units | None,
+        Query(
+            description="The tables' units: si, or field (the field unit first, SI after "
+            "it: '8.000 in (203.2 mm)'); default: the request's (si for a simulate)."
+        ),
+    ] = None,
 ) -> Response:
     """The design report of a finished simulation or optimization (figures and tables)."""
     job = _found(await asyncio.to_thread(store.get, engine, job_id), job_id)
@@ -354,10 +381,11 @@ async def get_job_report(
         )
     if format is None:
         format = "pdf" if "application/pdf" in request.headers.get("accept", "") else "html"
+    units = units or job.request.get("units") or "si"
     if format == "pdf":
-        content = await asyncio.to_thread(render_pdf, job.result, job.kind)
+        content = await asyncio.to_thread(render_pdf, job.result, job.kind, units)
     else:
-        content = (await asyncio.to_thread(render_html, job.result, job.kind)).encode()
+        content = (await asyncio.to_thread(render_html, job.result, job.kind, units)).encode()
     return Response(content, media_type=_REPORT_TYPES[format])
 
 

@@ -16,8 +16,8 @@ EXIT_INPUT = 2
 UNITS_FLAG = ("--units",)
 UNITS_OPTION = {
     "choices": ("si", "field"),
-    "default": "si",
-    "help": "si (default), or field: lengths in ft, diameters and displacements in in, "
+    "help": "si (default; for optimize and sweep the request's units), or field: lengths in "
+    "ft, diameters and displacements in in, "
     "forces in lbf, torque in ft*lbf, density in ppg, stiffness in lbf/in, each as a "
     "{value, unit} quantity (Hz, rpm, s and degrees stay numbers)",
 }
@@ -53,6 +53,12 @@ def _parser() -> argparse.ArgumentParser:
     report.add_argument("result", type=Path, help="result document (JSON) of simulate/optimize")
     report.add_argument(
         "-o", "--output", type=Path, required=True, help="report file: .html or .pdf"
+    )
+    report.add_argument(
+        "--units",
+        choices=("si", "field"),
+        help="the tables' units: si, or field (the field unit first, SI after it); default: "
+        "the result's own",
     )
     imp = sub.add_parser("import", help="a case from a WITSML tubular (2.0 or 1.4.1.1)")
     imp.add_argument("tubular", type=Path, help="WITSML Tubular document (XML)")
@@ -93,11 +99,10 @@ def _loopback(host: str) -> bool:
         return host == "localhost"
 
 
-def _write(document: dict, path: Path | None, units: str = "si") -> None:
-    if units == "field":
-        from model.quantities import to_field_units
+def _write(document: dict, path: Path | None, units: str | None = "si") -> None:
+    from results.units import in_units
 
-        document = to_field_units(document)
+    document = in_units(document, units or "si")
     text = json.dumps(document, indent=2, allow_nan=False)
     if path is None:
         sys.stdout.write(text + "\n")
@@ -169,7 +174,7 @@ def _optimize(args) -> int:
         except CaseError as exc:
             sys.stderr.write(f"bha: {exc}\n")
             return EXIT_INPUT
-    _write(result.to_dict(), args.output, args.units)
+    _write(result.to_dict(), args.output, args.units or request.units)
     return 0 if result.status in ("optimal", "infeasible", "max_evaluations") else 1
 
 
@@ -191,7 +196,7 @@ def _sweep(args) -> int:
             bar.update(done - bar.n)
 
         result = run_sweep(request, progress=progress)
-    _write(result.to_dict(), args.output, args.units)
+    _write(result.to_dict(), args.output, args.units or request.units)
     return 0
 
 
@@ -234,7 +239,12 @@ def _report(args) -> int:
         return EXIT_INPUT
     try:
         result = from_field_units(decode_json(args.result.read_bytes(), f"{args.result}: "))
-        content = render_pdf(result) if suffix == ".pdf" else render_html(result).encode()
+        units = args.units or result.get("units")
+        content = (
+            render_pdf(result, None, units)
+            if suffix == ".pdf"
+            else render_html(result, None, units).encode()
+        )
         args.output.write_bytes(content)
     except (CaseError, ReportError) as exc:
         sys.stderr.write(f"bha: {exc}\n")

@@ -11,6 +11,7 @@ from results.documents import read_result
 from results.optimization import OptimizationResult
 from results.simulation import SimulationResult
 from results.sweep import SweepResult
+from results.units import FieldUnitsResult, Units, in_units
 from service.store import Job
 
 JobStatus = Literal["queued", "running", "succeeded", "failed", "cancelled"]
@@ -105,10 +106,10 @@ class JobSummary(_Response):
 
 
 class JobDetail(JobSummary):
-    result: JobResult | None = Field(
+    result: JobResult | FieldUnitsResult | None = Field(
         description="The job's result once it finished with one, told apart by its kind: "
         "an optimization (optimize), a sweep (sweep) or a simulation (simulate); SI units "
-        "as named in their fields; null otherwise."
+        "as named in their fields, or in field units when asked (units); null otherwise."
     )
 
 
@@ -147,7 +148,11 @@ def summary(job: Job) -> dict[str, Any]:
     }
 
 
-def detail(job: Job) -> JobDetail:
-    """The job with its typed result (a stored older document upgraded, results.legacy)."""
-    result = None if job.result is None else read_result(job.result, job.kind)
-    return JobDetail(**summary(job), result=result)
+def detail(job: Job, units: Units = "si") -> JobDetail:
+    """The job with its typed result (a stored older document upgraded, results.legacy),
+    in `units`."""
+    if job.result is None:
+        return JobDetail(**summary(job), result=None)
+    result = read_result(job.result, job.kind)
+    shown = result if units == "si" else in_units(result.to_dict(), units)
+    return JobDetail(**summary(job), result=shown)

@@ -9,6 +9,7 @@ from pydantic import Field, ValidationError, model_validator
 
 from model.quantities import Bound, InUnits, Measure
 from model.schema import Case, SchemaModel, field_error
+from results.units import UNITS_DESCRIPTION, Units
 
 MAX_POINTS = 100_000
 
@@ -87,6 +88,7 @@ class SweepRequest(SchemaModel):
     case: Case = Field(description="The case document every point starts from.")
     grid: Grid | None = Field(default=None, description="Inputs swept on a grid (product).")
     samples: Samples | None = Field(default=None, description="Monte Carlo sample.")
+    units: Units = Field(default="si", description="The result's units: " + UNITS_DESCRIPTION)
 
     @model_validator(mode="after")
     def _consistent(self):

@@ -153,13 +153,25 @@ def _base_case(sweep: Sweep) -> list[str]:
             class_="note",
         ),
         html.table(
-            tables.settings_table("tab-wellbore", "Wellbore, mud and formation", case["wellbore"])
+            tables.settings_table(
+                "tab-wellbore", "Wellbore, mud and formation", case["wellbore"], sweep.units
+            )
         ),
-        html.table(tables.settings_table("tab-operation", "Operating point", case["operation"])),
         html.table(
-            tables.settings_table("tab-settings", "Simulation and resonance settings", settings)
+            tables.settings_table(
+                "tab-operation", "Operating point", case["operation"], sweep.units
+            )
         ),
-        html.table(tables.components_table("tab-components", "Components from the bit up", case)),
+        html.table(
+            tables.settings_table(
+                "tab-settings", "Simulation and resonance settings", settings, sweep.units
+            )
+        ),
+        html.table(
+            tables.components_table(
+                "tab-components", "Components from the bit up", case, sweep.units
+            )
+        ),
         _figure("fig-bha", lambda: bha_figure(base), caption, None),
     ]
 

@@ -145,6 +145,7 @@ class Sweep:
     work: dict
     measure: Measure
     kind: str = "sweep"
+    units: str = "si"  # the tables' units: "si", or "field" (field unit first, SI after)
 
     @property
     def inputs(self) -> list[str]:
@@ -207,8 +208,8 @@ def _statistics(doc: dict, groups: list[tuple[dict, ...]], measure: Measure) -> 
     ]
 
 
-def read_sweep(result: SweepResult) -> Sweep:
-    """The report's view of a sweep result."""
+def read_sweep(result: SweepResult, units: str = "si") -> Sweep:
+    """The report's view of a sweep result, its tables in `units`."""
     doc = result.to_dict()
     axes = doc["grid"]
     combos = [dict(zip(axes, vs, strict=True)) for vs in itertools.product(*axes.values())]
@@ -229,4 +230,5 @@ def read_sweep(result: SweepResult) -> Sweep:
         grid_points,
         doc["work"],
         measure,
+        units=units,
     )

@@ -13,6 +13,7 @@ from reports import ReportError, render_html
 from reports.document import figure
 from reports.figures import SPECS
 from reports.summary import summary
+from results.units import in_units
 from tests.reports.documents import optimization_doc, source
 
 # Per figure: its title (start of) and the axis labels, each with its unit.
@@ -223,3 +224,14 @@ def test_a_robust_design_states_its_sample_statistics(optimization):
     text = render_html(doc)
     assert "Robust design, over 8 samples" in text
     assert "p90 1400 N → 1100 N" in text and "worst 1500 N → 1200 N" in text
+
+
+def test_a_report_in_field_units_puts_the_planner_s_unit_first(simulation):
+    """units="field": the case's tables in field units with SI after them; a result
+    written in field units (results/units.py) reports the same, by default in field units."""
+    si, field = render_html(simulation), render_html(simulation, units="field")
+    assert "311.2 mm (12.25 in)" in si and "<td>100 kN</td>" in si
+    assert "12.252 in (311.2 mm)" in field and "22.48 klbf (100 kN)" in field
+    assert "10.01 ppg (1200 kg/m³)" in field
+    written = render_html(in_units(simulation, "field"))
+    assert written == render_html(simulation, units="field")

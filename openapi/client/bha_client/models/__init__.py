@@ -16,7 +16,11 @@ from .error_item import ErrorItem
 from .evaluation_record import EvaluationRecord
 from .excitation import Excitation
 from .excitation_kind import ExcitationKind
+from .field_units_result import FieldUnitsResult
+from .field_units_result_kind import FieldUnitsResultKind
 from .get_job_report_format_type_0 import GetJobReportFormatType0
+from .get_job_report_units_type_0 import GetJobReportUnitsType0
+from .get_job_units_type_0 import GetJobUnitsType0
 from .grid import Grid
 from .grid_point_statistics import GridPointStatistics
 from .grid_point_statistics_grid_point import GridPointStatisticsGridPoint
@@ -38,6 +42,7 @@ from .list_jobs_status_type_0 import ListJobsStatusType0
 from .mode_shapes import ModeShapes
 from .modes_result import ModesResult
 from .modes_result_stats import ModesResultStats
+from .modes_units import ModesUnits
 from .natural_frequencies import NaturalFrequencies
 from .objective import Objective
 from .objective_quantity import ObjectiveQuantity
@@ -48,6 +53,7 @@ from .optimization_result_status import OptimizationResultStatus
 from .optimization_work import OptimizationWork
 from .optimize_request import OptimizeRequest
 from .optimize_request_objective import OptimizeRequestObjective
+from .optimize_request_units import OptimizeRequestUnits
 from .options import Options
 from .point_contact import PointContact
 from .positive_bounds import PositiveBounds
@@ -64,6 +70,7 @@ from .severity_statistics import SeverityStatistics
 from .shock_sub import ShockSub
 from .side_force_bounds import SideForceBounds
 from .side_force_window import SideForceWindow
+from .simulate_units import SimulateUnits
 from .simulation import Simulation
 from .simulation_result import SimulationResult
 from .simulation_result_spectral_peaks_hz import SimulationResultSpectralPeaksHz
@@ -80,6 +87,7 @@ from .surrogate_minimum import SurrogateMinimum
 from .sweep_point import SweepPoint
 from .sweep_point_inputs import SweepPointInputs
 from .sweep_request import SweepRequest
+from .sweep_request_units import SweepRequestUnits
 from .sweep_result import SweepResult
 from .sweep_result_grid import SweepResultGrid
 from .sweep_work import SweepWork
@@ -109,7 +117,11 @@ __all__ = (
     "EvaluationRecord",
     "Excitation",
     "ExcitationKind",
+    "FieldUnitsResult",
+    "FieldUnitsResultKind",
     "GetJobReportFormatType0",
+    "GetJobReportUnitsType0",
+    "GetJobUnitsType0",
     "Grid",
     "GridPointStatistics",
     "GridPointStatisticsGridPoint",
@@ -131,6 +143,7 @@ __all__ = (
     "ModeShapes",
     "ModesResult",
     "ModesResultStats",
+    "ModesUnits",
     "NaturalFrequencies",
     "Objective",
     "ObjectiveQuantity",
@@ -141,6 +154,7 @@ __all__ = (
     "OptimizationWork",
     "OptimizeRequest",
     "OptimizeRequestObjective",
+    "OptimizeRequestUnits",
     "Options",
     "PointContact",
     "PositiveBounds",
@@ -157,6 +171,7 @@ __all__ = (
     "ShockSub",
     "SideForceBounds",
     "SideForceWindow",
+    "SimulateUnits",
     "Simulation",
     "SimulationResult",
     "SimulationResultSpectralPeaksHz",
@@ -173,6 +188,7 @@ __all__ = (
     "SweepPoint",
     "SweepPointInputs",
     "SweepRequest",
+    "SweepRequestUnits",
     "SweepResult",
     "SweepResultGrid",
     "SweepWork",

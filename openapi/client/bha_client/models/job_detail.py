@@ -10,6 +10,7 @@ from ..models.job_detail_kind import JobDetailKind, check_job_detail_kind
 from ..models.job_detail_status import JobDetailStatus, check_job_detail_status
 
 if TYPE_CHECKING:
+    from ..models.field_units_result import FieldUnitsResult
     from ..models.optimization_result import OptimizationResult
     from ..models.progress import Progress
     from ..models.simulation_result import SimulationResult
@@ -35,9 +36,9 @@ class JobDetail:
             for its report) (text).
         progress (Progress):
         request_sha256 (str): SHA-256 of the canonical JSON of the validated request (hex).
-        result (None | OptimizationResult | SimulationResult | SweepResult): The job's result once it finished with one,
-            told apart by its kind: an optimization (optimize), a sweep (sweep) or a simulation (simulate); SI units as
-            named in their fields; null otherwise.
+        result (FieldUnitsResult | None | OptimizationResult | SimulationResult | SweepResult): The job's result once it
+            finished with one, told apart by its kind: an optimization (optimize), a sweep (sweep) or a simulation
+            (simulate); SI units as named in their fields, or in field units when asked (units); null otherwise.
         started_at (None | str): When the current run started, ISO 8601 UTC.
         status (JobDetailStatus): queued, running, succeeded, failed or cancelled (text).
     """
@@ -52,12 +53,13 @@ class JobDetail:
     kind: JobDetailKind
     progress: Progress
     request_sha256: str
-    result: None | OptimizationResult | SimulationResult | SweepResult
+    result: FieldUnitsResult | None | OptimizationResult | SimulationResult | SweepResult
     started_at: None | str
     status: JobDetailStatus
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.field_units_result import FieldUnitsResult  # noqa: PLC0415
         from ..models.optimization_result import OptimizationResult  # noqa: PLC0415
         from ..models.simulation_result import SimulationResult  # noqa: PLC0415
         from ..models.sweep_result import SweepResult  # noqa: PLC0415
@@ -92,6 +94,8 @@ class JobDetail:
             result = self.result.to_dict()
         elif isinstance(self.result, SimulationResult):
             result = self.result.to_dict()
+        elif isinstance(self.result, FieldUnitsResult):
+            result = self.result.to_dict()
         else:
             result = self.result
 
@@ -124,6 +128,7 @@ class JobDetail:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.field_units_result import FieldUnitsResult  # noqa: PLC0415
         from ..models.optimization_result import OptimizationResult  # noqa: PLC0415
         from ..models.progress import Progress  # noqa: PLC0415
         from ..models.simulation_result import SimulationResult  # noqa: PLC0415
@@ -165,7 +170,9 @@ class JobDetail:
 
         request_sha256 = d.pop("request_sha256")
 
-        def _parse_result(data: object) -> None | OptimizationResult | SimulationResult | SweepResult:
+        def _parse_result(
+            data: object,
+        ) -> FieldUnitsResult | None | OptimizationResult | SimulationResult | SweepResult:
             if data is None:
                 return data
             try:
@@ -192,7 +199,15 @@ class JobDetail:
                 return result_type_0_type_2
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(None | OptimizationResult | SimulationResult | SweepResult, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                result_type_1 = FieldUnitsResult.from_dict(data)
+
+                return result_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(FieldUnitsResult | None | OptimizationResult | SimulationResult | SweepResult, data)
 
         result = _parse_result(d.pop("result"))
 

@@ -37,6 +37,7 @@ class ModesResult:
         status (str): ok, or why not (e.g. integration_failed) (text).
         success (bool): The analysis finished.
         kind (Literal['modes'] | Unset): The result's kind (text). Default: 'modes'.
+        units (Literal['si'] | Unset): The figures are in SI, the unit their field names say (text). Default: 'si'.
     """
 
     case: str
@@ -50,6 +51,7 @@ class ModesResult:
     status: str
     success: bool
     kind: Literal["modes"] | Unset = "modes"
+    units: Literal["si"] | Unset = "si"
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -75,6 +77,8 @@ class ModesResult:
 
         kind = self.kind
 
+        units = self.units
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -93,6 +97,8 @@ class ModesResult:
         )
         if kind is not UNSET:
             field_dict["kind"] = kind
+        if units is not UNSET:
+            field_dict["units"] = units
 
         return field_dict
 
@@ -129,6 +135,10 @@ class ModesResult:
         if kind != "modes" and not isinstance(kind, Unset):
             raise ValueError(f"kind must match const 'modes', got '{kind}'")
 
+        units = cast(Literal["si"] | Unset, d.pop("units", UNSET))
+        if units != "si" and not isinstance(units, Unset):
+            raise ValueError(f"units must match const 'si', got '{units}'")
+
         modes_result = cls(
             case=case,
             critical_weight_on_bit_n=critical_weight_on_bit_n,
@@ -141,6 +151,7 @@ class ModesResult:
             status=status,
             success=success,
             kind=kind,
+            units=units,
         )
 
         modes_result.additional_properties = d

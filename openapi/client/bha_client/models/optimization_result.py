@@ -44,6 +44,7 @@ class OptimizationResult:
         wall_time_s (float): Wall time of the optimization, s.
         work (OptimizationWork):
         kind (Literal['optimization'] | Unset): The result's kind (text). Default: 'optimization'.
+        units (Literal['si'] | Unset): The figures are in SI, the unit their field names say (text). Default: 'si'.
     """
 
     baseline: None | SimulationResult
@@ -63,6 +64,7 @@ class OptimizationResult:
     wall_time_s: float
     work: OptimizationWork
     kind: Literal["optimization"] | Unset = "optimization"
+    units: Literal["si"] | Unset = "si"
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -121,6 +123,8 @@ class OptimizationResult:
 
         kind = self.kind
 
+        units = self.units
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -145,6 +149,8 @@ class OptimizationResult:
         )
         if kind is not UNSET:
             field_dict["kind"] = kind
+        if units is not UNSET:
+            field_dict["units"] = units
 
         return field_dict
 
@@ -246,6 +252,10 @@ class OptimizationResult:
         if kind != "optimization" and not isinstance(kind, Unset):
             raise ValueError(f"kind must match const 'optimization', got '{kind}'")
 
+        units = cast(Literal["si"] | Unset, d.pop("units", UNSET))
+        if units != "si" and not isinstance(units, Unset):
+            raise ValueError(f"units must match const 'si', got '{units}'")
+
         optimization_result = cls(
             baseline=baseline,
             baseline_design=baseline_design,
@@ -264,6 +274,7 @@ class OptimizationResult:
             wall_time_s=wall_time_s,
             work=work,
             kind=kind,
+            units=units,
         )
 
         optimization_result.additional_properties = d

@@ -6,6 +6,7 @@ from typing import TYPE_CHECKING, Any, TypeVar, cast
 from attrs import define as _attrs_define
 
 from ..models.optimize_request_objective import OptimizeRequestObjective, check_optimize_request_objective
+from ..models.optimize_request_units import OptimizeRequestUnits, check_optimize_request_units
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
@@ -32,6 +33,10 @@ class OptimizeRequest:
         options (Options | Unset):
         uncertainty (None | Uncertainty | Unset): Robust design: minimise a statistic of the severity over a sample
             (null: the nominal case's severity).
+        units (OptimizeRequestUnits | Unset): The result's units: si (default): figures in the SI unit their field
+            names; field: every figure field units change as a {value, unit} quantity in its field unit (lengths ft,
+            diameters and displacements in, forces lbf, torque ft*lbf, density ppg, stiffness lbf/in; Hz, rpm, s and degrees
+            stay numbers) (text). Default: 'si'.
     """
 
     case: Case
@@ -40,6 +45,7 @@ class OptimizeRequest:
     objective: OptimizeRequestObjective | Unset = "vibration_severity"
     options: Options | Unset = UNSET
     uncertainty: None | Uncertainty | Unset = UNSET
+    units: OptimizeRequestUnits | Unset = "si"
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.uncertainty import Uncertainty  # noqa: PLC0415
@@ -68,6 +74,10 @@ class OptimizeRequest:
         else:
             uncertainty = self.uncertainty
 
+        units: str | Unset = UNSET
+        if not isinstance(self.units, Unset):
+            units = self.units
+
         field_dict: dict[str, Any] = {}
 
         field_dict.update(
@@ -84,6 +94,8 @@ class OptimizeRequest:
             field_dict["options"] = options
         if uncertainty is not UNSET:
             field_dict["uncertainty"] = uncertainty
+        if units is not UNSET:
+            field_dict["units"] = units
 
         return field_dict
 
@@ -138,6 +150,13 @@ class OptimizeRequest:
 
         uncertainty = _parse_uncertainty(d.pop("uncertainty", UNSET))
 
+        _units = d.pop("units", UNSET)
+        units: OptimizeRequestUnits | Unset
+        if isinstance(_units, Unset):
+            units = UNSET
+        else:
+            units = check_optimize_request_units(_units)
+
         optimize_request = cls(
             case=case,
             variables=variables,
@@ -145,6 +164,7 @@ class OptimizeRequest:
             objective=objective,
             options=options,
             uncertainty=uncertainty,
+            units=units,
         )
 
         return optimize_request

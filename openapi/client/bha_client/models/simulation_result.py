@@ -52,6 +52,7 @@ class SimulationResult:
         kind (Literal['simulation'] | Unset): The result's kind (text). Default: 'simulation'.
         static (None | StaticState | Unset): The static state in the hole (all zeros but the hook load if vertical);
             null in documents written before inclined holes.
+        units (Literal['si'] | Unset): The figures are in SI, the unit their field names say (text). Default: 'si'.
     """
 
     bit_force: BitForce | None
@@ -72,6 +73,7 @@ class SimulationResult:
     vibration_severity_n: float | None
     kind: Literal["simulation"] | Unset = "simulation"
     static: None | StaticState | Unset = UNSET
+    units: Literal["si"] | Unset = "si"
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -134,6 +136,8 @@ class SimulationResult:
         else:
             static = self.static
 
+        units = self.units
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -160,6 +164,8 @@ class SimulationResult:
             field_dict["kind"] = kind
         if static is not UNSET:
             field_dict["static"] = static
+        if units is not UNSET:
+            field_dict["units"] = units
 
         return field_dict
 
@@ -272,6 +278,10 @@ class SimulationResult:
 
         static = _parse_static(d.pop("static", UNSET))
 
+        units = cast(Literal["si"] | Unset, d.pop("units", UNSET))
+        if units != "si" and not isinstance(units, Unset):
+            raise ValueError(f"units must match const 'si', got '{units}'")
+
         simulation_result = cls(
             bit_force=bit_force,
             case=case,
@@ -291,6 +301,7 @@ class SimulationResult:
             vibration_severity_n=vibration_severity_n,
             kind=kind,
             static=static,
+            units=units,
         )
 
         simulation_result.additional_properties = d

@@ -5,6 +5,7 @@ from typing import TYPE_CHECKING, Any, TypeVar, cast
 
 from attrs import define as _attrs_define
 
+from ..models.sweep_request_units import SweepRequestUnits, check_sweep_request_units
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
@@ -23,11 +24,16 @@ class SweepRequest:
         case (Case): A drillstring case: wellbore, string from the bit upward, operation and settings.
         grid (Grid | None | Unset): Inputs swept on a grid (product).
         samples (None | Samples | Unset): Monte Carlo sample.
+        units (SweepRequestUnits | Unset): The result's units: si (default): figures in the SI unit their field names;
+            field: every figure field units change as a {value, unit} quantity in its field unit (lengths ft, diameters and
+            displacements in, forces lbf, torque ft*lbf, density ppg, stiffness lbf/in; Hz, rpm, s and degrees stay numbers)
+            (text). Default: 'si'.
     """
 
     case: Case
     grid: Grid | None | Unset = UNSET
     samples: None | Samples | Unset = UNSET
+    units: SweepRequestUnits | Unset = "si"
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.grid import Grid  # noqa: PLC0415
@@ -51,6 +57,10 @@ class SweepRequest:
         else:
             samples = self.samples
 
+        units: str | Unset = UNSET
+        if not isinstance(self.units, Unset):
+            units = self.units
+
         field_dict: dict[str, Any] = {}
 
         field_dict.update(
@@ -62,6 +72,8 @@ class SweepRequest:
             field_dict["grid"] = grid
         if samples is not UNSET:
             field_dict["samples"] = samples
+        if units is not UNSET:
+            field_dict["units"] = units
 
         return field_dict
 
@@ -108,10 +120,18 @@ class SweepRequest:
 
         samples = _parse_samples(d.pop("samples", UNSET))
 
+        _units = d.pop("units", UNSET)
+        units: SweepRequestUnits | Unset
+        if isinstance(_units, Unset):
+            units = UNSET
+        else:
+            units = check_sweep_request_units(_units)
+
         sweep_request = cls(
             case=case,
             grid=grid,
             samples=samples,
+            units=units,
         )
 
         return sweep_request

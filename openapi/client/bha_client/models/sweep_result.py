@@ -32,6 +32,7 @@ class SweepResult:
         statistics (list[GridPointStatistics] | None): Per grid point, over its samples; null: no sample.
         work (SweepWork):
         kind (Literal['sweep'] | Unset): The result's kind (text). Default: 'sweep'.
+        units (Literal['si'] | Unset): The figures are in SI, the unit their field names say (text). Default: 'si'.
     """
 
     case: str
@@ -42,6 +43,7 @@ class SweepResult:
     statistics: list[GridPointStatistics] | None
     work: SweepWork
     kind: Literal["sweep"] | Unset = "sweep"
+    units: Literal["si"] | Unset = "si"
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -78,6 +80,8 @@ class SweepResult:
 
         kind = self.kind
 
+        units = self.units
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -93,6 +97,8 @@ class SweepResult:
         )
         if kind is not UNSET:
             field_dict["kind"] = kind
+        if units is not UNSET:
+            field_dict["units"] = units
 
         return field_dict
 
@@ -160,6 +166,10 @@ class SweepResult:
         if kind != "sweep" and not isinstance(kind, Unset):
             raise ValueError(f"kind must match const 'sweep', got '{kind}'")
 
+        units = cast(Literal["si"] | Unset, d.pop("units", UNSET))
+        if units != "si" and not isinstance(units, Unset):
+            raise ValueError(f"units must match const 'si', got '{units}'")
+
         sweep_result = cls(
             case=case,
             grid=grid,
@@ -169,6 +179,7 @@ class SweepResult:
             statistics=statistics,
             work=work,
             kind=kind,
+            units=units,
         )
 
         sweep_result.additional_properties = d

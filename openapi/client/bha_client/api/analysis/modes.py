@@ -7,19 +7,33 @@ from ... import errors
 from ...client import AuthenticatedClient, Client
 from ...models.case import Case
 from ...models.error_body import ErrorBody
+from ...models.field_units_result import FieldUnitsResult
 from ...models.modes_result import ModesResult
-from ...types import Response
+from ...models.modes_units import ModesUnits
+from ...types import UNSET, Response, Unset
 
 
 def _get_kwargs(
     *,
     body: Case,
+    units: ModesUnits | Unset = "si",
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
+
+    params: dict[str, Any] = {}
+
+    json_units: str | Unset = UNSET
+    if not isinstance(units, Unset):
+        json_units = units
+
+    params["units"] = json_units
+
+    params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
     _kwargs: dict[str, Any] = {
         "method": "post",
         "url": "/v1/modes",
+        "params": params,
     }
 
     _kwargs["json"] = body.to_dict()
@@ -32,9 +46,25 @@ def _get_kwargs(
 
 def _parse_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> ErrorBody | ModesResult | None:
+) -> ErrorBody | FieldUnitsResult | ModesResult | None:
     if response.status_code == 200:
-        response_200 = ModesResult.from_dict(response.json())
+
+        def _parse_response_200(data: object) -> FieldUnitsResult | ModesResult:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                response_200_type_0 = ModesResult.from_dict(data)
+
+                return response_200_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, dict):
+                raise TypeError()
+            response_200_type_1 = FieldUnitsResult.from_dict(data)
+
+            return response_200_type_1
+
+        response_200 = _parse_response_200(response.json())
 
         return response_200
 
@@ -66,7 +96,7 @@ def _parse_response(
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[ErrorBody | ModesResult]:
+) -> Response[ErrorBody | FieldUnitsResult | ModesResult]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -79,12 +109,17 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
     body: Case,
-) -> Response[ErrorBody | ModesResult]:
+    units: ModesUnits | Unset = "si",
+) -> Response[ErrorBody | FieldUnitsResult | ModesResult]:
     """Modes
 
      Natural frequencies (Hz), critical WOB (N), resonance margins and mode shapes.
 
     Args:
+        units (ModesUnits | Unset): The result's units: si (default): figures in the SI unit their
+            field names; field: every figure field units change as a {value, unit} quantity in its
+            field unit (lengths ft, diameters and displacements in, forces lbf, torque ft*lbf, density
+            ppg, stiffness lbf/in; Hz, rpm, s and degrees stay numbers) (text). Default: 'si'.
         body (Case): A drillstring case: wellbore, string from the bit upward, operation and
             settings.
 
@@ -93,11 +128,12 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[ErrorBody | ModesResult]
+        Response[ErrorBody | FieldUnitsResult | ModesResult]
     """
 
     kwargs = _get_kwargs(
         body=body,
+        units=units,
     )
 
     response = client.get_httpx_client().request(
@@ -111,12 +147,17 @@ def sync(
     *,
     client: AuthenticatedClient,
     body: Case,
-) -> ErrorBody | ModesResult | None:
+    units: ModesUnits | Unset = "si",
+) -> ErrorBody | FieldUnitsResult | ModesResult | None:
     """Modes
 
      Natural frequencies (Hz), critical WOB (N), resonance margins and mode shapes.
 
     Args:
+        units (ModesUnits | Unset): The result's units: si (default): figures in the SI unit their
+            field names; field: every figure field units change as a {value, unit} quantity in its
+            field unit (lengths ft, diameters and displacements in, forces lbf, torque ft*lbf, density
+            ppg, stiffness lbf/in; Hz, rpm, s and degrees stay numbers) (text). Default: 'si'.
         body (Case): A drillstring case: wellbore, string from the bit upward, operation and
             settings.
 
@@ -125,12 +166,13 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        ErrorBody | ModesResult
+        ErrorBody | FieldUnitsResult | ModesResult
     """
 
     return sync_detailed(
         client=client,
         body=body,
+        units=units,
     ).parsed
 
 
@@ -138,12 +180,17 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
     body: Case,
-) -> Response[ErrorBody | ModesResult]:
+    units: ModesUnits | Unset = "si",
+) -> Response[ErrorBody | FieldUnitsResult | ModesResult]:
     """Modes
 
      Natural frequencies (Hz), critical WOB (N), resonance margins and mode shapes.
 
     Args:
+        units (ModesUnits | Unset): The result's units: si (default): figures in the SI unit their
+            field names; field: every figure field units change as a {value, unit} quantity in its
+            field unit (lengths ft, diameters and displacements in, forces lbf, torque ft*lbf, density
+            ppg, stiffness lbf/in; Hz, rpm, s and degrees stay numbers) (text). Default: 'si'.
         body (Case): A drillstring case: wellbore, string from the bit upward, operation and
             settings.
 
@@ -152,11 +199,12 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[ErrorBody | ModesResult]
+        Response[ErrorBody | FieldUnitsResult | ModesResult]
     """
 
     kwargs = _get_kwargs(
         body=body,
+        units=units,
     )
 
     response = await client.get_async_httpx_client().request(**kwargs)
@@ -168,12 +216,17 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
     body: Case,
-) -> ErrorBody | ModesResult | None:
+    units: ModesUnits | Unset = "si",
+) -> ErrorBody | FieldUnitsResult | ModesResult | None:
     """Modes
 
      Natural frequencies (Hz), critical WOB (N), resonance margins and mode shapes.
 
     Args:
+        units (ModesUnits | Unset): The result's units: si (default): figures in the SI unit their
+            field names; field: every figure field units change as a {value, unit} quantity in its
+            field unit (lengths ft, diameters and displacements in, forces lbf, torque ft*lbf, density
+            ppg, stiffness lbf/in; Hz, rpm, s and degrees stay numbers) (text). Default: 'si'.
         body (Case): A drillstring case: wellbore, string from the bit upward, operation and
             settings.
 
@@ -182,12 +235,13 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        ErrorBody | ModesResult
+        ErrorBody | FieldUnitsResult | ModesResult
     """
 
     return (
         await asyncio_detailed(
             client=client,
             body=body,
+            units=units,
         )
     ).parsed

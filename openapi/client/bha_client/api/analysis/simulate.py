@@ -7,19 +7,33 @@ from ... import errors
 from ...client import AuthenticatedClient, Client
 from ...models.case import Case
 from ...models.error_body import ErrorBody
+from ...models.field_units_result import FieldUnitsResult
+from ...models.simulate_units import SimulateUnits
 from ...models.simulation_result import SimulationResult
-from ...types import Response
+from ...types import UNSET, Response, Unset
 
 
 def _get_kwargs(
     *,
     body: Case,
+    units: SimulateUnits | Unset = "si",
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
+
+    params: dict[str, Any] = {}
+
+    json_units: str | Unset = UNSET
+    if not isinstance(units, Unset):
+        json_units = units
+
+    params["units"] = json_units
+
+    params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
     _kwargs: dict[str, Any] = {
         "method": "post",
         "url": "/v1/simulate",
+        "params": params,
     }
 
     _kwargs["json"] = body.to_dict()
@@ -32,9 +46,25 @@ def _get_kwargs(
 
 def _parse_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> ErrorBody | SimulationResult | None:
+) -> ErrorBody | FieldUnitsResult | SimulationResult | None:
     if response.status_code == 200:
-        response_200 = SimulationResult.from_dict(response.json())
+
+        def _parse_response_200(data: object) -> FieldUnitsResult | SimulationResult:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                response_200_type_0 = SimulationResult.from_dict(data)
+
+                return response_200_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, dict):
+                raise TypeError()
+            response_200_type_1 = FieldUnitsResult.from_dict(data)
+
+            return response_200_type_1
+
+        response_200 = _parse_response_200(response.json())
 
         return response_200
 
@@ -66,7 +96,7 @@ def _parse_response(
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[ErrorBody | SimulationResult]:
+) -> Response[ErrorBody | FieldUnitsResult | SimulationResult]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -79,7 +109,8 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
     body: Case,
-) -> Response[ErrorBody | SimulationResult]:
+    units: SimulateUnits | Unset = "si",
+) -> Response[ErrorBody | FieldUnitsResult | SimulationResult]:
     """Simulate
 
      Simulate a case document: the result document of MODEL.md (contact, bit force, ...).
@@ -88,6 +119,10 @@ def sync_detailed(
     (/v1/jobs/{id}) and its report's address in Link (rel="report").
 
     Args:
+        units (SimulateUnits | Unset): The result's units: si (default): figures in the SI unit
+            their field names; field: every figure field units change as a {value, unit} quantity in
+            its field unit (lengths ft, diameters and displacements in, forces lbf, torque ft*lbf,
+            density ppg, stiffness lbf/in; Hz, rpm, s and degrees stay numbers) (text). Default: 'si'.
         body (Case): A drillstring case: wellbore, string from the bit upward, operation and
             settings.
 
@@ -96,11 +131,12 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[ErrorBody | SimulationResult]
+        Response[ErrorBody | FieldUnitsResult | SimulationResult]
     """
 
     kwargs = _get_kwargs(
         body=body,
+        units=units,
     )
 
     response = client.get_httpx_client().request(
@@ -114,7 +150,8 @@ def sync(
     *,
     client: AuthenticatedClient,
     body: Case,
-) -> ErrorBody | SimulationResult | None:
+    units: SimulateUnits | Unset = "si",
+) -> ErrorBody | FieldUnitsResult | SimulationResult | None:
     """Simulate
 
      Simulate a case document: the result document of MODEL.md (contact, bit force, ...).
@@ -123,6 +160,10 @@ def sync(
     (/v1/jobs/{id}) and its report's address in Link (rel="report").
 
     Args:
+        units (SimulateUnits | Unset): The result's units: si (default): figures in the SI unit
+            their field names; field: every figure field units change as a {value, unit} quantity in
+            its field unit (lengths ft, diameters and displacements in, forces lbf, torque ft*lbf,
+            density ppg, stiffness lbf/in; Hz, rpm, s and degrees stay numbers) (text). Default: 'si'.
         body (Case): A drillstring case: wellbore, string from the bit upward, operation and
             settings.
 
@@ -131,12 +172,13 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        ErrorBody | SimulationResult
+        ErrorBody | FieldUnitsResult | SimulationResult
     """
 
     return sync_detailed(
         client=client,
         body=body,
+        units=units,
     ).parsed
 
 
@@ -144,7 +186,8 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
     body: Case,
-) -> Response[ErrorBody | SimulationResult]:
+    units: SimulateUnits | Unset = "si",
+) -> Response[ErrorBody | FieldUnitsResult | SimulationResult]:
     """Simulate
 
      Simulate a case document: the result document of MODEL.md (contact, bit force, ...).
@@ -153,6 +196,10 @@ async def asyncio_detailed(
     (/v1/jobs/{id}) and its report's address in Link (rel="report").
 
     Args:
+        units (SimulateUnits | Unset): The result's units: si (default): figures in the SI unit
+            their field names; field: every figure field units change as a {value, unit} quantity in
+            its field unit (lengths ft, diameters and displacements in, forces lbf, torque ft*lbf,
+            density ppg, stiffness lbf/in; Hz, rpm, s and degrees stay numbers) (text). Default: 'si'.
         body (Case): A drillstring case: wellbore, string from the bit upward, operation and
             settings.
 
@@ -161,11 +208,12 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[ErrorBody | SimulationResult]
+        Response[ErrorBody | FieldUnitsResult | SimulationResult]
     """
 
     kwargs = _get_kwargs(
         body=body,
+        units=units,
     )
 
     response = await client.get_async_httpx_client().request(**kwargs)
@@ -177,7 +225,8 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
     body: Case,
-) -> ErrorBody | SimulationResult | None:
+    units: SimulateUnits | Unset = "si",
+) -> ErrorBody | FieldUnitsResult | SimulationResult | None:
     """Simulate
 
      Simulate a case document: the result document of MODEL.md (contact, bit force, ...).
@@ -186,6 +235,10 @@ async def asyncio(
     (/v1/jobs/{id}) and its report's address in Link (rel="report").
 
     Args:
+        units (SimulateUnits | Unset): The result's units: si (default): figures in the SI unit
+            their field names; field: every figure field units change as a {value, unit} quantity in
+            its field unit (lengths ft, diameters and displacements in, forces lbf, torque ft*lbf,
+            density ppg, stiffness lbf/in; Hz, rpm, s and degrees stay numbers) (text). Default: 'si'.
         body (Case): A drillstring case: wellbore, string from the bit upward, operation and
             settings.
 
@@ -194,12 +247,13 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        ErrorBody | SimulationResult
+        ErrorBody | FieldUnitsResult | SimulationResult
     """
 
     return (
         await asyncio_detailed(
             client=client,
             body=body,
+            units=units,
         )
     ).parsed

@@ -7,19 +7,36 @@ import httpx
 from ... import errors
 from ...client import AuthenticatedClient, Client
 from ...models.error_body import ErrorBody
+from ...models.get_job_units_type_0 import GetJobUnitsType0
 from ...models.job_detail import JobDetail
-from ...types import Response
+from ...types import UNSET, Response, Unset
 
 
 def _get_kwargs(
     job_id: str,
+    *,
+    units: GetJobUnitsType0 | None | Unset = UNSET,
 ) -> dict[str, Any]:
+
+    params: dict[str, Any] = {}
+
+    json_units: None | str | Unset
+    if isinstance(units, Unset):
+        json_units = UNSET
+    elif isinstance(units, str):
+        json_units = units
+    else:
+        json_units = units
+    params["units"] = json_units
+
+    params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
     _kwargs: dict[str, Any] = {
         "method": "get",
         "url": "/v1/jobs/{job_id}".format(
             job_id=quote(str(job_id), safe=""),
         ),
+        "params": params,
     }
 
     return _kwargs
@@ -67,6 +84,7 @@ def sync_detailed(
     job_id: str,
     *,
     client: AuthenticatedClient,
+    units: GetJobUnitsType0 | None | Unset = UNSET,
 ) -> Response[ErrorBody | JobDetail]:
     """Get Job
 
@@ -74,6 +92,11 @@ def sync_detailed(
 
     Args:
         job_id (str): Job id (32 hex digits).
+        units (GetJobUnitsType0 | None | Unset): The result's units; default: the request's (si
+            for a simulate). si (default): figures in the SI unit their field names; field: every
+            figure field units change as a {value, unit} quantity in its field unit (lengths ft,
+            diameters and displacements in, forces lbf, torque ft*lbf, density ppg, stiffness lbf/in;
+            Hz, rpm, s and degrees stay numbers) (text).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -85,6 +108,7 @@ def sync_detailed(
 
     kwargs = _get_kwargs(
         job_id=job_id,
+        units=units,
     )
 
     response = client.get_httpx_client().request(
@@ -98,6 +122,7 @@ def sync(
     job_id: str,
     *,
     client: AuthenticatedClient,
+    units: GetJobUnitsType0 | None | Unset = UNSET,
 ) -> ErrorBody | JobDetail | None:
     """Get Job
 
@@ -105,6 +130,11 @@ def sync(
 
     Args:
         job_id (str): Job id (32 hex digits).
+        units (GetJobUnitsType0 | None | Unset): The result's units; default: the request's (si
+            for a simulate). si (default): figures in the SI unit their field names; field: every
+            figure field units change as a {value, unit} quantity in its field unit (lengths ft,
+            diameters and displacements in, forces lbf, torque ft*lbf, density ppg, stiffness lbf/in;
+            Hz, rpm, s and degrees stay numbers) (text).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -117,6 +147,7 @@ def sync(
     return sync_detailed(
         job_id=job_id,
         client=client,
+        units=units,
     ).parsed
 
 
@@ -124,6 +155,7 @@ async def asyncio_detailed(
     job_id: str,
     *,
     client: AuthenticatedClient,
+    units: GetJobUnitsType0 | None | Unset = UNSET,
 ) -> Response[ErrorBody | JobDetail]:
     """Get Job
 
@@ -131,6 +163,11 @@ async def asyncio_detailed(
 
     Args:
         job_id (str): Job id (32 hex digits).
+        units (GetJobUnitsType0 | None | Unset): The result's units; default: the request's (si
+            for a simulate). si (default): figures in the SI unit their field names; field: every
+            figure field units change as a {value, unit} quantity in its field unit (lengths ft,
+            diameters and displacements in, forces lbf, torque ft*lbf, density ppg, stiffness lbf/in;
+            Hz, rpm, s and degrees stay numbers) (text).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -142,6 +179,7 @@ async def asyncio_detailed(
 
     kwargs = _get_kwargs(
         job_id=job_id,
+        units=units,
     )
 
     response = await client.get_async_httpx_client().request(**kwargs)
@@ -153,6 +191,7 @@ async def asyncio(
     job_id: str,
     *,
     client: AuthenticatedClient,
+    units: GetJobUnitsType0 | None | Unset = UNSET,
 ) -> ErrorBody | JobDetail | None:
     """Get Job
 
@@ -160,6 +199,11 @@ async def asyncio(
 
     Args:
         job_id (str): Job id (32 hex digits).
+        units (GetJobUnitsType0 | None | Unset): The result's units; default: the request's (si
+            for a simulate). si (default): figures in the SI unit their field names; field: every
+            figure field units change as a {value, unit} quantity in its field unit (lengths ft,
+            diameters and displacements in, forces lbf, torque ft*lbf, density ppg, stiffness lbf/in;
+            Hz, rpm, s and degrees stay numbers) (text).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -173,5 +217,6 @@ async def asyncio(
         await asyncio_detailed(
             job_id=job_id,
             client=client,
+            units=units,
         )
     ).parsed

@@ -8,6 +8,7 @@ from ... import errors
 from ...client import AuthenticatedClient, Client
 from ...models.error_body import ErrorBody
 from ...models.get_job_report_format_type_0 import GetJobReportFormatType0
+from ...models.get_job_report_units_type_0 import GetJobReportUnitsType0
 from ...types import UNSET, Response, Unset
 
 
@@ -15,6 +16,7 @@ def _get_kwargs(
     job_id: str,
     *,
     format_: GetJobReportFormatType0 | None | Unset = UNSET,
+    units: GetJobReportUnitsType0 | None | Unset = UNSET,
 ) -> dict[str, Any]:
 
     params: dict[str, Any] = {}
@@ -27,6 +29,15 @@ def _get_kwargs(
     else:
         json_format_ = format_
     params["format"] = json_format_
+
+    json_units: None | str | Unset
+    if isinstance(units, Unset):
+        json_units = UNSET
+    elif isinstance(units, str):
+        json_units = units
+    else:
+        json_units = units
+    params["units"] = json_units
 
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
@@ -86,6 +97,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
     format_: GetJobReportFormatType0 | None | Unset = UNSET,
+    units: GetJobReportUnitsType0 | None | Unset = UNSET,
 ) -> Response[ErrorBody | str]:
     """Get Job Report
 
@@ -95,6 +107,9 @@ def sync_detailed(
         job_id (str): Job id (32 hex digits).
         format_ (GetJobReportFormatType0 | None | Unset): html or pdf; without it, the Accept
             header decides (html default).
+        units (GetJobReportUnitsType0 | None | Unset): The tables' units: si, or field (the field
+            unit first, SI after it: '8.000 in (203.2 mm)'); default: the request's (si for a
+            simulate).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -107,6 +122,7 @@ def sync_detailed(
     kwargs = _get_kwargs(
         job_id=job_id,
         format_=format_,
+        units=units,
     )
 
     response = client.get_httpx_client().request(
@@ -121,6 +137,7 @@ def sync(
     *,
     client: AuthenticatedClient,
     format_: GetJobReportFormatType0 | None | Unset = UNSET,
+    units: GetJobReportUnitsType0 | None | Unset = UNSET,
 ) -> ErrorBody | str | None:
     """Get Job Report
 
@@ -130,6 +147,9 @@ def sync(
         job_id (str): Job id (32 hex digits).
         format_ (GetJobReportFormatType0 | None | Unset): html or pdf; without it, the Accept
             header decides (html default).
+        units (GetJobReportUnitsType0 | None | Unset): The tables' units: si, or field (the field
+            unit first, SI after it: '8.000 in (203.2 mm)'); default: the request's (si for a
+            simulate).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -143,6 +163,7 @@ def sync(
         job_id=job_id,
         client=client,
         format_=format_,
+        units=units,
     ).parsed
 
 
@@ -151,6 +172,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
     format_: GetJobReportFormatType0 | None | Unset = UNSET,
+    units: GetJobReportUnitsType0 | None | Unset = UNSET,
 ) -> Response[ErrorBody | str]:
     """Get Job Report
 
@@ -160,6 +182,9 @@ async def asyncio_detailed(
         job_id (str): Job id (32 hex digits).
         format_ (GetJobReportFormatType0 | None | Unset): html or pdf; without it, the Accept
             header decides (html default).
+        units (GetJobReportUnitsType0 | None | Unset): The tables' units: si, or field (the field
+            unit first, SI after it: '8.000 in (203.2 mm)'); default: the request's (si for a
+            simulate).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -172,6 +197,7 @@ async def asyncio_detailed(
     kwargs = _get_kwargs(
         job_id=job_id,
         format_=format_,
+        units=units,
     )
 
     response = await client.get_async_httpx_client().request(**kwargs)
@@ -184,6 +210,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
     format_: GetJobReportFormatType0 | None | Unset = UNSET,
+    units: GetJobReportUnitsType0 | None | Unset = UNSET,
 ) -> ErrorBody | str | None:
     """Get Job Report
 
@@ -193,6 +220,9 @@ async def asyncio(
         job_id (str): Job id (32 hex digits).
         format_ (GetJobReportFormatType0 | None | Unset): html or pdf; without it, the Accept
             header decides (html default).
+        units (GetJobReportUnitsType0 | None | Unset): The tables' units: si, or field (the field
+            unit first, SI after it: '8.000 in (203.2 mm)'); default: the request's (si for a
+            simulate).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -207,5 +237,6 @@ async def asyncio(
             job_id=job_id,
             client=client,
             format_=format_,
+            units=units,
         )
     ).parsed
