@@ -3,13 +3,13 @@
 `uvicorn service.app:app` or `bha serve`. Settings come from `BHA_*` variables
 (service/settings.py); simulate and modes run in analysis processes under a time limit
 (service/analysis.py); jobs live in the database and run in worker processes
-(service/worker.py), started and stopped with the app.
+(service/worker.py), started and stopped with the app. Who may call, and whose jobs it
+sees: service/auth.py.
 """
 
 from __future__ import annotations
 
 import asyncio
-import hmac
 from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
 from typing import Annotated, Any, Literal
@@ -17,7 +17,6 @@ from typing import Annotated, Any, Literal
 from fastapi import APIRouter, Depends, FastAPI, Path, Query, Request, Response
 from fastapi.middleware.cors import CORSMiddleware
 from fastapi.openapi.utils import get_openapi
-from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
 from pydantic.json_schema import models_json_schema
 from sqlalchemy import Engine
 
@@ -25,7 +24,7 @@ from model.schema import Case, CaseError
 from optimizer.request import OptimizeRequest
 from reports import render_html, render_pdf
 from results.simulation import ModesResult, SimulationResult
-from service import documents, errors, store
+from service import auth, documents, errors, store
 from service.analysis import AnalysisFailed, AnalysisPool, TimeLimitExceeded
 from service.schemas import (
     Health,
@@ -44,19 +43,25 @@ from service.worker import WorkerPool
 from sweeps.points import points
 from sweeps.request import SweepRequest
 
-_bearer = HTTPBearer(auto_error=False, description="A token of BHA_API_TOKENS, when set.")
 _ERRORS: dict[int | str, dict[str, Any]] = {
     code: {"model": errors.ErrorBody, "description": text}
     for code, text in (
-        (401, "Missing or wrong bearer token (only when BHA_API_TOKENS is set)."),
+        (401, "Missing or wrong bearer token (only when tokens are set)."),
+        (403, "Without tokens: a peer beyond loopback (unless BHA_ALLOW_ANONYMOUS)."),
+        (421, "Without tokens: a Host not naming loopback (127.0.0.1, localhost, [::1])."),
         (422, "Invalid input, or a limit of the service exceeded; loc names the field."),
     )
 }
-_JOB_ERRORS = {**_ERRORS, 404: {"model": errors.ErrorBody, "description": "No such job."}}
+_JOB_ERRORS = {
+    **_ERRORS,
+    404: {"model": errors.ErrorBody, "description": "No such job of this client."},
+}
 _BODY_ERRORS = {
     **_ERRORS,
     413: {"model": errors.ErrorBody, "description": "Body over BHA_MAX_BODY_BYTES."},
+    415: {"model": errors.ErrorBody, "description": "Without tokens: not a JSON body."},
 }
+_JSON_BODY = [Depends(auth.media_types("application/json"))]
 _ANALYSIS_ERRORS = {
     **_BODY_ERRORS,
     500: {"model": errors.ErrorBody, "description": "The model failed on this case (a bug)."},
@@ -78,23 +83,9 @@ def _analysis(request: Request) -> AnalysisPool:
 SettingsDep = Annotated[Settings, Depends(_settings)]
 EngineDep = Annotated[Engine, Depends(_engine)]
 AnalysisDep = Annotated[AnalysisPool, Depends(_analysis)]
+ClientDep = Annotated[auth.Client, Depends(auth.authenticate)]
 BodyDep = Annotated[bytes, Depends(documents.read_body)]
 JobId = Annotated[str, Path(pattern="^[0-9a-f]{32}$", description="Job id (32 hex digits).")]
-
-
-def require_token(
-    settings: SettingsDep,
-    credentials: Annotated[HTTPAuthorizationCredentials | None, Depends(_bearer)],
-) -> None:
-    """When BHA_API_TOKENS is set, a /v1 call needs 'Authorization: Bearer <token>'."""
-    if not settings.api_tokens:
-        return
-    token = credentials.credentials if credentials is not None else ""
-    if not any(hmac.compare_digest(token.encode(), t.encode()) for t in settings.api_tokens):
-        msg = "wrong bearer token" if token else "missing 'Authorization: Bearer <token>'"
-        raise errors.ApiError(
-            401, ["header", "Authorization"], msg, "unauthorized", {"WWW-Authenticate": "Bearer"}
-        )
 
 
 def _body_schema(name: str) -> dict[str, Any]:
@@ -103,7 +94,7 @@ def _body_schema(name: str) -> dict[str, Any]:
 
 
 health = APIRouter()
-v1 = APIRouter(prefix="/v1", dependencies=[Depends(require_token)])
+v1 = APIRouter(prefix="/v1", dependencies=[Depends(auth.authenticate)])
 
 
 @health.get("/healthz", operation_id="healthz", response_model=Health, tags=["service"])
@@ -135,10 +126,16 @@ async def _analyse(pool: AnalysisPool, kind: str, case: Case, settings: Settings
     response_model=SimulationResult,
     responses=_ANALYSIS_ERRORS,
     openapi_extra=_body_schema("Case"),
+    dependencies=_JSON_BODY,
     tags=["analysis"],
 )
 async def simulate(
-    raw: BodyDep, settings: SettingsDep, pool: AnalysisDep, engine: EngineDep, response: Response
+    raw: BodyDep,
+    settings: SettingsDep,
+    pool: AnalysisDep,
+    engine: EngineDep,
+    client: ClientDep,
+    response: Response,
 ) -> dict[str, Any]:
     """Simulate a case document: the result document of MODEL.md (contact, bit force, ...).
 
@@ -148,8 +145,9 @@ async def simulate(
     case = documents.read_case(raw, settings)
     result = await _analyse(pool, "simulate", case, settings)
     document = case.model_dump(mode="json")
+    digest = documents.request_sha256(document)
     job_id = await asyncio.to_thread(
-        store.record, engine, "simulate", document, documents.request_sha256(document), result
+        store.record, engine, "simulate", document, digest, result, client.name
     )
     response.headers["Content-Location"] = f"/v1/jobs/{job_id}"
     response.headers["Link"] = f'</v1/jobs/{job_id}/report>; rel="report"'
@@ -162,6 +160,7 @@ async def simulate(
     response_model=ModesResult,
     responses=_ANALYSIS_ERRORS,
     openapi_extra=_body_schema("Case"),
+    dependencies=_JSON_BODY,
     tags=["analysis"],
 )
 async def modes(raw: BodyDep, settings: SettingsDep, pool: AnalysisDep) -> dict[str, Any]:
@@ -185,8 +184,12 @@ _IMPORT_BODY = {
     "/cases/import",
     operation_id="import_case",
     response_model=ImportedCase,
-    responses=_BODY_ERRORS,
+    responses={
+        **_BODY_ERRORS,
+        415: {"model": errors.ErrorBody, "description": "Without tokens: not XML or JSON."},
+    },
     openapi_extra=_IMPORT_BODY,
+    dependencies=[Depends(auth.media_types("application/xml", "text/xml", "application/json"))],
     tags=["analysis"],
 )
 async def import_case(raw: BodyDep, request: Request) -> ImportedCase:
@@ -208,15 +211,21 @@ async def import_case(raw: BodyDep, request: Request) -> ImportedCase:
     response_model=JobDetail,
     responses=_ANALYSIS_ERRORS,
     openapi_extra=_body_schema("OptimizeRequest"),
+    dependencies=_JSON_BODY,
     tags=["jobs"],
 )
 async def submit_optimize(
-    raw: BodyDep, settings: SettingsDep, engine: EngineDep, pool: AnalysisDep, response: Response
+    raw: BodyDep,
+    settings: SettingsDep,
+    engine: EngineDep,
+    pool: AnalysisDep,
+    client: ClientDep,
+    response: Response,
 ) -> JobDetail:
     """Queue an optimization; 202 with the job and its Location (/v1/jobs/{id}).
 
-    A request identical to one already succeeded is answered from it at once
-    (status succeeded, ``cached_from`` its job id).
+    A request identical to one of this client's already succeeded is answered from it at
+    once (status succeeded, ``cached_from`` its job id).
     """
     optimize_request = documents.read_optimize_request(raw, settings)
     try:  # refused here, not as a failed job: the baseline must be simulable
@@ -230,6 +239,7 @@ async def submit_optimize(
         engine,
         settings,
         response,
+        client,
         "optimize",
         optimize_request,
         optimize_request.options.max_evaluations,
@@ -237,12 +247,19 @@ async def submit_optimize(
 
 
 def _queue(
-    engine: Engine, settings: Settings, response: Response, kind: str, request, steps: int
+    engine: Engine,
+    settings: Settings,
+    response: Response,
+    client: auth.Client,
+    kind: str,
+    request,
+    steps: int,
 ) -> JobDetail:
-    """A queued job of ``kind`` (or one answered from an identical succeeded request)."""
+    """A queued job of ``kind`` and ``client`` (or one answered from an identical
+    succeeded request of the same client)."""
     document = documents.canonical_json(request)
     digest = documents.request_sha256(document)
-    cached = store.find_succeeded(engine, digest, kind)
+    cached = store.find_succeeded(engine, digest, kind, client.name)
     try:
         job = store.create(
             engine,
@@ -252,6 +269,7 @@ def _queue(
             starts_total=steps,
             max_queued=settings.max_queued_jobs,
             cached=cached,
+            owner=client.name,
         )
     except store.QueueFull as exc:
         raise errors.ApiError(
@@ -272,27 +290,32 @@ def _queue(
     response_model=JobDetail,
     responses=_BODY_ERRORS,
     openapi_extra=_body_schema("SweepRequest"),
+    dependencies=_JSON_BODY,
     tags=["jobs"],
 )
 def submit_sweep(
-    raw: BodyDep, settings: SettingsDep, engine: EngineDep, response: Response
+    raw: BodyDep, settings: SettingsDep, engine: EngineDep, client: ClientDep, response: Response
 ) -> JobDetail:
     """Queue a sweep (a vibration map over a grid and/or a Monte Carlo sample); 202 with
-    the job and its Location. Progress counts points; an identical sweep shares a result."""
+    the job and its Location. Progress counts points; an identical sweep of the same client
+    shares a result."""
     sweep_request = documents.read_sweep_request(raw, settings)
-    return _queue(engine, settings, response, "sweep", sweep_request, len(points(sweep_request)))
+    steps = len(points(sweep_request))
+    return _queue(engine, settings, response, client, "sweep", sweep_request, steps)
 
 
 @v1.get("/jobs", operation_id="list_jobs", response_model=JobPage, responses=_ERRORS, tags=["jobs"])
 def list_jobs(
     engine: EngineDep,
+    client: ClientDep,
     limit: Annotated[int, Query(ge=1, le=500, description="Page size (count).")] = 50,
     offset: Annotated[int, Query(ge=0, le=2**63 - 1, description="Jobs to skip (count).")] = 0,
     status: Annotated[JobStatus | None, Query(description="Only jobs of this status.")] = None,
     kind: Annotated[JobKind | None, Query(description="Only jobs of this kind.")] = None,
 ) -> JobPage:
-    """Jobs newest first, one page at a time, with the total count."""
-    items, total = store.list_jobs(engine, limit, offset, status, kind)
+    """The client's jobs (an admin's: everyone's) newest first, one page at a time, with
+    the total count."""
+    items, total = store.list_jobs(engine, limit, offset, status, kind, client.sees)
     return JobPage(items=[summary(j) for j in items], total=total, limit=limit, offset=offset)
 
 
@@ -309,9 +332,9 @@ def _found(job: store.Job | None, job_id: str) -> store.Job:
     responses=_JOB_ERRORS,
     tags=["jobs"],
 )
-def get_job(job_id: JobId, engine: EngineDep) -> JobDetail:
-    """Status, progress, timestamps and, once finished, the result of a job."""
-    return detail(_found(store.get(engine, job_id), job_id))
+def get_job(job_id: JobId, engine: EngineDep, client: ClientDep) -> JobDetail:
+    """Status, progress, timestamps and, once finished, the result of a job of the client."""
+    return detail(_found(store.get(engine, job_id, client.sees), job_id))
 
 
 _REPORT_TYPES = {"html": "text/html; charset=utf-8", "pdf": "application/pdf"}
@@ -337,6 +360,7 @@ _REPORT_TYPES = {"html": "text/html; charset=utf-8", "pdf": "application/pdf"}
 async def get_job_report(
     job_id: JobId,
     engine: EngineDep,
+    client: ClientDep,
     request: Request,
     format: Annotated[
         Literal["html", "pdf"] | None,
@@ -344,7 +368,7 @@ async def get_job_report(
     ] = None,
 ) -> Response:
     """The design report of a finished simulation or optimization (figures and tables)."""
-    job = _found(await asyncio.to_thread(store.get, engine, job_id), job_id)
+    job = _found(await asyncio.to_thread(store.get, engine, job_id, client.sees), job_id)
     if job.result is None:
         raise errors.ApiError(
             409,
@@ -372,9 +396,12 @@ async def get_job_report(
     },
     tags=["jobs"],
 )
-def cancel_job(job_id: JobId, engine: EngineDep, response: Response) -> JobDetail:
-    """Cancel a job: a queued one at once (200), a running one within a poll (202)."""
-    before = _found(store.get(engine, job_id), job_id)
+def cancel_job(
+    job_id: JobId, engine: EngineDep, client: ClientDep, response: Response
+) -> JobDetail:
+    """Cancel a job of the client: a queued one at once (200), a running one within a
+    poll (202)."""
+    before = _found(store.get(engine, job_id, client.sees), job_id)
     if before.status in store.FINISHED:
         raise errors.ApiError(
             409,
@@ -382,7 +409,7 @@ def cancel_job(job_id: JobId, engine: EngineDep, response: Response) -> JobDetai
             f"job {job_id} already {before.status}; a finished job cannot be cancelled",
             "job_finished",
         )
-    job = _found(store.cancel(engine, job_id), job_id)
+    job = _found(store.cancel(engine, job_id, client.sees), job_id)
     if job.status == "running":
         response.status_code = 202
     elif job.status != "cancelled":  # it finished between the two reads
@@ -426,7 +453,7 @@ def _without_defaults(schema: Any) -> Any:
 def _openapi(app: FastAPI) -> dict[str, Any]:
     """The generated document, with the Case, OptimizeRequest, SweepRequest and TubularImport
     body schemas; the bearer token is optional in it when this service runs without
-    BHA_API_TOKENS."""
+    tokens."""
     if app.openapi_schema is None:
         schema = get_openapi(
             title=app.title, version=app.version, description=app.description, routes=app.routes
@@ -447,7 +474,7 @@ def _openapi(app: FastAPI) -> dict[str, Any]:
         if clash:  # one name for two models would describe one of them wrongly
             raise RuntimeError(f"two models share the schema names {clash}")
         schemas.update(defs["$defs"])
-        if not app.state.settings.api_tokens:
+        if not app.state.settings.tokens():
             for operations in schema["paths"].values():
                 for operation in operations.values():
                     if "security" in operation:
@@ -475,6 +502,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             allow_headers=["Authorization", "Content-Type"],
             expose_headers=["Location"],
         )
+    if not (settings.tokens() or settings.allow_anonymous):  # outermost: before CORS too
+        app.add_middleware(auth.LoopbackOnly)
     app.include_router(health)
     app.include_router(v1)
     app.openapi = lambda: _openapi(app)  # type: ignore[method-assign]

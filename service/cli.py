@@ -4,7 +4,6 @@ and export WITSML tubulars, serve."""
 from __future__ import annotations
 
 import argparse
-import ipaddress
 import json
 import os
 import sys
@@ -71,7 +70,8 @@ def _parser() -> argparse.ArgumentParser:
     serve.add_argument(
         "--allow-anonymous",
         action="store_true",
-        help="listen beyond loopback without BHA_API_TOKENS (anyone who reaches it may use it)",
+        help="listen beyond loopback without tokens (env BHA_ALLOW_ANONYMOUS; anyone who "
+        "reaches it may use it)",
     )
     serve.add_argument("--port", type=int, default=8000, help="TCP port to listen on")
     serve.add_argument(
@@ -84,13 +84,6 @@ def _count(text: str) -> int:
     if not text.isdigit():
         raise argparse.ArgumentTypeError(f"must be a whole number of 0 or more (got {text!r})")
     return int(text)
-
-
-def _loopback(host: str) -> bool:
-    try:
-        return ipaddress.ip_address(host).is_loopback
-    except ValueError:
-        return host == "localhost"
 
 
 def _write(document: dict, path: Path | None, units: str = "si") -> None:
@@ -248,16 +241,19 @@ def _report(args) -> int:
 def _serve(args) -> int:
     import uvicorn
 
+    from service.auth import loopback_name
     from service.settings import SettingsError, load_settings
 
     if args.workers is not None:
         os.environ["BHA_WORKERS"] = str(args.workers)  # read by the app uvicorn imports
+    if args.allow_anonymous:
+        os.environ["BHA_ALLOW_ANONYMOUS"] = "true"
     try:
         settings = load_settings()  # refuse a bad BHA_* variable in one line, before uvicorn
     except SettingsError as exc:
         sys.stderr.write(f"bha: {exc}\n")
         return EXIT_INPUT
-    if not (settings.api_tokens or args.allow_anonymous or _loopback(args.host)):
+    if not (settings.tokens() or settings.allow_anonymous or loopback_name(args.host)):
         sys.stderr.write(
             f"bha: --host {args.host}: without BHA_API_TOKENS the service listens on loopback "
             "only; set tokens, or pass --allow-anonymous\n"

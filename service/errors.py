@@ -1,7 +1,7 @@
 """Error bodies of the service: {"detail": [{"loc": [...], "msg": "...", "type": "..."}]}.
 
 Every 4xx names the part of the request that is wrong in ``loc`` (``body`` and the field
-path, ``path``, ``query`` or ``header`` and the parameter, or ``queue``).
+path, ``path``, ``query`` or ``header`` and the parameter, ``queue``, or ``client``: the peer).
 """
 
 from __future__ import annotations
@@ -26,7 +26,8 @@ _PATH_PART = re.compile(r"\[(\d+)\]|\.?([A-Za-z_]\w*)")
 class ErrorItem(BaseModel):
     loc: Loc = Field(
         description="Where the problem is: 'body' then the field path (list indices as "
-        "integers), or 'path', 'query', 'header' and the parameter name, or 'queue'."
+        "integers), or 'path', 'query', 'header' and the parameter name, 'queue', or 'client' "
+        "(the peer)."
     )
     msg: str = Field(description="What is wrong, in words (units as in the field name).")
     type: str = Field(description="Error type (pydantic's, or the service's own).")

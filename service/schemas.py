@@ -102,6 +102,10 @@ class JobSummary(_Response):
     request_sha256: str = Field(
         description="SHA-256 of the canonical JSON of the validated request (hex)."
     )
+    owner: str = Field(
+        description="The client that submitted the job: its token's name (anonymous "
+        "without tokens, and for jobs stored before owners) (text)."
+    )
 
 
 class JobDetail(JobSummary):
@@ -144,6 +148,7 @@ def summary(job: Job) -> dict[str, Any]:
         "error": job.error,
         "cached_from": job.cached_from,
         "request_sha256": job.request_sha256,
+        "owner": job.owner,
     }
 
 

@@ -2,22 +2,30 @@
 
 from __future__ import annotations
 
+import difflib
 import os
+from collections.abc import Iterable
 from functools import lru_cache
 from pathlib import Path
 from typing import Annotated, Literal
 
-from pydantic import Field, ValidationError, field_validator
+from pydantic import Field, ValidationError, ValidationInfo, field_validator
+from pydantic_core import PydanticCustomError
 from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
 from sqlalchemy.engine import make_url
 
 from model.cache import CacheLimits
+from service.tokens import ApiToken, TokenError, parse_entries
 
 _LIMITS = CacheLimits()  # the model's defaults
 
 DEFAULT_DATABASE_URL = "sqlite:///data/bha.db"
 
 CommaList = Annotated[tuple[str, ...], NoDecode]
+TokenList = Annotated[tuple[ApiToken, ...], NoDecode]
+
+OTHER_VARIABLES = ("BHA_DASK_SCHEDULER",)  # read by sweeps/executors.py, not a setting here
+_SECRET = ("api_tokens",)  # never echoed in an error
 
 
 class SettingsError(ValueError):
@@ -27,7 +35,9 @@ class SettingsError(ValueError):
 class Settings(BaseSettings):
     """Limits, storage and processes of the HTTP service (units in the field names)."""
 
-    model_config = SettingsConfigDict(env_prefix="BHA_", frozen=True, extra="ignore")
+    model_config = SettingsConfigDict(
+        env_prefix="BHA_", frozen=True, extra="ignore", hide_input_in_errors=True
+    )
 
     database_url: str = Field(DEFAULT_DATABASE_URL, description="SQLAlchemy URL of the job store")
     workers: int = Field(1, ge=0, description="job worker processes (0: jobs stay queued)")
@@ -54,7 +64,21 @@ class Settings(BaseSettings):
         "simulate and modes requests: a nice increment, 0 for equal priority",
     )
     max_attempts: int = Field(3, ge=1, description="runs of one job before it is failed (count)")
-    api_tokens: CommaList = Field((), description="bearer tokens, comma-separated")
+    api_tokens: TokenList = Field(
+        (),
+        description="bearer tokens, comma-separated `name:token[:role]` or plain `token` "
+        "entries (service/tokens.py); kept as SHA-256 hashes",
+    )
+    api_tokens_file: TokenList = Field(
+        (),
+        description="path of a file of more tokens, one `name:token[:role]` a line (`#` "
+        "comment lines), read at start; kept as SHA-256 hashes",
+    )
+    allow_anonymous: bool = Field(
+        False,
+        description="without tokens, serve peers beyond loopback under any Host name too "
+        "(anyone who reaches the service may use it)",
+    )
     cors_origins: CommaList = Field((), description="CORS origins, comma-separated")
     poll_interval_s: float = Field(0.5, gt=0, description="worker queue and cancel poll, s")
     heartbeat_timeout_s: float = Field(
@@ -110,12 +134,50 @@ class Settings(BaseSettings):
             integrator_bytes=self.max_integrator_bytes_per_model,
         )
 
-    @field_validator("api_tokens", "cors_origins", mode="before")
+    def tokens(self) -> tuple[ApiToken, ...]:
+        """The tokens of BHA_API_TOKENS and BHA_API_TOKENS_FILE (none: anonymous mode)."""
+        return self.api_tokens + self.api_tokens_file
+
+    @field_validator("cors_origins", mode="before")
     @classmethod
     def _split_commas(cls, value: object) -> object:
         if isinstance(value, str):
             return tuple(part.strip() for part in value.split(",") if part.strip())
         return value
+
+    @field_validator("api_tokens", mode="before")
+    @classmethod
+    def _read_tokens(cls, value: object) -> object:
+        if isinstance(value, str):
+            value = value.split(",")
+        if not isinstance(value, list | tuple) or not all(isinstance(v, str) for v in value):
+            return value
+        if value and not any(v.strip() for v in value):
+            raise PydanticCustomError(
+                "no_tokens", "no token, only blank entries; unset it to run without tokens"
+            )
+        return _tokens((f"entry {n}", v) for n, v in enumerate(value, 1) if v.strip())
+
+    @field_validator("api_tokens_file", mode="before")
+    @classmethod
+    def _read_token_file(cls, value: object, info: ValidationInfo) -> object:
+        if not isinstance(value, str | Path):
+            return value
+        try:
+            lines = Path(value).read_text().splitlines() if str(value).strip() else []
+        except (OSError, UnicodeDecodeError) as exc:
+            reason = getattr(exc, "strerror", None) or str(exc)
+            raise PydanticCustomError(
+                "token_file", "cannot read it: {reason}", {"reason": reason}
+            ) from None
+        entries = [
+            (f"line {n}", line)
+            for n, line in enumerate(lines, 1)
+            if line.strip() and not line.lstrip().startswith("#")
+        ]
+        if not entries:
+            raise PydanticCustomError("no_tokens", "no token in the file (name:token[:role] lines)")
+        return _tokens(entries, info.data.get("api_tokens", ()))
 
     def spool_path(self) -> Path:
         """The directory of spooled job outcomes: spool_dir, or its default."""
@@ -127,15 +189,36 @@ class Settings(BaseSettings):
         return Path("data/spool")
 
 
+def _tokens(
+    entries: Iterable[tuple[str, str]], known: tuple[ApiToken, ...] = ()
+) -> tuple[ApiToken, ...]:
+    try:
+        return parse_entries(entries, known)
+    except TokenError as exc:
+        raise PydanticCustomError("bad_token", str(exc)) from None
+
+
+def check_names(names: Iterable[str]) -> None:
+    """SettingsError for a `BHA_*` name that is no setting, with the closest one that is."""
+    known = [f"BHA_{field.upper()}" for field in Settings.model_fields] + list(OTHER_VARIABLES)
+    for name in sorted(names):
+        if name.upper().startswith("BHA_") and name.upper() not in known:
+            close = difflib.get_close_matches(name.upper(), known, n=1)
+            hint = f"; did you mean {close[0]}?" if close else ""
+            raise SettingsError(f"{name}: not a setting of this service{hint}")
+
+
 def load_settings() -> Settings:
-    """Settings from the environment; SettingsError names the first bad variable."""
+    """Settings from the environment; SettingsError names the first bad or unknown variable."""
+    check_names(os.environ)
     try:
         return Settings()
     except ValidationError as exc:
         error = exc.errors()[0]
-        name = f"BHA_{str(error['loc'][0]).upper()}"
+        field = str(error["loc"][0])
         reason = error["msg"][:1].lower() + error["msg"][1:]
-        raise SettingsError(f"{name}: {reason} (got {error['input']!r})") from None
+        got = "" if field in _SECRET else f" (got {error['input']!r})"
+        raise SettingsError(f"BHA_{field.upper()}: {reason}{got}") from None
 
 
 @lru_cache

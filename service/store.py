@@ -2,7 +2,8 @@
 
 Statuses: queued -> running -> succeeded | failed | cancelled (queued -> cancelled too).
 Every transition is one UPDATE guarded by the status it leaves, so API and worker
-processes sharing the database never both move a job.
+processes sharing the database never both move a job. Every job has an owner (the client
+that submitted it); reads take an ``owner`` (None: any owner's job, as for an admin).
 """
 
 from __future__ import annotations
@@ -32,8 +33,10 @@ from sqlalchemy import (
     text,
 )
 from sqlalchemy.engine import make_url
+from sqlalchemy.schema import CreateColumn
 
 FINISHED = ("succeeded", "failed", "cancelled")
+ANONYMOUS = "anonymous"  # the owner without tokens, and of the jobs of stores before owners
 
 metadata = MetaData()
 
@@ -58,6 +61,7 @@ jobs = Table(
     Column("finished_at", String(32)),
     Column("heartbeat_at", String(32)),  # last sign of life of the worker running it
     Column("progress_detail", Text),  # JSON: what the running job last said of itself
+    Column("owner", String(64), nullable=False, server_default=ANONYMOUS, index=True),
 )
 
 
@@ -85,6 +89,7 @@ class Job:
     started_at: str | None
     finished_at: str | None
     heartbeat_at: str | None
+    owner: str
     progress_detail: dict | None = None
 
 
@@ -110,13 +115,16 @@ def connect(url: str) -> Engine:
 
 
 def _add_missing_columns(engine: Engine) -> None:
-    # A store made by an earlier version keeps its jobs: new nullable columns are added.
+    # A store made by an earlier version keeps its jobs: new columns (nullable, or with a
+    # default its rows take, as owner's anonymous) and their indexes are added.
     present = {c["name"] for c in inspect(engine).get_columns("jobs")}
     with engine.begin() as conn:
         for column in jobs.columns:
-            if column.name not in present and column.nullable:
-                kind = column.type.compile(engine.dialect)
-                conn.execute(text(f"ALTER TABLE jobs ADD COLUMN {column.name} {kind}"))
+            if column.name not in present and (column.nullable or column.server_default):
+                spec = CreateColumn(column).compile(dialect=engine.dialect)
+                conn.execute(text(f"ALTER TABLE jobs ADD COLUMN {spec}"))
+    for index in jobs.indexes:
+        index.create(engine, checkfirst=True)
 
 
 def _sqlite_pragmas(dbapi_connection: Any, _record: Any) -> None:
@@ -147,8 +155,10 @@ def create(
     starts_total: int = 1,
     max_queued: int | None = None,
     cached: Job | None = None,
+    owner: str = ANONYMOUS,
 ) -> Job:
-    """Insert a queued job, or with ``cached`` a job already succeeded with its result.
+    """Insert a queued job of ``owner``, or with ``cached`` (a job of the same owner) a job
+    already succeeded with its result.
 
     Raises QueueFull when ``max_queued`` jobs are queued already (not for a cached job).
     """
@@ -164,6 +174,7 @@ def create(
         "starts_total": starts_total,
         "starts_done": 0,
         "created_at": stamp,
+        "owner": owner,
     }
     if cached is not None:
         values.update(
@@ -186,9 +197,16 @@ def create(
     return _job(row)
 
 
-def record(engine: Engine, kind: str, request: dict, request_sha256: str, result: dict) -> str:
-    """Insert a job that ran in the request itself (a simulation), succeeded with ``result``;
-    returns its id."""
+def record(
+    engine: Engine,
+    kind: str,
+    request: dict,
+    request_sha256: str,
+    result: dict,
+    owner: str = ANONYMOUS,
+) -> str:
+    """Insert a job of ``owner`` that ran in the request itself (a simulation), succeeded
+    with ``result``; returns its id."""
     stamp = now()
     values = {
         "id": uuid.uuid4().hex,
@@ -204,24 +222,37 @@ def record(engine: Engine, kind: str, request: dict, request_sha256: str, result
         "created_at": stamp,
         "started_at": stamp,
         "finished_at": stamp,
+        "owner": owner,
     }
     with engine.begin() as conn:
         conn.execute(jobs.insert().values(**values))
     return values["id"]
 
 
-def get(engine: Engine, job_id: str) -> Job | None:
+def _owned(job_id: str, owner: str | None) -> list:
+    return [jobs.c.id == job_id] + ([] if owner is None else [jobs.c.owner == owner])
+
+
+def get(engine: Engine, job_id: str, owner: str | None = None) -> Job | None:
+    """The job ``job_id`` if it is ``owner``'s (None: anyone's)."""
     with engine.connect() as conn:
-        row = conn.execute(select(jobs).where(jobs.c.id == job_id)).first()
+        row = conn.execute(select(jobs).where(*_owned(job_id, owner))).first()
     return None if row is None else _job(row)
 
 
 def list_jobs(
-    engine: Engine, limit: int, offset: int, status: str | None = None, kind: str | None = None
+    engine: Engine,
+    limit: int,
+    offset: int,
+    status: str | None = None,
+    kind: str | None = None,
+    owner: str | None = None,
 ) -> tuple[list[Job], int]:
-    """Jobs newest first, one page of ``limit`` from ``offset``, and the total count."""
+    """Jobs of ``owner`` (None: everyone's) newest first, one page of ``limit`` from
+    ``offset``, and the total count."""
     where = [] if status is None else [jobs.c.status == status]
     where += [] if kind is None else [jobs.c.kind == kind]
+    where += [] if owner is None else [jobs.c.owner == owner]
     with engine.connect() as conn:
         total = conn.execute(select(func.count()).select_from(jobs).where(*where)).scalar_one()
         rows = conn.execute(
@@ -230,8 +261,9 @@ def list_jobs(
     return [_job(row) for row in rows], total
 
 
-def find_succeeded(engine: Engine, request_sha256: str, kind: str = "optimize") -> Job | None:
-    """The oldest succeeded job of this kind and request hash (its result is the cache)."""
+def find_succeeded(engine: Engine, request_sha256: str, kind: str, owner: str) -> Job | None:
+    """The oldest succeeded job of ``owner`` of this kind and request hash (its result is
+    the owner's cache: one client is never answered with another's job)."""
     with engine.connect() as conn:
         row = conn.execute(
             select(jobs)
@@ -239,6 +271,7 @@ def find_succeeded(engine: Engine, request_sha256: str, kind: str = "optimize") 
                 jobs.c.request_sha256 == request_sha256,
                 jobs.c.status == "succeeded",
                 jobs.c.kind == kind,
+                jobs.c.owner == owner,
             )
             .order_by(jobs.c.seq)
             .limit(1)
@@ -368,24 +401,24 @@ def cancel_requested(engine: Engine, job_id: str) -> bool:
     return bool(value)
 
 
-def cancel(engine: Engine, job_id: str) -> Job | None:
-    """Cancel a job: a queued one at once, a running one on the worker's next poll.
+def cancel(engine: Engine, job_id: str, owner: str | None = None) -> Job | None:
+    """Cancel a job of ``owner`` (None: anyone's): a queued one at once, a running one on
+    the worker's next poll.
 
     Returns the job after the request (None if unknown); a finished job is unchanged.
     """
     stamp = now()
+    job = _owned(job_id, owner)
     with engine.begin() as conn:
         conn.execute(
             jobs.update()
-            .where(jobs.c.id == job_id, jobs.c.status == "queued")
+            .where(*job, jobs.c.status == "queued")
             .values(status="cancelled", cancel_requested=True, finished_at=stamp)
         )
         conn.execute(
-            jobs.update()
-            .where(jobs.c.id == job_id, jobs.c.status == "running")
-            .values(cancel_requested=True)
+            jobs.update().where(*job, jobs.c.status == "running").values(cancel_requested=True)
         )
-    return get(engine, job_id)
+    return get(engine, job_id, owner)
 
 
 def requeue_running(engine: Engine, max_attempts: int, silent_for_s: float = 0.0) -> dict[str, int]:

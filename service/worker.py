@@ -149,7 +149,7 @@ def _next_job(engine: Any, settings: Settings, stopping: Any) -> bool:
     job = store.claim_next(engine)
     if job is None:
         return False
-    cached = store.find_succeeded(engine, job.request_sha256, job.kind)
+    cached = store.find_succeeded(engine, job.request_sha256, job.kind, job.owner)
     if cached is not None:  # an identical request succeeded since this one was queued
         store.finish_cached(engine, job, cached)
         log.info("job %s: succeeded (result of job %s)", job.id, cached.id)

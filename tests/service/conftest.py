@@ -48,11 +48,12 @@ def make_client(tmp_path):
     """A factory of in-process clients on a fresh SQLite file, no workers unless asked."""
     clients = []
 
-    def make(**overrides) -> TestClient:
+    def make(peer: str = "127.0.0.1", **overrides) -> TestClient:
+        """A client calling from ``peer`` (loopback by default) to http://127.0.0.1."""
         settings = Settings(
             **{"database_url": f"sqlite:///{tmp_path}/jobs.db", "workers": 0, **overrides}
         )
-        client = TestClient(create_app(settings))
+        client = TestClient(create_app(settings), base_url="http://127.0.0.1", client=(peer, 50000))
         client.__enter__()  # runs the lifespan: tables, requeue, workers
         clients.append(client)
         return client
@@ -74,9 +75,10 @@ def _free_port() -> int:
 
 
 class Server:
-    """`python -m uvicorn service.app:app` on a free port, on the given database."""
+    """`python -m uvicorn service.app:app` on a free port, on the given database, listening
+    on ``host`` (loopback by default; it is always called on 127.0.0.1)."""
 
-    def __init__(self, database: Path, log: Path, **env: str) -> None:
+    def __init__(self, database: Path, log: Path, host: str = "127.0.0.1", **env: str) -> None:
         self.port = _free_port()
         self.base = f"http://127.0.0.1:{self.port}"
         env = {
@@ -86,8 +88,9 @@ class Server:
             **env,
         }
         self.log = log.open("ab")
+        args = ["service.app:app", "--host", host, "--port", str(self.port)]
         self.process = subprocess.Popen(
-            [sys.executable, "-m", "uvicorn", "service.app:app", "--port", str(self.port)],
+            [sys.executable, "-m", "uvicorn", *args],
             cwd=ROOT,
             env=env,
             stdout=self.log,

@@ -11,6 +11,8 @@ from tests.model.test_quantities import FIELD_CASE, by_hand
 from tests.optimizer.requests import short_case
 from tests.service.conftest import optimize_request
 
+JSON = {"Content-Type": "application/json"}
+
 
 def _locs(response) -> list[list]:
     return [item["loc"] for item in response.json()["detail"]]
@@ -119,7 +121,7 @@ def test_bad_case_is_a_422_naming_the_field(client, body, loc, words):
 
 def test_malformed_json_names_the_body(client):
     for raw in (b'{"name": ', b"", b'{"a": 1, "a": 2}', b"\xff\xfe"):
-        response = client.post("/v1/modes", content=raw)
+        response = client.post("/v1/modes", content=raw, headers=JSON)
         assert response.status_code == 422, (raw, response.text)
         assert _locs(response) == [["body"]]
         assert response.json()["detail"][0]["msg"]
@@ -144,7 +146,7 @@ def test_big_body_is_a_413(make_client):
     assert response.status_code == 413
     assert _locs(response) == [["body"]] and "BHA_MAX_BODY_BYTES" in response.text
     chunks = (b" " * 600 for _ in range(3))  # no Content-Length: counted while read
-    assert client.post("/v1/simulate", content=chunks).status_code == 413
+    assert client.post("/v1/simulate", content=chunks, headers=JSON).status_code == 413
 
 
 def test_tokens_guard_v1_but_not_healthz(make_client):

@@ -49,7 +49,7 @@ LIMITS = {
     "max_duration_s": 0.01,
     "max_modes": 4,
     "max_queued_jobs": 20,
-    "api_tokens": (TOKEN,),  # the documented contract: bearer auth on /v1
+    "api_tokens": (f"fuzz:{TOKEN}",),  # the documented contract: bearer auth on /v1
 }
 AUTH = {"Authorization": f"Bearer {TOKEN}"}
 
@@ -169,7 +169,10 @@ def test_finished_jobs_conform(client):
         "sweep": run_sweep(sweep, Serial()).to_dict(),
         "optimize": legacy_document("67b7cac-optimization"),
     }
-    ids = {kind: store.record(engine, kind, {}, kind * 8, doc) for kind, doc in stored.items()}
+    ids = {
+        kind: store.record(engine, kind, {}, kind * 8, doc, owner="fuzz")
+        for kind, doc in stored.items()
+    }
     simulated = _validate(
         SCHEMA["/v1/simulate"]["POST"].Case(body=_tiny_case(), headers=AUTH), client
     )

@@ -15,6 +15,7 @@ from model.cache import CacheLimits
 from service import analysis, worker
 from service.processes import SPAWN
 from service.settings import Settings, SettingsError, load_settings
+from service.tokens import token_hash
 
 
 def test_defaults_and_environment(monkeypatch):
@@ -32,7 +33,8 @@ def test_defaults_and_environment(monkeypatch):
         monkeypatch.setenv(name, value)
     settings = load_settings()
     assert settings.workers == 3 and settings.max_duration_s == 12.5
-    assert settings.api_tokens == ("a", "b") and settings.database_url == "sqlite:///x.db"
+    assert [t.name for t in settings.api_tokens] == [f"token-{token_hash(t)[:12]}" for t in "ab"]
+    assert settings.database_url == "sqlite:///x.db"
 
 
 def test_cache_limits_from_the_environment(monkeypatch):
@@ -118,3 +120,82 @@ def test_serve_stays_on_loopback_without_tokens():
     run = _serve("--host", "0.0.0.0", "--port", "1")
     assert run.returncode == 2
     assert run.stderr.startswith("bha: --host 0.0.0.0: without BHA_API_TOKENS")
+
+
+@pytest.mark.parametrize("value", [",", " , ,", ""])
+def test_tokens_of_blanks_only_are_an_error_not_auth_off(monkeypatch, value):
+    monkeypatch.setenv("BHA_API_TOKENS", value)
+    with pytest.raises(SettingsError) as caught:
+        load_settings()
+    assert str(caught.value) == (
+        "BHA_API_TOKENS: no token, only blank entries; unset it to run without tokens"
+    )
+
+
+def test_an_unknown_variable_names_the_closest_setting(monkeypatch):
+    monkeypatch.setenv("BHA_API_TOKEN", "s3cret")
+    with pytest.raises(SettingsError) as caught:
+        load_settings()
+    assert str(caught.value) == (
+        "BHA_API_TOKEN: not a setting of this service; did you mean BHA_API_TOKENS?"
+    )
+    monkeypatch.delenv("BHA_API_TOKEN")
+    monkeypatch.setenv("BHA_DASK_SCHEDULER", "tcp://127.0.0.1:8786")  # read by sweeps/
+    assert load_settings().tokens() == ()
+
+
+def test_tokens_are_kept_as_hashes_only(tmp_path):
+    secrets = ("first-secret", "second-secret", "third-secret")
+    path = tmp_path / "tokens"
+    path.write_text(f"# comment\ncarol:{secrets[2]}:admin\n")
+    settings = Settings(api_tokens=f"alice:{secrets[0]}, {secrets[1]}", api_tokens_file=str(path))
+    assert [(t.name, t.role) for t in settings.tokens()] == [
+        ("alice", "client"),
+        (f"token-{token_hash(secrets[1])[:12]}", "client"),
+        ("carol", "admin"),
+    ]
+    assert [t.sha256 for t in settings.tokens()] == [token_hash(s) for s in secrets]
+    seen = repr(settings) + repr(settings.model_dump()) + repr(vars(settings))
+    seen += repr([vars(t) for t in settings.tokens()])
+    assert not any(secret in seen for secret in secrets)
+
+
+@pytest.mark.parametrize(
+    ("text", "words"),
+    [
+        ("", "BHA_API_TOKENS_FILE: no token in the file"),
+        ("# only a comment\n", "BHA_API_TOKENS_FILE: no token in the file"),
+        ("a:ok\nb:the secret\n", "BHA_API_TOKENS_FILE: line 2: an empty token, or one with white"),
+        ("a:the-secret:root\n", "BHA_API_TOKENS_FILE: line 1: role 'root': client or admin"),
+        ("a:the-secret\nb:the-secret\n", "BHA_API_TOKENS_FILE: line 2: the token of 'a' again"),
+        ("anonymous:the-secret\n", "BHA_API_TOKENS_FILE: line 1: client name 'anonymous'"),
+    ],
+)
+def test_a_bad_tokens_file_names_its_line_not_the_token(monkeypatch, tmp_path, text, words):
+    path = tmp_path / "tokens"
+    path.write_text(text)
+    monkeypatch.setenv("BHA_API_TOKENS_FILE", str(path))
+    with pytest.raises(SettingsError, match=re.escape(words)) as caught:
+        load_settings()
+    assert "secret" not in str(caught.value)
+
+
+def test_a_bad_token_entry_is_not_echoed(monkeypatch, tmp_path):
+    monkeypatch.setenv("BHA_API_TOKENS", "alice:the-secret:superuser")
+    with pytest.raises(SettingsError) as caught:
+        load_settings()
+    assert str(caught.value) == "BHA_API_TOKENS: entry 1: role 'superuser': client or admin"
+    monkeypatch.setenv("BHA_API_TOKENS", "alice:ok")
+    monkeypatch.setenv("BHA_API_TOKENS_FILE", str(tmp_path / "absent"))
+    with pytest.raises(SettingsError, match="BHA_API_TOKENS_FILE: cannot read it: No such file"):
+        load_settings()
+
+
+def test_serve_refuses_a_misspelt_variable_in_one_line():
+    run = _serve("--port", "1", BHA_API_TOKEN="s3cret")
+    assert run.returncode == 2
+    assert run.stderr == (
+        "bha: BHA_API_TOKEN: not a setting of this service; did you mean BHA_API_TOKENS?\n"
+    )
+    run = _serve("--port", "1", BHA_API_TOKENS=",")
+    assert run.returncode == 2 and run.stderr.startswith("bha: BHA_API_TOKENS: no token")

@@ -57,7 +57,7 @@ def test_cached_job_is_born_succeeded(tmp_path):
     engine = _engine(tmp_path)
     job = store.create(engine, {"n": 1}, "h", starts_total=2)
     store.finish(engine, store.claim_next(engine), {"status": "optimal"})
-    hit = store.find_succeeded(engine, "h")
+    hit = store.find_succeeded(engine, "h", "optimize", store.ANONYMOUS)
     copy = store.create(engine, {"n": 1}, "h", starts_total=2, cached=hit)
     assert copy.status == "succeeded" and copy.cached_from == job.id
     assert copy.result == {"status": "optimal"} and copy.starts_done == 2
@@ -100,3 +100,41 @@ def test_a_store_of_an_earlier_version_gains_the_new_columns(tmp_path):
     engine = store.connect(f"sqlite:///{path}")
     assert store.get(engine, "j1").heartbeat_at is None
     assert store.requeue_running(engine, 3, silent_for_s=30.0)["requeued"] == 1  # never beat
+
+
+def test_reads_and_the_cache_are_per_owner(tmp_path):
+    engine = _engine(tmp_path)
+    mine = store.create(engine, {"n": 1}, "h", owner="alice")
+    theirs = store.create(engine, {"n": 1}, "h", owner="bob")
+    assert store.get(engine, mine.id, "alice").owner == "alice"
+    assert store.get(engine, mine.id, "bob") is None and store.get(engine, mine.id) is not None
+    assert [j.id for j in store.list_jobs(engine, 10, 0, owner="bob")[0]] == [theirs.id]
+    assert store.list_jobs(engine, 10, 0)[1] == 2  # None: everyone's
+    assert store.cancel(engine, mine.id, "bob") is None
+    assert store.get(engine, mine.id).status == "queued"  # bob cannot cancel alice's job
+    store.finish(engine, store.claim_next(engine), {"status": "optimal"})  # alice's
+    assert store.find_succeeded(engine, "h", "optimize", "alice").id == mine.id
+    assert store.find_succeeded(engine, "h", "optimize", "bob") is None
+
+
+def test_a_store_before_owners_gains_the_owner_column_its_jobs_anonymous(tmp_path):
+    import sqlite3
+
+    path = tmp_path / "old.db"
+    with sqlite3.connect(path) as db:  # the jobs table of the version before owners
+        columns = [c for c in store.jobs.columns if c.name != "owner"]
+        spec = ", ".join(f"{c.name} {c.type.compile()}" for c in columns)
+        db.execute(f"CREATE TABLE jobs ({spec})")
+        db.execute(
+            "INSERT INTO jobs (seq, id, kind, status, request, request_sha256, attempts, "
+            "cancel_requested, starts_total, starts_done, created_at) "
+            "VALUES (1, 'j1', 'optimize', 'queued', '{}', 'h', 0, 0, 1, 0, 'x')"
+        )
+    engine = store.connect(f"sqlite:///{path}")
+    assert store.get(engine, "j1").owner == store.ANONYMOUS
+    assert store.get(engine, "j1", "alice") is None
+    assert store.create(engine, {}, "h2", owner="alice").owner == "alice"
+    indexes = {i["name"] for i in store.inspect(engine).get_indexes("jobs")}
+    assert "ix_jobs_owner" in indexes
+    engine.dispose()
+    assert store.get(store.connect(f"sqlite:///{path}"), "j1").owner == store.ANONYMOUS  # again

@@ -14,7 +14,7 @@ class ErrorItem:
     """
     Attributes:
         loc (list[int | str]): Where the problem is: 'body' then the field path (list indices as integers), or 'path',
-            'query', 'header' and the parameter name, or 'queue'.
+            'query', 'header' and the parameter name, 'queue', or 'client' (the peer).
         msg (str): What is wrong, in words (units as in the field name).
         type_ (str): Error type (pydantic's, or the service's own).
     """

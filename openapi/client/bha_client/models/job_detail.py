@@ -33,6 +33,8 @@ class JobDetail:
         id (str): Job id (32 hex digits).
         kind (JobDetailKind): optimize or sweep (queued jobs), or simulate (a POST /v1/simulate, kept with its result
             for its report) (text).
+        owner (str): The client that submitted the job: its token's name (anonymous without tokens, and for jobs stored
+            before owners) (text).
         progress (Progress):
         request_sha256 (str): SHA-256 of the canonical JSON of the validated request (hex).
         result (None | OptimizationResult | SimulationResult | SweepResult): The job's result once it finished with one,
@@ -50,6 +52,7 @@ class JobDetail:
     finished_at: None | str
     id: str
     kind: JobDetailKind
+    owner: str
     progress: Progress
     request_sha256: str
     result: None | OptimizationResult | SimulationResult | SweepResult
@@ -80,6 +83,8 @@ class JobDetail:
         id = self.id
 
         kind: str = self.kind
+
+        owner = self.owner
 
         progress = self.progress.to_dict()
 
@@ -112,6 +117,7 @@ class JobDetail:
                 "finished_at": finished_at,
                 "id": id,
                 "kind": kind,
+                "owner": owner,
                 "progress": progress,
                 "request_sha256": request_sha256,
                 "result": result,
@@ -160,6 +166,8 @@ class JobDetail:
         id = d.pop("id")
 
         kind = check_job_detail_kind(d.pop("kind"))
+
+        owner = d.pop("owner")
 
         progress = Progress.from_dict(d.pop("progress"))
 
@@ -214,6 +222,7 @@ class JobDetail:
             finished_at=finished_at,
             id=id,
             kind=kind,
+            owner=owner,
             progress=progress,
             request_sha256=request_sha256,
             result=result,

@@ -30,6 +30,8 @@ class JobSummary:
         id (str): Job id (32 hex digits).
         kind (JobSummaryKind): optimize or sweep (queued jobs), or simulate (a POST /v1/simulate, kept with its result
             for its report) (text).
+        owner (str): The client that submitted the job: its token's name (anonymous without tokens, and for jobs stored
+            before owners) (text).
         progress (Progress):
         request_sha256 (str): SHA-256 of the canonical JSON of the validated request (hex).
         started_at (None | str): When the current run started, ISO 8601 UTC.
@@ -44,6 +46,7 @@ class JobSummary:
     finished_at: None | str
     id: str
     kind: JobSummaryKind
+    owner: str
     progress: Progress
     request_sha256: str
     started_at: None | str
@@ -70,6 +73,8 @@ class JobSummary:
 
         kind: str = self.kind
 
+        owner = self.owner
+
         progress = self.progress.to_dict()
 
         request_sha256 = self.request_sha256
@@ -91,6 +96,7 @@ class JobSummary:
                 "finished_at": finished_at,
                 "id": id,
                 "kind": kind,
+                "owner": owner,
                 "progress": progress,
                 "request_sha256": request_sha256,
                 "started_at": started_at,
@@ -136,6 +142,8 @@ class JobSummary:
 
         kind = check_job_summary_kind(d.pop("kind"))
 
+        owner = d.pop("owner")
+
         progress = Progress.from_dict(d.pop("progress"))
 
         request_sha256 = d.pop("request_sha256")
@@ -158,6 +166,7 @@ class JobSummary:
             finished_at=finished_at,
             id=id,
             kind=kind,
+            owner=owner,
             progress=progress,
             request_sha256=request_sha256,
             started_at=started_at,

@@ -41,6 +41,11 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
         return response_401
 
+    if response.status_code == 403:
+        response_403 = ErrorBody.from_dict(response.json())
+
+        return response_403
+
     if response.status_code == 404:
         response_404 = ErrorBody.from_dict(response.json())
 
@@ -50,6 +55,11 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
         response_409 = ErrorBody.from_dict(response.json())
 
         return response_409
+
+    if response.status_code == 421:
+        response_421 = ErrorBody.from_dict(response.json())
+
+        return response_421
 
     if response.status_code == 422:
         response_422 = ErrorBody.from_dict(response.json())
@@ -80,7 +90,8 @@ def sync_detailed(
 ) -> Response[ErrorBody | JobDetail]:
     """Cancel Job
 
-     Cancel a job: a queued one at once (200), a running one within a poll (202).
+     Cancel a job of the client: a queued one at once (200), a running one within a
+    poll (202).
 
     Args:
         job_id (str): Job id (32 hex digits).
@@ -111,7 +122,8 @@ def sync(
 ) -> ErrorBody | JobDetail | None:
     """Cancel Job
 
-     Cancel a job: a queued one at once (200), a running one within a poll (202).
+     Cancel a job of the client: a queued one at once (200), a running one within a
+    poll (202).
 
     Args:
         job_id (str): Job id (32 hex digits).
@@ -137,7 +149,8 @@ async def asyncio_detailed(
 ) -> Response[ErrorBody | JobDetail]:
     """Cancel Job
 
-     Cancel a job: a queued one at once (200), a running one within a poll (202).
+     Cancel a job of the client: a queued one at once (200), a running one within a
+    poll (202).
 
     Args:
         job_id (str): Job id (32 hex digits).
@@ -166,7 +179,8 @@ async def asyncio(
 ) -> ErrorBody | JobDetail | None:
     """Cancel Job
 
-     Cancel a job: a queued one at once (200), a running one within a poll (202).
+     Cancel a job of the client: a queued one at once (200), a running one within a
+    poll (202).
 
     Args:
         job_id (str): Job id (32 hex digits).

@@ -36,10 +36,20 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
         return response_401
 
+    if response.status_code == 403:
+        response_403 = ErrorBody.from_dict(response.json())
+
+        return response_403
+
     if response.status_code == 404:
         response_404 = ErrorBody.from_dict(response.json())
 
         return response_404
+
+    if response.status_code == 421:
+        response_421 = ErrorBody.from_dict(response.json())
+
+        return response_421
 
     if response.status_code == 422:
         response_422 = ErrorBody.from_dict(response.json())
@@ -70,7 +80,7 @@ def sync_detailed(
 ) -> Response[ErrorBody | JobDetail]:
     """Get Job
 
-     Status, progress, timestamps and, once finished, the result of a job.
+     Status, progress, timestamps and, once finished, the result of a job of the client.
 
     Args:
         job_id (str): Job id (32 hex digits).
@@ -101,7 +111,7 @@ def sync(
 ) -> ErrorBody | JobDetail | None:
     """Get Job
 
-     Status, progress, timestamps and, once finished, the result of a job.
+     Status, progress, timestamps and, once finished, the result of a job of the client.
 
     Args:
         job_id (str): Job id (32 hex digits).
@@ -127,7 +137,7 @@ async def asyncio_detailed(
 ) -> Response[ErrorBody | JobDetail]:
     """Get Job
 
-     Status, progress, timestamps and, once finished, the result of a job.
+     Status, progress, timestamps and, once finished, the result of a job of the client.
 
     Args:
         job_id (str): Job id (32 hex digits).
@@ -156,7 +166,7 @@ async def asyncio(
 ) -> ErrorBody | JobDetail | None:
     """Get Job
 
-     Status, progress, timestamps and, once finished, the result of a job.
+     Status, progress, timestamps and, once finished, the result of a job of the client.
 
     Args:
         job_id (str): Job id (32 hex digits).

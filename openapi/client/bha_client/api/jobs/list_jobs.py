@@ -66,6 +66,16 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
         return response_401
 
+    if response.status_code == 403:
+        response_403 = ErrorBody.from_dict(response.json())
+
+        return response_403
+
+    if response.status_code == 421:
+        response_421 = ErrorBody.from_dict(response.json())
+
+        return response_421
+
     if response.status_code == 422:
         response_422 = ErrorBody.from_dict(response.json())
 
@@ -96,7 +106,8 @@ def sync_detailed(
 ) -> Response[ErrorBody | JobPage]:
     """List Jobs
 
-     Jobs newest first, one page at a time, with the total count.
+     The client's jobs (an admin's: everyone's) newest first, one page at a time, with
+    the total count.
 
     Args:
         limit (int | Unset): Page size (count). Default: 50.
@@ -136,7 +147,8 @@ def sync(
 ) -> ErrorBody | JobPage | None:
     """List Jobs
 
-     Jobs newest first, one page at a time, with the total count.
+     The client's jobs (an admin's: everyone's) newest first, one page at a time, with
+    the total count.
 
     Args:
         limit (int | Unset): Page size (count). Default: 50.
@@ -171,7 +183,8 @@ async def asyncio_detailed(
 ) -> Response[ErrorBody | JobPage]:
     """List Jobs
 
-     Jobs newest first, one page at a time, with the total count.
+     The client's jobs (an admin's: everyone's) newest first, one page at a time, with
+    the total count.
 
     Args:
         limit (int | Unset): Page size (count). Default: 50.
@@ -209,7 +222,8 @@ async def asyncio(
 ) -> ErrorBody | JobPage | None:
     """List Jobs
 
-     Jobs newest first, one page at a time, with the total count.
+     The client's jobs (an admin's: everyone's) newest first, one page at a time, with
+    the total count.
 
     Args:
         limit (int | Unset): Page size (count). Default: 50.

@@ -41,10 +41,25 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
         return response_401
 
+    if response.status_code == 403:
+        response_403 = ErrorBody.from_dict(response.json())
+
+        return response_403
+
     if response.status_code == 413:
         response_413 = ErrorBody.from_dict(response.json())
 
         return response_413
+
+    if response.status_code == 415:
+        response_415 = ErrorBody.from_dict(response.json())
+
+        return response_415
+
+    if response.status_code == 421:
+        response_421 = ErrorBody.from_dict(response.json())
+
+        return response_421
 
     if response.status_code == 422:
         response_422 = ErrorBody.from_dict(response.json())
@@ -82,8 +97,8 @@ def sync_detailed(
 
      Queue an optimization; 202 with the job and its Location (/v1/jobs/{id}).
 
-    A request identical to one already succeeded is answered from it at once
-    (status succeeded, ``cached_from`` its job id).
+    A request identical to one of this client's already succeeded is answered from it at
+    once (status succeeded, ``cached_from`` its job id).
 
     Args:
         body (OptimizeRequest):
@@ -116,8 +131,8 @@ def sync(
 
      Queue an optimization; 202 with the job and its Location (/v1/jobs/{id}).
 
-    A request identical to one already succeeded is answered from it at once
-    (status succeeded, ``cached_from`` its job id).
+    A request identical to one of this client's already succeeded is answered from it at
+    once (status succeeded, ``cached_from`` its job id).
 
     Args:
         body (OptimizeRequest):
@@ -145,8 +160,8 @@ async def asyncio_detailed(
 
      Queue an optimization; 202 with the job and its Location (/v1/jobs/{id}).
 
-    A request identical to one already succeeded is answered from it at once
-    (status succeeded, ``cached_from`` its job id).
+    A request identical to one of this client's already succeeded is answered from it at
+    once (status succeeded, ``cached_from`` its job id).
 
     Args:
         body (OptimizeRequest):
@@ -177,8 +192,8 @@ async def asyncio(
 
      Queue an optimization; 202 with the job and its Location (/v1/jobs/{id}).
 
-    A request identical to one already succeeded is answered from it at once
-    (status succeeded, ``cached_from`` its job id).
+    A request identical to one of this client's already succeeded is answered from it at
+    once (status succeeded, ``cached_from`` its job id).
 
     Args:
         body (OptimizeRequest):

@@ -41,10 +41,25 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
         return response_401
 
+    if response.status_code == 403:
+        response_403 = ErrorBody.from_dict(response.json())
+
+        return response_403
+
     if response.status_code == 413:
         response_413 = ErrorBody.from_dict(response.json())
 
         return response_413
+
+    if response.status_code == 415:
+        response_415 = ErrorBody.from_dict(response.json())
+
+        return response_415
+
+    if response.status_code == 421:
+        response_421 = ErrorBody.from_dict(response.json())
+
+        return response_421
 
     if response.status_code == 422:
         response_422 = ErrorBody.from_dict(response.json())
@@ -76,7 +91,8 @@ def sync_detailed(
     """Submit Sweep
 
      Queue a sweep (a vibration map over a grid and/or a Monte Carlo sample); 202 with
-    the job and its Location. Progress counts points; an identical sweep shares a result.
+    the job and its Location. Progress counts points; an identical sweep of the same client
+    shares a result.
 
     Args:
         body (SweepRequest):
@@ -108,7 +124,8 @@ def sync(
     """Submit Sweep
 
      Queue a sweep (a vibration map over a grid and/or a Monte Carlo sample); 202 with
-    the job and its Location. Progress counts points; an identical sweep shares a result.
+    the job and its Location. Progress counts points; an identical sweep of the same client
+    shares a result.
 
     Args:
         body (SweepRequest):
@@ -135,7 +152,8 @@ async def asyncio_detailed(
     """Submit Sweep
 
      Queue a sweep (a vibration map over a grid and/or a Monte Carlo sample); 202 with
-    the job and its Location. Progress counts points; an identical sweep shares a result.
+    the job and its Location. Progress counts points; an identical sweep of the same client
+    shares a result.
 
     Args:
         body (SweepRequest):
@@ -165,7 +183,8 @@ async def asyncio(
     """Submit Sweep
 
      Queue a sweep (a vibration map over a grid and/or a Monte Carlo sample); 202 with
-    the job and its Location. Progress counts points; an identical sweep shares a result.
+    the job and its Location. Progress counts points; an identical sweep of the same client
+    shares a result.
 
     Args:
         body (SweepRequest):
