@@ -34,6 +34,8 @@ class JobDetail:
         id (str): Job id (32 hex digits).
         kind (JobDetailKind): optimize or sweep (queued jobs), or simulate (a POST /v1/simulate, kept with its result
             for its report) (text).
+        owner (str): The client that submitted the job: its token's name (anonymous without tokens, and for jobs stored
+            before owners) (text).
         progress (Progress):
         request_sha256 (str): SHA-256 of the canonical JSON of the validated request (hex).
         result (FieldUnitsResult | None | OptimizationResult | SimulationResult | SweepResult): The job's result once it
@@ -51,6 +53,7 @@ class JobDetail:
     finished_at: None | str
     id: str
     kind: JobDetailKind
+    owner: str
     progress: Progress
     request_sha256: str
     result: FieldUnitsResult | None | OptimizationResult | SimulationResult | SweepResult
@@ -82,6 +85,8 @@ class JobDetail:
         id = self.id
 
         kind: str = self.kind
+
+        owner = self.owner
 
         progress = self.progress.to_dict()
 
@@ -116,6 +121,7 @@ class JobDetail:
                 "finished_at": finished_at,
                 "id": id,
                 "kind": kind,
+                "owner": owner,
                 "progress": progress,
                 "request_sha256": request_sha256,
                 "result": result,
@@ -165,6 +171,8 @@ class JobDetail:
         id = d.pop("id")
 
         kind = check_job_detail_kind(d.pop("kind"))
+
+        owner = d.pop("owner")
 
         progress = Progress.from_dict(d.pop("progress"))
 
@@ -229,6 +237,7 @@ class JobDetail:
             finished_at=finished_at,
             id=id,
             kind=kind,
+            owner=owner,
             progress=progress,
             request_sha256=request_sha256,
             result=result,
