@@ -12,6 +12,7 @@ from __future__ import annotations
 import difflib
 import json
 import os
+import sys
 from dataclasses import dataclass
 from typing import Annotated, Any, Literal
 
@@ -697,6 +698,11 @@ def decode_json(text: str | bytes, prefix: str = "") -> Any:
         raise CaseError(f"{prefix}invalid JSON: duplicate key {exc.args[0]!r}") from exc
     except UnicodeDecodeError as exc:
         raise CaseError(f"{prefix}not UTF-8 text: {exc.reason}") from exc
+    except ValueError:  # an integer past Python's int_max_str_digits
+        digits = sys.get_int_max_str_digits()
+        raise CaseError(f"{prefix}invalid JSON: a number of more than {digits} digits") from None
+    except RecursionError:
+        raise CaseError(f"{prefix}invalid JSON: arrays and objects nested too deeply") from None
 
 
 def _parse(data: dict[str, Any] | str | bytes, prefix: str, model: type[BaseModel]) -> Any:

@@ -215,7 +215,7 @@ def bha_figure(source: Source) -> Figure:
         kinds |= draw_string(ax, case, top, half_width, gap, baseline)
         if static is not None:
             draw_static(ax, case, static, half_width)
-        ax.set_title(title)
+        ax.set_title(title, parse_math=False)  # the case name: the user's text, as it is
     axes[0].set_ylabel("height above bit (m)")
     drawn = [s for s in shapes if s is not None]
     where = f" inclined {drawn[0]['inclination_deg']:g}°, with its static sag" if drawn else ""
