@@ -110,6 +110,13 @@ class Options(SchemaModel):
     seed: int = Field(
         default=0, ge=0, lt=2**63, description="Seed of the start points after the first (>= 0)."
     )
+    time_limit_s: float | None = Field(
+        default=None,
+        gt=0,
+        description="Wall time the optimization may take, s: past it the search stops between "
+        "simulations and the best design so far is the result (status time_limit); null: "
+        "none (the service's own limit still holds).",
+    )
 
 
 class Uncertainty(SchemaModel):

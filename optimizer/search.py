@@ -18,6 +18,7 @@ simulated design for two rounds.
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
@@ -35,6 +36,7 @@ EXPLORATION = 2.0  # standard deviations below the mean, the exploration bound
 SAME = 0.02  # unit-coordinate distance (max norm) at which two designs count as one
 IMPROVEMENT = 0.01  # a surrogate minimum promising less than this fraction is no better
 DUPLICATE = 0.005  # a proposal this close to a simulated design is not simulated again
+NOT_RUN = "not simulated: the optimization reached its time limit first"
 
 
 def to_y(severity_n: float) -> float:
@@ -112,6 +114,7 @@ class Search:
     capacity: int  # the most designs the surrogate is fitted to (the evaluation budget)
     statistic: Callable[[np.ndarray], float] | None = None  # robust: of the sample's severities
     quantity: str = "vibration_severity_n"  # the severity minimised, a result field (N)
+    deadline: float | None = None  # time.monotonic() past which nothing more is simulated
     samples: list[Sample] = field(default_factory=list)
     ipopt_runs: int = 0
     ipopt_iterations: int = 0
@@ -136,13 +139,14 @@ class Search:
     def simulate(self, batch: list[tuple]) -> None:
         """Simulate (unit design, source, predicted severity[, physical design]) in full, on
         the executor; the physical design, when given, is one outside the box (the
-        baseline may be), kept out of the surrogate."""
+        baseline may be), kept out of the surrogate. A run the deadline leaves out is the
+        reason NOT_RUN."""
         variables = self.problem.variables
         xs = [entry[3] if len(entry) > 3 else physical(variables, entry[0]) for entry in batch]
         cases = [self._cases(x) for x in xs]
         tasks = [(c,) for design in cases if not isinstance(design, str) for c in design]
-        runs: list = [None] * len(tasks)
-        for index, run in self.executor.run(simulate_design, tasks):
+        runs: list = [NOT_RUN] * len(tasks)
+        for index, run in self.executor.run(simulate_design, tasks, self.deadline):
             runs[index] = run
         at = 0
         for (z, source, predicted, *outside), x, design in zip(batch, xs, cases, strict=True):
@@ -171,6 +175,10 @@ class Search:
             return self.cases_of(x)
         except ValidationError as exc:
             return invalid_reason(exc)
+
+    def timed_out(self) -> bool:
+        """The deadline has passed."""
+        return self.deadline is not None and time.monotonic() >= self.deadline
 
     def best(self) -> Sample | None:
         feasible = [s for s in self.samples if s.feasible(self.floor_n)]

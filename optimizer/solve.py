@@ -12,6 +12,8 @@ simulation at the case's own resolution. Statuses:
   one, and the message says where the surrogate's minimum lies;
 - `infeasible`: no design in the box meets the constraints; the result names the binding
   one in the request's terms and says which variables move it;
+- `time_limit`: the wall-time limit came first (checked between simulations, which it also
+  cuts short); the design is the best simulated one, or the baseline when none is;
 - `failed`: no design could be simulated.
 """
 
@@ -93,6 +95,7 @@ def optimize(
     request,
     progress: Callable[[dict], None] | None = None,
     executor: Executor | None = None,
+    deadline: float | None = None,
 ) -> OptimizationResult:
     """Minimise the full-simulation severity (the request's objective) over its variables.
 
@@ -100,10 +103,13 @@ def optimize(
     designs, search, confirming), the round, the evaluations done and allowed, the best
     full-simulation severity so far (N) and the elapsed time (s). The simulations run on
     `executor`, by default the sweeps' (a process pool of every core, or the Dask
-    scheduler at BHA_DASK_SCHEDULER).
+    scheduler at BHA_DASK_SCHEDULER). Past `deadline` (time.monotonic(); default: the
+    request's options.time_limit_s from now) nothing more is simulated (status time_limit).
     """
     t0 = time.perf_counter()
     opts = request.options
+    if deadline is None and opts.time_limit_s is not None:
+        deadline = time.monotonic() + opts.time_limit_s
     model = built_model(design_model_case(request))
     variables = design_variables(request, model, case_parameters(request.case, model))
     nominal, problem, cases_of, statistic = _problems(request, model, variables)
@@ -126,6 +132,7 @@ def optimize(
         opts.max_evaluations,
         statistic,
         f"{request.objective}_n",
+        deadline,
     )
     with executor:
         x_base = np.array([v.baseline for v in variables])
@@ -178,11 +185,13 @@ def _search(search: Search, candidates, opts, report) -> tuple[str, int, tuple |
     settled_rounds, rounds = 0, 0
     while True:
         best = search.best()
+        if best is not None and best.objective_n == 0:
+            return "optimal", rounds, None
+        if search.timed_out():
+            return "time_limit", rounds, None
         if best is None:
             failed = all(s.objective_n is None for s in search.samples)
             return ("failed" if failed else "max_evaluations"), rounds, None
-        if best.objective_n == 0:
-            return "optimal", rounds, None
         gp = search.surrogate()
         room = opts.max_evaluations - len(search.samples)
         batch, z_mean, at_best = search.proposals(gp, candidates, max(0, min(2, room)))
@@ -240,7 +249,13 @@ def _result(request, search: Search, nominal, model, status, t0, settled) -> Opt
     samples = search.samples
     best = search.best()
     infeasibility = None
-    if best is None:  # nothing feasible simulated: the closest design in the box
+    if best is None and status == "time_limit":  # out of time before a feasible design
+        chosen = samples[0]
+        message = (
+            f"the time limit came before any of the {len(samples)} designs tried was fully "
+            "simulated meeting every constraint; the baseline is reported"
+        )
+    elif best is None:  # nothing feasible simulated: the closest design in the box
         chosen = min((s for s in samples if s.in_box), key=lambda s: -s.slack, default=samples[0])
         infeasibility = feasibility.diagnosis(search.problem, chosen.x, request) or None
         status = "infeasible" if status in ("infeasible", "max_evaluations") else status
@@ -284,6 +299,8 @@ def _message(status: str, search: Search, best: Sample, settled) -> str:
         return f"free of wellbore contact with every constraint met, after {n} designs"
     if status == "optimal":
         return f"the best of {n} fully simulated designs, a local minimum of the surrogate (to 1 %)"
+    if status == "time_limit":
+        return f"the best of {n} designs tried (time limit reached; the search was cut short)"
     where = ""
     if settled is not None:
         where = (

@@ -122,7 +122,7 @@ class OptimizationResult(Document):
     kind: Annotated[Literal["optimization"], _("The result's kind (text).")] = "optimization"
     success: Annotated[bool, _("status is optimal.")]
     status: Annotated[
-        Literal["optimal", "max_evaluations", "infeasible", "failed"],
+        Literal["optimal", "max_evaluations", "infeasible", "time_limit", "failed"],
         _("How the search ended (optimizer/solve.py) (text)."),
     ]
     message: Annotated[str, _("What happened, in words (text).")]

@@ -37,7 +37,13 @@ class SweepPoint(Document):
 
     inputs: Annotated[dict[str, float], _("The swept and sampled inputs, each in its unit.")]
     success: Annotated[bool, _("The point's case was valid and its integration finished.")]
-    status: Annotated[str, _("ok, invalid (the case was refused) or why the run failed.")]
+    status: Annotated[
+        str,
+        _(
+            "ok, invalid (the case was refused), not_run (the sweep's time limit came first) "
+            "or why the run failed."
+        ),
+    ]
     error: Annotated[str | None, _("Why the point has no result (text); null when it has.")]
     contact_severity_n: Annotated[float | None, _("Sum of the spans' mean contact force, N.")] = (
         None
@@ -71,7 +77,8 @@ class GridPointStatistics(SeverityStatistics):
 
 class SweepWork(Document):
     points: Annotated[int, _("Points evaluated (count).")]
-    invalid_or_failed: Annotated[int, _("Points without a result (count).")]
+    invalid_or_failed: Annotated[int, _("Points without a result, not_run included (count).")]
+    not_run: Annotated[int, _("Points not run: the sweep's time limit came first (count).")] = 0
     executor: Annotated[str, _("Where the points ran: serial, process pool or dask (text).")]
     workers: Annotated[int, _("Workers of the executor (count).")]
     wall_time_s: Annotated[float, _("Wall time of the sweep, s.")]

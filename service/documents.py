@@ -1,7 +1,8 @@
 """Request documents at the edge: the body read under its size limit, decoded, validated.
 
 The case goes through model.schema (the CLI's own validation and messages); the service
-adds its limits on simulated time and mode count.
+adds its limits on the work of one request (simulated time, modes, tolerances, steps,
+points, simulations, IPOPT iterations, wall time), each a 422 naming the field.
 """
 
 from __future__ import annotations
@@ -82,8 +83,9 @@ def read_optimize_request(raw: bytes, settings: Settings) -> OptimizeRequest:
     data = _json_object(raw, "an optimize request document")
     request = OptimizeRequest.model_validate(data)
     check_limits(request.case, settings, ["body", "case"])
+    opts = request.options
     per_design = 1 + (request.uncertainty.count if request.uncertainty else 0)
-    simulations = request.options.max_evaluations * per_design
+    simulations = opts.max_evaluations * per_design
     if simulations > settings.max_sweep_points:
         raise ApiError(
             422,
@@ -92,6 +94,17 @@ def read_optimize_request(raw: bytes, settings: Settings) -> OptimizeRequest:
             f"at most {settings.max_sweep_points} on this service (BHA_MAX_SWEEP_POINTS)",
             "limit_exceeded",
         )
+    iterations = opts.starts * opts.max_iterations
+    if iterations > settings.max_optimizer_iterations:
+        raise ApiError(
+            422,
+            ["body", "options", "max_iterations"],
+            f"starts x max_iterations = {opts.starts} x {opts.max_iterations} = {iterations}; "
+            f"at most {settings.max_optimizer_iterations} on this service "
+            "(BHA_MAX_OPTIMIZER_ITERATIONS)",
+            "limit_exceeded",
+        )
+    check_time_limit(opts.time_limit_s, settings.optimize_time_limit_s, "OPTIMIZE")
     return request
 
 
@@ -108,11 +121,24 @@ def read_sweep_request(raw: bytes, settings: Settings) -> SweepRequest:
             "(BHA_MAX_SWEEP_POINTS)",
             "limit_exceeded",
         )
+    check_time_limit(request.options.time_limit_s, settings.sweep_time_limit_s, "SWEEP")
     return request
 
 
+def check_time_limit(asked_s: float | None, limit_s: float, kind: str) -> None:
+    """Refuse (422) a request's options.time_limit_s above the service's limit of its kind."""
+    if asked_s is not None and asked_s > limit_s:
+        raise ApiError(
+            422,
+            ["body", "options", "time_limit_s"],
+            f"at most {limit_s:g} s on this service (BHA_{kind}_TIME_LIMIT_S); got {asked_s:g} s",
+            "limit_exceeded",
+        )
+
+
 def check_limits(case: Case, settings: Settings, prefix: Loc) -> None:
-    """Refuse (422) a case longer or with more modes than this service runs."""
+    """Refuse (422) a case longer, with more modes, tighter tolerances or more steps than
+    this service runs."""
     sim = case.simulation
     if sim.duration_s > settings.max_duration_s:
         raise ApiError(
@@ -129,6 +155,23 @@ def check_limits(case: Case, settings: Settings, prefix: Loc) -> None:
             [*prefix, "simulation", "lateral_modes"],
             f"axial_modes + lateral_modes must be at most {settings.max_modes} on this "
             f"service (BHA_MAX_MODES); got {sim.axial_modes} + {sim.lateral_modes} = {modes}",
+            "limit_exceeded",
+        )
+    for name in ("absolute_tolerance", "relative_tolerance"):
+        if getattr(sim, name) < settings.min_tolerance:
+            raise ApiError(
+                422,
+                [*prefix, "simulation", name],
+                f"at least {settings.min_tolerance:g} on this service (BHA_MIN_TOLERANCE); "
+                f"got {getattr(sim, name):g}",
+                "limit_exceeded",
+            )
+    if sim.max_steps_per_sample > settings.max_steps_per_sample:
+        raise ApiError(
+            422,
+            [*prefix, "simulation", "max_steps_per_sample"],
+            f"at most {settings.max_steps_per_sample} on this service "
+            f"(BHA_MAX_STEPS_PER_SAMPLE); got {sim.max_steps_per_sample}",
             "limit_exceeded",
         )
 

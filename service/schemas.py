@@ -13,7 +13,7 @@ from results.simulation import SimulationResult
 from results.sweep import SweepResult
 from service.store import Job
 
-JobStatus = Literal["queued", "running", "succeeded", "failed", "cancelled"]
+JobStatus = Literal["queued", "running", "succeeded", "failed", "cancelled", "timed_out"]
 JobKind = Literal["optimize", "sweep", "simulate"]
 PROGRESS_UNIT = {"optimize": "evaluations", "sweep": "points", "simulate": "runs"}
 JobResult = Annotated[
@@ -83,7 +83,10 @@ class JobSummary(_Response):
         description="optimize or sweep (queued jobs), or simulate (a POST /v1/simulate, "
         "kept with its result for its report) (text)."
     )
-    status: JobStatus = Field(description="queued, running, succeeded, failed or cancelled (text).")
+    status: JobStatus = Field(
+        description="queued, running, succeeded, failed, cancelled or timed_out (past its "
+        "time limit, with the partial result it had) (text)."
+    )
     progress: Progress = Field(description="How far the job is (counts and ratio).")
     attempts: int = Field(
         description="Times a worker started the job (count); re-queued after a restart."
@@ -94,7 +97,7 @@ class JobSummary(_Response):
     created_at: str = Field(description="When the job was accepted, ISO 8601 UTC.")
     started_at: str | None = Field(description="When the current run started, ISO 8601 UTC.")
     finished_at: str | None = Field(description="When the job finished, ISO 8601 UTC.")
-    error: str | None = Field(description="Why the job failed (text); null otherwise.")
+    error: str | None = Field(description="Why the job failed or timed out (text); null otherwise.")
     cached_from: str | None = Field(
         description="Id of the succeeded job with the identical request whose result this "
         "job carries (no new run); null when the job ran itself."
@@ -108,7 +111,8 @@ class JobDetail(JobSummary):
     result: JobResult | None = Field(
         description="The job's result once it finished with one, told apart by its kind: "
         "an optimization (optimize), a sweep (sweep) or a simulation (simulate); SI units "
-        "as named in their fields; null otherwise."
+        "as named in their fields; a timed_out job's is partial (status time_limit, or "
+        "points not_run); null otherwise."
     )
 
 

@@ -46,6 +46,56 @@ class Settings(BaseSettings):
     max_sweep_points: int = Field(
         10_000, gt=0, description="simulations of one sweep or optimization limit (count)"
     )
+    min_tolerance: float = Field(
+        1e-12,
+        gt=0,
+        description="case.simulation.absolute_tolerance and relative_tolerance lower limit",
+    )
+    max_steps_per_sample: int = Field(
+        1_000_000, gt=0, description="case.simulation.max_steps_per_sample limit (count)"
+    )
+    max_optimizer_iterations: int = Field(
+        10_000,
+        gt=0,
+        description="options.starts x options.max_iterations limit of an optimize request "
+        "(IPOPT iterations, count)",
+    )
+    optimize_time_limit_s: float = Field(
+        7200.0, gt=0, description="wall time one optimize job may take, s"
+    )
+    sweep_time_limit_s: float = Field(
+        7200.0, gt=0, description="wall time one sweep job may take, s"
+    )
+    deadline_grace_s: float = Field(
+        30.0,
+        ge=0,
+        description="a job past its time limit that has not returned its partial result "
+        "this much later is stopped with its process group, s",
+    )
+    max_waiting_analyses: int = Field(
+        16,
+        ge=0,
+        description="simulate, modes and optimize requests waiting for an analysis process "
+        "(count); more are answered 503 with Retry-After",
+    )
+    busy_retry_after_s: int = Field(
+        5, ge=1, description="Retry-After of a 503 when the analysis queue is full, s"
+    )
+    report_processes: int = Field(
+        1, ge=1, description="processes rendering job reports, apart from the analyses (count)"
+    )
+    max_connections: int = Field(
+        256,
+        ge=1,
+        description="connections and requests uvicorn serves at once in bha serve (count); "
+        "more are answered 503",
+    )
+    keep_alive_timeout_s: int = Field(
+        5, ge=1, description="an idle keep-alive connection is closed after this long, s"
+    )
+    max_header_bytes: int = Field(
+        16 * 1024, ge=1024, description="request line and headers limit in bha serve, bytes"
+    )
     job_niceness: int = Field(
         10,
         ge=0,
@@ -109,6 +159,10 @@ class Settings(BaseSettings):
             integrators=self.max_integrators_per_model,
             integrator_bytes=self.max_integrator_bytes_per_model,
         )
+
+    def time_limit_s(self, kind: str) -> float:
+        """The wall-clock limit of a job of ``kind`` (optimize or sweep), s."""
+        return self.sweep_time_limit_s if kind == "sweep" else self.optimize_time_limit_s
 
     @field_validator("api_tokens", "cors_origins", mode="before")
     @classmethod

@@ -1,6 +1,7 @@
 """The job store: one SQLAlchemy Core table and the status transitions of a job.
 
-Statuses: queued -> running -> succeeded | failed | cancelled (queued -> cancelled too).
+Statuses: queued -> running -> succeeded | failed | cancelled | timed_out (queued ->
+cancelled too).
 Every transition is one UPDATE guarded by the status it leaves, so API and worker
 processes sharing the database never both move a job.
 """
@@ -33,7 +34,7 @@ from sqlalchemy import (
 )
 from sqlalchemy.engine import make_url
 
-FINISHED = ("succeeded", "failed", "cancelled")
+FINISHED = ("succeeded", "failed", "cancelled", "timed_out")
 
 metadata = MetaData()
 
@@ -294,7 +295,8 @@ def conclude(
     finished_at: str,
 ) -> bool:
     """Record an outcome kept while the database was away (service/spool.py): ``status``
-    (succeeded or failed) with its result or reason, unless the job finished meanwhile.
+    (succeeded, failed or timed_out) with its result or reason, unless the job finished
+    meanwhile.
 
     Any run of the same request gives the same outcome, so it also settles a job that was
     re-queued, or claimed again, since. False if the job finished (or is unknown)."""
@@ -341,6 +343,15 @@ def fail(engine: Engine, job: Job, reason: str, result: dict | None = None) -> b
     text = None if result is None else json.dumps(result, allow_nan=False)
     return _update(
         engine, _running(job), status="failed", error=reason, result=text, finished_at=now()
+    )
+
+
+def time_out(engine: Engine, job: Job, reason: str, result: dict | None = None) -> bool:
+    """Mark the claimed ``job`` timed_out: past its time limit, with ``reason`` and the
+    partial result it returned (None when it was stopped before it could)."""
+    text = None if result is None else json.dumps(result, allow_nan=False)
+    return _update(
+        engine, _running(job), status="timed_out", error=reason, result=text, finished_at=now()
     )
 
 

@@ -3,13 +3,19 @@
 Each job runs in its own child (multiprocessing, spawn) leading its own process group, so
 a cancellation or a stop ends it and the simulation pool it started, and a crash of the
 optimizer never takes the worker down. The worker polls the child, the job's cancel flag,
-its stop event and its parent every ``poll_interval_s``, and writes the job's latest
-progress or its heartbeat; a job whose heartbeat is older than ``heartbeat_timeout_s``
+its stop event, its parent and its deadline every ``poll_interval_s``, and writes the
+job's latest progress or its heartbeat; a job whose heartbeat is older than ``heartbeat_timeout_s``
 (its worker died, in this or another service process) is re-queued by any worker. A store
 write that fails is retried for ``store_retry_s``; then a heartbeat is skipped, and a
 job's outcome is kept in the spool directory until a worker loop can record it. The pool
 restarts a worker process that died, waiting longer after each death that follows a
 short run.
+
+A job has a wall-clock limit: its kind's setting, or less if its request's
+options.time_limit_s asks. The job process stops between simulations at that deadline and
+returns what it has (the optimizer's best design, a sweep's finished points): the job ends
+timed_out with that partial result. One that has not returned ``deadline_grace_s`` later
+is stopped with its process group and ends timed_out without a result.
 """
 
 from __future__ import annotations
@@ -167,7 +173,10 @@ def run_job(engine: Any, job: store.Job, settings: Settings, stopping: Any) -> s
     (os.nice), so a queue of optimizations and sweeps leaves the cores to the simulate and
     modes requests a user waits for, and keep their built models within
     ``settings.cache_limits()``. They form one process group, ended as a whole; the latest
-    progress the child sent is written once a poll."""
+    progress the child sent is written once a poll. The child returns by its deadline, or
+    is stopped ``deadline_grace_s`` after it."""
+    limit_s = time_limit_s(job, settings)
+    deadline = time.monotonic() + limit_s
     receiver, sender = SPAWN.Pipe(duplex=False)
     child = SPAWN.Process(
         target=_execute,
@@ -178,6 +187,7 @@ def run_job(engine: Any, job: store.Job, settings: Settings, stopping: Any) -> s
             os.getpid(),
             settings.job_niceness,
             settings.cache_limits(),
+            deadline,
         ),
         name=f"bha-job-{job.id}",
     )
@@ -190,6 +200,8 @@ def run_job(engine: Any, job: store.Job, settings: Settings, stopping: Any) -> s
         while True:
             if time.monotonic() >= next_poll:
                 verdict = _verdict(engine, job, stopping, tolerant, progress)
+                if verdict is None and time.monotonic() >= deadline + settings.deadline_grace_s:
+                    verdict = "overdue"
                 if verdict is not None:
                     stop_group(child)
                     write, words = ENDINGS[verdict]
@@ -208,14 +220,32 @@ def run_job(engine: Any, job: store.Job, settings: Settings, stopping: Any) -> s
             if kind == "progress":
                 progress = payload
                 continue
-            child.join(5.0)
+            if kind != "timed_out":  # a timed-out job's pool may run on: its group is ended
+                child.join(5.0)
             if progress is not None:
                 tolerant(partial(store.set_progress, engine, job, *progress))
-            return _record(engine, job, settings, kind, payload)
+            return _record(engine, job, settings, kind, payload, limit_s)
     finally:
         receiver.close()
         if child.is_alive() or group_members(child.pid):
             stop_group(child)
+
+
+def time_limit_s(job: store.Job, settings: Settings) -> float:
+    """The job's wall-clock limit, s: its kind's setting, or its request's
+    options.time_limit_s when less."""
+    asked = (job.request.get("options") or {}).get("time_limit_s")
+    limit = settings.time_limit_s(job.kind)
+    return limit if asked is None else min(asked, limit)
+
+
+def _overdue(engine: Any, job: store.Job) -> bool:
+    return store.time_out(
+        engine,
+        job,
+        "past its time limit, the job did not return its partial result within "
+        "BHA_DEADLINE_GRACE_S and was stopped without one",
+    )
 
 
 # What ends a running job at a poll: the store write that says so, and the outcome in words.
@@ -223,6 +253,7 @@ ENDINGS = {
     "gone": (None, "stopped: the job was re-queued or finished meanwhile"),
     "cancel": (store.mark_cancelled, "cancelled"),
     "stop": (store.release, "released to the queue (worker stopping)"),  # runs again later
+    "overdue": (_overdue, "timed out: stopped without a result"),
 }
 
 
@@ -253,10 +284,15 @@ def _tolerant(within_s: float, call: Any) -> Any:
         return None
 
 
-def _record(engine: Any, job: store.Job, settings: Settings, kind: str, payload: Any) -> str:
+def _record(
+    engine: Any, job: store.Job, settings: Settings, kind: str, payload: Any, limit_s: float
+) -> str:
     if kind == "error":
         return f"failed: {payload}" + _conclude(engine, job, settings, "failed", payload)
     result = json.loads(payload)
+    if kind == "timed_out":
+        reason = f"time limit of {limit_s:g} s reached; the result holds what was done by then"
+        return "timed out" + _conclude(engine, job, settings, "timed_out", reason, result)
     status = result.get("status")
     if job.kind == "sweep" or status in ACCEPTED_STATUSES:  # a sweep's points carry theirs
         return f"succeeded ({status})" + _conclude(engine, job, settings, "succeeded", None, result)
@@ -272,10 +308,13 @@ def _conclude(
     error: str | None,
     result: dict | None = None,
 ) -> str:
-    """Record the outcome of this run (succeeded or failed), retried while the store fails,
-    else kept in the spool directory for a worker loop to record; '' or where it waits."""
+    """Record the outcome of this run (succeeded, failed or timed_out), retried while the
+    store fails, else kept in the spool directory for a worker loop to record; '' or where
+    it waits."""
     if status == "succeeded":
         write = partial(store.finish, engine, job, result)
+    elif status == "timed_out":
+        write = partial(store.time_out, engine, job, error, result)
     else:
         write = partial(store.fail, engine, job, error, result)
     try:
@@ -294,9 +333,11 @@ def _execute(
     worker_pid: int,
     niceness: int,
     cache_limits: CacheLimits,
+    deadline: float,
 ) -> None:
     """The job process, leading its own process group: validate the request, run it
-    (optimize or sweep), send ('progress', steps done) as it goes, then ('ok', JSON) or
+    (optimize or sweep) until ``deadline`` (time.monotonic()), send ('progress', steps
+    done) as it goes, then ('ok', JSON), ('timed_out', JSON of the partial result) or
     ('error', why)."""
     os.setsid()  # the group (and session) of the pool it starts: ended with it
     signal.signal(signal.SIGINT, signal.SIG_IGN)
@@ -319,14 +360,17 @@ def _execute(
             from sweeps.run import run_sweep
 
             request = SweepRequest.model_validate_json(request_json)
-            result = run_sweep(request, progress=progress).to_dict()
+            swept = run_sweep(request, progress=progress, deadline=deadline)
+            partial_result, result = swept.work.not_run > 0, swept.to_dict()
         else:
             from optimizer.request import OptimizeRequest
             from optimizer.solve import optimize
 
             request = OptimizeRequest.model_validate_json(request_json)
-            result = optimize(request, optimizer_progress).to_dict()
-        message: tuple[str, str] = ("ok", json.dumps(result, allow_nan=False))
+            optimized = optimize(request, optimizer_progress, deadline=deadline)
+            partial_result, result = optimized.status == "time_limit", optimized.to_dict()
+        text = json.dumps(result, allow_nan=False)
+        message: tuple[str, str] = ("timed_out" if partial_result else "ok", text)
     except CaseError as exc:
         message = ("error", str(exc))
     except ValueError as exc:  # e.g. a result that is not finite JSON

@@ -1,10 +1,16 @@
 """Where sweep points run, behind one interface: in this process, a local process pool
-(default: all cores), or a Dask distributed cluster (``BHA_DASK_SCHEDULER``)."""
+(default: all cores), or a Dask distributed cluster (``BHA_DASK_SCHEDULER``).
+
+A run may have a deadline (a `time.monotonic()` value): the tasks finished by then are
+yielded, the others cancelled, and the run returns at the deadline without waiting for
+those still running (a job's process group ends them, service/worker.py).
+"""
 
 from __future__ import annotations
 
 import multiprocessing
 import os
+import time
 from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass, field
@@ -19,13 +25,21 @@ class Executor(Protocol):
     name: str
     workers: int
 
-    def run(self, fn: Callable, tasks: Sequence[Task]) -> Iterator[tuple[int, Any]]:
-        """(index, fn(*task)) for every task, in the order they finish."""
+    def run(
+        self, fn: Callable, tasks: Sequence[Task], deadline: float | None = None
+    ) -> Iterator[tuple[int, Any]]:
+        """(index, fn(*task)) for every task finished before ``deadline`` (monotonic time,
+        None: no deadline), in the order they finish."""
 
     def __enter__(self) -> Executor:
         """Keep the workers (and the models they built) for several `run` calls."""
 
     def __exit__(self, *exc) -> None: ...
+
+
+def remaining_s(deadline: float | None) -> float | None:
+    """Seconds left until ``deadline`` (monotonic time), at least 0; None without one."""
+    return None if deadline is None else max(0.0, deadline - time.monotonic())
 
 
 class _Stateless:
@@ -43,8 +57,10 @@ class Serial(_Stateless):
     name: str = "serial"
     workers: int = 1
 
-    def run(self, fn, tasks):
+    def run(self, fn, tasks, deadline=None):
         for index, task in enumerate(tasks):
+            if remaining_s(deadline) == 0:
+                return
             yield index, fn(*task)
 
 
@@ -72,18 +88,22 @@ class LocalPool:
 
     def __exit__(self, *exc):
         self._depth -= 1
-        if self._depth == 0:
+        if self._depth == 0 and self._pool is not None:
             self._pool.shutdown(cancel_futures=True)
             self._pool = None
 
-    def run(self, fn, tasks):
+    def run(self, fn, tasks, deadline=None):
         if self._pool is None:
             with self:
-                yield from self.run(fn, tasks)
+                yield from self.run(fn, tasks, deadline)
             return
         futures = {self._pool.submit(fn, *task): index for index, task in enumerate(tasks)}
-        for future in as_completed(futures):
-            yield futures[future], future.result()
+        try:
+            for future in as_completed(futures, timeout=remaining_s(deadline)):
+                yield futures[future], future.result()
+        except TimeoutError:  # the deadline: drop the pool, not waiting for running tasks
+            self._pool.shutdown(wait=False, cancel_futures=True)
+            self._pool = None
 
 
 @dataclass
@@ -94,7 +114,7 @@ class DaskCluster(_Stateless):
     name: str = "dask"
     workers: int = 0
 
-    def run(self, fn, tasks):
+    def run(self, fn, tasks, deadline=None):
         from distributed import Client
         from distributed import as_completed as dask_completed
 
@@ -103,8 +123,11 @@ class DaskCluster(_Stateless):
             futures = {
                 client.submit(fn, *task, pure=False): index for index, task in enumerate(tasks)
             }
-            for future in dask_completed(futures):
-                yield futures[future], future.result()
+            try:
+                for future in dask_completed(futures, timeout=remaining_s(deadline)):
+                    yield futures[future], future.result()
+            except TimeoutError:
+                client.cancel(list(futures))
 
 
 def executor_from_env() -> Executor:

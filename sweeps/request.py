@@ -83,10 +83,21 @@ class Samples(SchemaModel):
     distributions: Distributions = Field(description="Distribution of each uncertain input.")
 
 
+class SweepOptions(SchemaModel):
+    time_limit_s: float | None = Field(
+        default=None,
+        gt=0,
+        description="Wall time the sweep may take, s: past it the points not yet finished "
+        "are not run (status not_run) and the finished ones are the result; null: none (the "
+        "service's own limit still holds).",
+    )
+
+
 class SweepRequest(SchemaModel):
     case: Case = Field(description="The case document every point starts from.")
     grid: Grid | None = Field(default=None, description="Inputs swept on a grid (product).")
     samples: Samples | None = Field(default=None, description="Monte Carlo sample.")
+    options: SweepOptions = Field(default_factory=SweepOptions, description="Run options.")
 
     @model_validator(mode="after")
     def _consistent(self):

@@ -18,21 +18,31 @@ def run_sweep(
     request: SweepRequest,
     executor: Executor | None = None,
     progress: Callable[[int, int], None] | None = None,
+    deadline: float | None = None,
 ) -> SweepResult:
     """The sweep result: ``points`` in the request's order (grid product, then samples),
     the grid axes, the statistics of the sample (per grid point when both), work counters.
 
-    ``progress(done, total)`` is called as points finish.
+    ``progress(done, total)`` is called as points finish. The points not finished by
+    ``deadline`` (time.monotonic(); default: the request's options.time_limit_s from now)
+    are not run: status not_run, counted in work.not_run.
     """
     start = time.perf_counter()
+    limit_s = request.options.time_limit_s
+    if deadline is None and limit_s is not None:
+        deadline = time.monotonic() + limit_s
     executor = executor_from_env() if executor is None else executor
     case = request.case.model_dump(mode="json")
     inputs = points(request)
     results: list[dict | None] = [None] * len(inputs)
-    for done, (index, summary) in enumerate(executor.run(evaluate, [(case, p) for p in inputs])):
+    tasks = [(case, p) for p in inputs]
+    for done, (index, summary) in enumerate(executor.run(evaluate, tasks, deadline)):
         results[index] = summary
         if progress is not None:
             progress(done + 1, len(inputs))
+    not_run = [i for i, r in enumerate(results) if r is None]
+    for i in not_run:
+        results[i] = _not_run(inputs[i])
     grid, stats = grid_axes(request), None
     if request.samples is not None:
         per = request.samples.count
@@ -55,8 +65,19 @@ def run_sweep(
         work={
             "points": len(results),
             "invalid_or_failed": sum(not r["success"] for r in results),
+            "not_run": len(not_run),
             "executor": executor.name,
             "workers": executor.workers,
             "wall_time_s": time.perf_counter() - start,
         },
     )
+
+
+def _not_run(inputs: dict[str, float]) -> dict:
+    """A point the sweep's time limit left out."""
+    return {
+        "inputs": inputs,
+        "success": False,
+        "status": "not_run",
+        "error": "not run: the sweep reached its time limit first",
+    }

@@ -145,3 +145,28 @@ def test_the_search_on_a_dask_cluster_gives_the_pool_result(contact_result):
         dask = optimize(req, executor=DaskCluster(cluster.scheduler_address))
     assert dask.design == pooled.design and dask.status == pooled.status
     assert [e.severity_n for e in dask.evaluations] == [e.severity_n for e in pooled.evaluations]
+
+
+class _FirstBatchOnly(Serial):
+    """Simulates the first batch in full, then waits out the deadline: the search is out
+    of time after the baseline and the screened designs, whatever the machine's speed."""
+
+    def run(self, fn, tasks, deadline=None):
+        yield from super().run(fn, tasks)
+        time.sleep(max(0.0, deadline - time.monotonic()))
+
+
+def test_past_its_time_limit_the_search_returns_its_best_design():
+    """On the case of `contact_result` (contact at every stiffness: no early optimum)."""
+    doc = request(
+        short_case(1.0, eccentricity_m=0.02),
+        {"shock_sub_stiffness_n_m": {"min": 5e5, "max": 5e7}},
+        constraints={"resonance_modes": 1, "rotary_harmonics": [5]},
+        options={"max_iterations": 5, "starts": 2, "max_evaluations": 20, "time_limit_s": 1.0},
+    )
+    result = optimize(OptimizeRequest.model_validate(doc), executor=_FirstBatchOnly())
+    assert result.status == "time_limit" and not result.success
+    assert "time limit reached" in result.message
+    assert result.work.designs == 3 and result.work.ipopt_runs == 0  # no search round
+    best = min((e for e in result.evaluations if e.feasible), key=lambda e: e.objective_n)
+    assert result.design == best.design and result.objective.full_simulation_n == best.objective_n

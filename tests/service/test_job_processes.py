@@ -143,3 +143,43 @@ def test_processes_whose_parent_died_end_themselves(tmp_path, victim):
     finally:
         pool.stop()
         engine.dispose()
+
+
+def test_a_sweep_past_its_time_limit_ends_timed_out_with_its_finished_points(server_factory):
+    """The job process returns its finished points at the deadline (the rest not_run), and
+    the pool still running points is ended with its group."""
+    sweep = {
+        "case": short_case(0.3),
+        "grid": {"rotary_speed_rpm": [40.0 + i for i in range(200)]},
+        "options": {"time_limit_s": 6.0},
+    }
+    server = server_factory()
+    status, _, job = server.call("POST", "/v1/sweeps", sweep)
+    assert status == 202, job
+    pgid = _job_group(_worker_of(server.process.pid))
+    members = [pgid, *_pool_workers(pgid)]
+    done = server.wait(job["id"], {"timed_out", "succeeded", "failed"}, timeout_s=30)
+    assert done["status"] == "timed_out", done["error"]
+    assert done["error"].startswith("time limit of 6 s reached")
+    points, work = done["result"]["points"], done["result"]["work"]
+    statuses = [p["status"] for p in points]
+    assert len(points) == 200 and work["not_run"] == statuses.count("not_run") > 0
+    assert statuses.count("ok") == 200 - work["not_run"] > 0, statuses
+    assert _gone_within(members, pgid, 5.0), group_members(pgid)
+    status, _, _ = server.call("DELETE", f"/v1/jobs/{job['id']}")
+    assert status == 409  # finished
+
+
+def test_a_job_that_does_not_return_by_its_deadline_is_stopped(server_factory):
+    """Past the time limit and its grace, the worker ends the job's process group; the job
+    is timed_out without a result (here the optimizer is still building its model)."""
+    from tests.service.conftest import optimize_request
+
+    server = server_factory(BHA_OPTIMIZE_TIME_LIMIT_S="1", BHA_DEADLINE_GRACE_S="0.5")
+    status, _, job = server.call("POST", "/v1/optimize", optimize_request())
+    assert status == 202, job
+    pgid = _job_group(_worker_of(server.process.pid), pool_size=0)
+    done = server.wait(job["id"], {"timed_out", "succeeded", "failed"}, timeout_s=30)
+    assert done["status"] == "timed_out" and done["result"] is None
+    assert "did not return its partial result within BHA_DEADLINE_GRACE_S" in done["error"]
+    assert _gone_within([pgid], pgid, 5.0), group_members(pgid)

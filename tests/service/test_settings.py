@@ -7,6 +7,7 @@ import re
 import subprocess
 import sys
 import threading
+import time
 
 import pytest
 
@@ -73,7 +74,8 @@ def test_analysis_and_job_processes_bound_their_model_caches(monkeypatch):
         assert not serving.is_alive() and build._BUILT.limits == limits
         limits = CacheLimits(models=4, integrators=5)
         receiver, sender = SPAWN.Pipe(duplex=False)
-        worker._execute("sweep", "{}", sender, 0, 0, limits)  # an invalid request: an error
+        deadline = time.monotonic() + 60.0
+        worker._execute("sweep", "{}", sender, 0, 0, limits, deadline)  # invalid: an error
         assert receiver.recv()[0] == "error" and build._BUILT.limits == limits
     finally:
         build.limit_caches(CacheLimits())

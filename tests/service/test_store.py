@@ -100,3 +100,22 @@ def test_a_store_of_an_earlier_version_gains_the_new_columns(tmp_path):
     engine = store.connect(f"sqlite:///{path}")
     assert store.get(engine, "j1").heartbeat_at is None
     assert store.requeue_running(engine, 3, silent_for_s=30.0)["requeued"] == 1  # never beat
+
+
+def test_a_job_past_its_time_limit_is_timed_out_by_its_own_attempt_only(tmp_path):
+    engine = _engine(tmp_path)
+    job = store.create(engine, {"n": 1}, "a")
+    assert not store.time_out(engine, job, "late")  # queued: not ours to time out
+    stale = store.claim_next(engine)
+    store.requeue_running(engine, max_attempts=3)
+    fresh = store.claim_next(engine)
+    assert not store.time_out(engine, stale, "late")
+    assert store.time_out(engine, fresh, "time limit of 1 s reached", {"partial": True})
+    done = store.get(engine, job.id)
+    assert (done.status, done.error, done.result) == (
+        "timed_out",
+        "time limit of 1 s reached",
+        {"partial": True},
+    )
+    assert done.status in store.FINISHED and store.find_succeeded(engine, "a") is None
+    assert store.cancel(engine, job.id).status == "timed_out"  # finished: unchanged

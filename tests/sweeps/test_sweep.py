@@ -174,3 +174,23 @@ def test_statistics_summarise_the_vibration_severity_too(serial):
     assert s["vibration_mean_n"] == pytest.approx(np.mean(vibration))
     assert s["vibration_p90_n"] == pytest.approx(np.percentile(vibration, 90))
     assert s["vibration_mean_n"] != s["mean_n"]  # the resting wall force is not vibration
+
+
+def test_points_past_the_deadline_are_not_run():
+    """A deadline already passed: no point runs, each says why, the result is whole."""
+    import time
+
+    request = _request(grid=GRID)
+    result = run_sweep(request, Serial(), deadline=time.monotonic())
+    assert [p.status for p in result.points] == ["not_run"] * 4
+    assert result.work.not_run == result.work.invalid_or_failed == 4
+    assert [p.inputs for p in result.points] == points(request)
+
+
+def test_a_pool_run_returns_at_its_deadline_without_waiting_for_running_tasks():
+    import time
+
+    pool = LocalPool(workers=2)
+    start = time.monotonic()
+    finished = list(pool.run(time.sleep, [(3.0,), (3.0,)], deadline=start + 0.5))
+    assert finished == [] and time.monotonic() - start < 2.0
