@@ -5,6 +5,7 @@ its built models cached between requests (model/build.py, within ``cache_limits`
 the event loop never waits on CasADi and ``size`` requests run side by side. IDAS has no
 wall-clock stop, so a request over the time limit ends its integration by ending that
 process; the slot is refilled by a fresh process and the caller gets TimeLimitExceeded.
+At most ``max_waiting`` requests wait for a process; one more gets PoolBusy at once.
 """
 
 from __future__ import annotations
@@ -25,6 +26,10 @@ from sweeps.orphans import exit_when_orphaned
 
 class TimeLimitExceeded(Exception):
     """The request ran longer than the limit (args[0], s) and was stopped."""
+
+
+class PoolBusy(Exception):
+    """Every analysis process is busy and the most requests (args[0]) wait already."""
 
 
 class AnalysisFailed(Exception):
@@ -62,12 +67,15 @@ class _Slot:
 
 @dataclass
 class AnalysisPool:
-    """``size`` analysis processes; ``run`` waits for a free one."""
+    """``size`` analysis processes; ``run`` waits for a free one, behind at most
+    ``max_waiting`` other requests."""
 
     size: int
     time_limit_s: float
     cache_limits: CacheLimits = field(default_factory=CacheLimits)
+    max_waiting: int = 16
     slots: asyncio.Queue = field(init=False)
+    waiting: int = field(init=False, default=0)  # requests waiting for a slot (count)
 
     def __post_init__(self) -> None:
         self.slots = asyncio.Queue()
@@ -76,8 +84,15 @@ class AnalysisPool:
 
     async def run(self, kind: str, case: Case) -> dict:
         """The result document of ``kind`` ('simulate', 'modes', or 'buckling': {} when
-        the case does not buckle) for a validated case; CaseError when the model refuses it."""
-        slot = await self.slots.get()
+        the case does not buckle) for a validated case; CaseError when the model refuses it,
+        PoolBusy when no process is free and ``max_waiting`` requests wait already."""
+        if self.slots.empty() and self.waiting >= self.max_waiting:
+            raise PoolBusy(self.waiting)
+        self.waiting += 1
+        try:
+            slot = await self.slots.get()
+        finally:
+            self.waiting -= 1
         try:
             return await asyncio.to_thread(self._call, slot, kind, case.model_dump_json())
         finally:

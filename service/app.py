@@ -23,10 +23,11 @@ from sqlalchemy import Engine
 
 from model.schema import Case, CaseError
 from optimizer.request import OptimizeRequest
-from reports import render_html, render_pdf
+from reports import ReportError
 from results.simulation import ModesResult, SimulationResult
 from service import documents, errors, store
-from service.analysis import AnalysisFailed, AnalysisPool, TimeLimitExceeded
+from service.analysis import AnalysisFailed, AnalysisPool, PoolBusy, TimeLimitExceeded
+from service.reports import ReportFailed, ReportPool
 from service.schemas import (
     Health,
     ImportedCase,
@@ -60,6 +61,17 @@ _BODY_ERRORS = {
 _ANALYSIS_ERRORS = {
     **_BODY_ERRORS,
     500: {"model": errors.ErrorBody, "description": "The model failed on this case (a bug)."},
+    503: {
+        "model": errors.ErrorBody,
+        "description": "Every analysis process is busy and BHA_MAX_WAITING_ANALYSES "
+        "requests wait already; try again after Retry-After.",
+        "headers": {
+            "Retry-After": {
+                "description": "Seconds to wait before trying again (BHA_BUSY_RETRY_AFTER_S).",
+                "schema": {"type": "integer"},
+            }
+        },
+    },
 }
 
 
@@ -75,9 +87,14 @@ def _analysis(request: Request) -> AnalysisPool:
     return request.app.state.analysis
 
 
+def _reports(request: Request) -> ReportPool:
+    return request.app.state.reports
+
+
 SettingsDep = Annotated[Settings, Depends(_settings)]
 EngineDep = Annotated[Engine, Depends(_engine)]
 AnalysisDep = Annotated[AnalysisPool, Depends(_analysis)]
+ReportsDep = Annotated[ReportPool, Depends(_reports)]
 BodyDep = Annotated[bytes, Depends(documents.read_body)]
 JobId = Annotated[str, Path(pattern="^[0-9a-f]{32}$", description="Job id (32 hex digits).")]
 
@@ -113,9 +130,20 @@ def healthz() -> Health:
 
 
 async def _analyse(pool: AnalysisPool, kind: str, case: Case, settings: Settings) -> dict:
-    """Run ``kind`` in the analysis pool; the time limit and model failures as API errors."""
+    """Run ``kind`` in the analysis pool; the time limit, a full queue and model failures
+    as API errors."""
     try:
         return await pool.run(kind, case)
+    except PoolBusy as exc:
+        raise errors.ApiError(
+            503,
+            ["queue"],
+            f"every analysis process is busy and {exc.args[0]} requests wait already "
+            f"(BHA_MAX_WAITING_ANALYSES = {settings.max_waiting_analyses}); try again in "
+            f"{settings.busy_retry_after_s} s",
+            "busy",
+            {"Retry-After": str(settings.busy_retry_after_s)},
+        ) from None
     except TimeLimitExceeded:
         raise errors.ApiError(
             422,
@@ -331,19 +359,22 @@ _REPORT_TYPES = {"html": "text/html; charset=utf-8", "pdf": "application/pdf"}
         },
         **_JOB_ERRORS,
         409: {"model": errors.ErrorBody, "description": "The job has no result (yet)."},
+        500: {"model": errors.ErrorBody, "description": "The report could not be drawn (a bug)."},
     },
     tags=["jobs"],
 )
 async def get_job_report(
     job_id: JobId,
     engine: EngineDep,
+    reports: ReportsDep,
     request: Request,
     format: Annotated[
         Literal["html", "pdf"] | None,
         Query(description="html or pdf; without it, the Accept header decides (html default)."),
     ] = None,
 ) -> Response:
-    """The design report of a finished simulation or optimization (figures and tables)."""
+    """The design report of a finished simulation, optimization or sweep (figures and
+    tables), rendered in a report process (BHA_REPORT_PROCESSES)."""
     job = _found(await asyncio.to_thread(store.get, engine, job_id), job_id)
     if job.result is None:
         raise errors.ApiError(
@@ -354,10 +385,10 @@ async def get_job_report(
         )
     if format is None:
         format = "pdf" if "application/pdf" in request.headers.get("accept", "") else "html"
-    if format == "pdf":
-        content = await asyncio.to_thread(render_pdf, job.result, job.kind)
-    else:
-        content = (await asyncio.to_thread(render_html, job.result, job.kind)).encode()
+    try:
+        content = await reports.render(job.result, job.kind, format)
+    except (ReportError, ReportFailed) as exc:
+        raise errors.ApiError(500, ["server"], str(exc), "report_failed") from None
     return Response(content, media_type=_REPORT_TYPES[format])
 
 
@@ -403,12 +434,17 @@ async def _lifespan(app: FastAPI) -> AsyncIterator[None]:
     pool.start()
     app.state.engine = engine
     app.state.analysis = AnalysisPool(
-        settings.analysis_processes, settings.simulate_time_limit_s, settings.cache_limits()
+        settings.analysis_processes,
+        settings.simulate_time_limit_s,
+        settings.cache_limits(),
+        settings.max_waiting_analyses,
     )
+    app.state.reports = ReportPool(settings.report_processes)
     try:
         yield
     finally:
         await asyncio.to_thread(app.state.analysis.stop)
+        await asyncio.to_thread(app.state.reports.stop)
         await asyncio.to_thread(pool.stop)
         engine.dispose()
 

@@ -263,7 +263,14 @@ def _serve(args) -> int:
             "only; set tokens, or pass --allow-anonymous\n"
         )
         return EXIT_INPUT
-    uvicorn.run("service.app:app", host=args.host, port=args.port)
+    uvicorn.run(
+        "service.app:app",
+        host=args.host,
+        port=args.port,
+        limit_concurrency=settings.max_connections,
+        timeout_keep_alive=settings.keep_alive_timeout_s,
+        h11_max_incomplete_event_size=settings.max_header_bytes,
+    )
     return 0
 
 
