@@ -77,6 +77,7 @@ from .stabilizer_position import StabilizerPosition
 from .static_state import StaticState
 from .support_force import SupportForce
 from .surrogate_minimum import SurrogateMinimum
+from .sweep_options import SweepOptions
 from .sweep_point import SweepPoint
 from .sweep_point_inputs import SweepPointInputs
 from .sweep_request import SweepRequest
@@ -170,6 +171,7 @@ __all__ = (
     "StaticState",
     "SupportForce",
     "SurrogateMinimum",
+    "SweepOptions",
     "SweepPoint",
     "SweepPointInputs",
     "SweepRequest",

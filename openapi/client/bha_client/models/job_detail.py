@@ -28,7 +28,7 @@ class JobDetail:
             new run); null when the job ran itself.
         cancel_requested (bool): A cancellation was asked for; a running job stops on the next poll.
         created_at (str): When the job was accepted, ISO 8601 UTC.
-        error (None | str): Why the job failed (text); null otherwise.
+        error (None | str): Why the job failed or timed out (text); null otherwise.
         finished_at (None | str): When the job finished, ISO 8601 UTC.
         id (str): Job id (32 hex digits).
         kind (JobDetailKind): optimize or sweep (queued jobs), or simulate (a POST /v1/simulate, kept with its result
@@ -37,9 +37,10 @@ class JobDetail:
         request_sha256 (str): SHA-256 of the canonical JSON of the validated request (hex).
         result (None | OptimizationResult | SimulationResult | SweepResult): The job's result once it finished with one,
             told apart by its kind: an optimization (optimize), a sweep (sweep) or a simulation (simulate); SI units as
-            named in their fields; null otherwise.
+            named in their fields; a timed_out job's is partial (status time_limit, or points not_run); null otherwise.
         started_at (None | str): When the current run started, ISO 8601 UTC.
-        status (JobDetailStatus): queued, running, succeeded, failed or cancelled (text).
+        status (JobDetailStatus): queued, running, succeeded, failed, cancelled or timed_out (past its time limit, with
+            the partial result it had) (text).
     """
 
     attempts: int

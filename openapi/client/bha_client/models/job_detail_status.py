@@ -1,6 +1,6 @@
 from typing import Literal
 
-JobDetailStatus = Literal["cancelled", "failed", "queued", "running", "succeeded"]
+JobDetailStatus = Literal["cancelled", "failed", "queued", "running", "succeeded", "timed_out"]
 
 JOB_DETAIL_STATUS_VALUES: set[JobDetailStatus] = {
     "cancelled",
@@ -8,6 +8,7 @@ JOB_DETAIL_STATUS_VALUES: set[JobDetailStatus] = {
     "queued",
     "running",
     "succeeded",
+    "timed_out",
 }
 
 

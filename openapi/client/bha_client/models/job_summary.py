@@ -25,7 +25,7 @@ class JobSummary:
             new run); null when the job ran itself.
         cancel_requested (bool): A cancellation was asked for; a running job stops on the next poll.
         created_at (str): When the job was accepted, ISO 8601 UTC.
-        error (None | str): Why the job failed (text); null otherwise.
+        error (None | str): Why the job failed or timed out (text); null otherwise.
         finished_at (None | str): When the job finished, ISO 8601 UTC.
         id (str): Job id (32 hex digits).
         kind (JobSummaryKind): optimize or sweep (queued jobs), or simulate (a POST /v1/simulate, kept with its result
@@ -33,7 +33,8 @@ class JobSummary:
         progress (Progress):
         request_sha256 (str): SHA-256 of the canonical JSON of the validated request (hex).
         started_at (None | str): When the current run started, ISO 8601 UTC.
-        status (JobSummaryStatus): queued, running, succeeded, failed or cancelled (text).
+        status (JobSummaryStatus): queued, running, succeeded, failed, cancelled or timed_out (past its time limit, with
+            the partial result it had) (text).
     """
 
     attempts: int

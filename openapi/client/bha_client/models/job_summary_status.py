@@ -1,6 +1,6 @@
 from typing import Literal
 
-JobSummaryStatus = Literal["cancelled", "failed", "queued", "running", "succeeded"]
+JobSummaryStatus = Literal["cancelled", "failed", "queued", "running", "succeeded", "timed_out"]
 
 JOB_SUMMARY_STATUS_VALUES: set[JobSummaryStatus] = {
     "cancelled",
@@ -8,6 +8,7 @@ JOB_SUMMARY_STATUS_VALUES: set[JobSummaryStatus] = {
     "queued",
     "running",
     "succeeded",
+    "timed_out",
 }
 
 

@@ -1,6 +1,6 @@
 from typing import Literal
 
-ListJobsStatusType0 = Literal["cancelled", "failed", "queued", "running", "succeeded"]
+ListJobsStatusType0 = Literal["cancelled", "failed", "queued", "running", "succeeded", "timed_out"]
 
 LIST_JOBS_STATUS_TYPE_0_VALUES: set[ListJobsStatusType0] = {
     "cancelled",
@@ -8,6 +8,7 @@ LIST_JOBS_STATUS_TYPE_0_VALUES: set[ListJobsStatusType0] = {
     "queued",
     "running",
     "succeeded",
+    "timed_out",
 }
 
 

@@ -1,12 +1,13 @@
 from typing import Literal
 
-OptimizationResultStatus = Literal["failed", "infeasible", "max_evaluations", "optimal"]
+OptimizationResultStatus = Literal["failed", "infeasible", "max_evaluations", "optimal", "time_limit"]
 
 OPTIMIZATION_RESULT_STATUS_VALUES: set[OptimizationResultStatus] = {
     "failed",
     "infeasible",
     "max_evaluations",
     "optimal",
+    "time_limit",
 }
 
 

@@ -26,7 +26,8 @@ class SweepPoint:
     Attributes:
         error (None | str): Why the point has no result (text); null when it has.
         inputs (SweepPointInputs): The swept and sampled inputs, each in its unit.
-        status (str): ok, invalid (the case was refused) or why the run failed.
+        status (str): ok, invalid (the case was refused), not_run (the sweep's time limit came first) or why the run
+            failed.
         success (bool): The point's case was valid and its integration finished.
         binding_margin (None | ResonanceMargin | Unset): The smallest margin.
         bit_force (BitForce | None | Unset): Static and dynamic bit force, N.

@@ -11,6 +11,7 @@ if TYPE_CHECKING:
     from ..models.case import Case
     from ..models.grid import Grid
     from ..models.samples import Samples
+    from ..models.sweep_options import SweepOptions
 
 
 T = TypeVar("T", bound="SweepRequest")
@@ -22,11 +23,13 @@ class SweepRequest:
     Attributes:
         case (Case): A drillstring case: wellbore, string from the bit upward, operation and settings.
         grid (Grid | None | Unset): Inputs swept on a grid (product).
+        options (SweepOptions | Unset):
         samples (None | Samples | Unset): Monte Carlo sample.
     """
 
     case: Case
     grid: Grid | None | Unset = UNSET
+    options: SweepOptions | Unset = UNSET
     samples: None | Samples | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
@@ -42,6 +45,10 @@ class SweepRequest:
             grid = self.grid.to_dict()
         else:
             grid = self.grid
+
+        options: dict[str, Any] | Unset = UNSET
+        if not isinstance(self.options, Unset):
+            options = self.options.to_dict()
 
         samples: dict[str, Any] | None | Unset
         if isinstance(self.samples, Unset):
@@ -60,6 +67,8 @@ class SweepRequest:
         )
         if grid is not UNSET:
             field_dict["grid"] = grid
+        if options is not UNSET:
+            field_dict["options"] = options
         if samples is not UNSET:
             field_dict["samples"] = samples
 
@@ -70,6 +79,7 @@ class SweepRequest:
         from ..models.case import Case  # noqa: PLC0415
         from ..models.grid import Grid  # noqa: PLC0415
         from ..models.samples import Samples  # noqa: PLC0415
+        from ..models.sweep_options import SweepOptions  # noqa: PLC0415
 
         d = dict(src_dict)
         case = Case.from_dict(d.pop("case"))
@@ -91,6 +101,13 @@ class SweepRequest:
 
         grid = _parse_grid(d.pop("grid", UNSET))
 
+        _options = d.pop("options", UNSET)
+        options: SweepOptions | Unset
+        if isinstance(_options, Unset):
+            options = UNSET
+        else:
+            options = SweepOptions.from_dict(_options)
+
         def _parse_samples(data: object) -> None | Samples | Unset:
             if data is None:
                 return data
@@ -111,6 +128,7 @@ class SweepRequest:
         sweep_request = cls(
             case=case,
             grid=grid,
+            options=options,
             samples=samples,
         )
 

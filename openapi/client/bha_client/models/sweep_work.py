@@ -6,6 +6,8 @@ from typing import Any, TypeVar
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..types import UNSET, Unset
+
 T = TypeVar("T", bound="SweepWork")
 
 
@@ -14,10 +16,11 @@ class SweepWork:
     """
     Attributes:
         executor (str): Where the points ran: serial, process pool or dask (text).
-        invalid_or_failed (int): Points without a result (count).
+        invalid_or_failed (int): Points without a result, not_run included (count).
         points (int): Points evaluated (count).
         wall_time_s (float): Wall time of the sweep, s.
         workers (int): Workers of the executor (count).
+        not_run (int | Unset): Points not run: the sweep's time limit came first (count). Default: 0.
     """
 
     executor: str
@@ -25,6 +28,7 @@ class SweepWork:
     points: int
     wall_time_s: float
     workers: int
+    not_run: int | Unset = 0
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -38,6 +42,8 @@ class SweepWork:
 
         workers = self.workers
 
+        not_run = self.not_run
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -49,6 +55,8 @@ class SweepWork:
                 "workers": workers,
             }
         )
+        if not_run is not UNSET:
+            field_dict["not_run"] = not_run
 
         return field_dict
 
@@ -65,12 +73,15 @@ class SweepWork:
 
         workers = d.pop("workers")
 
+        not_run = d.pop("not_run", UNSET)
+
         sweep_work = cls(
             executor=executor,
             invalid_or_failed=invalid_or_failed,
             points=points,
             wall_time_s=wall_time_s,
             workers=workers,
+            not_run=not_run,
         )
 
         sweep_work.additional_properties = d

@@ -66,6 +66,11 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
         return response_422
 
+    if response.status_code == 500:
+        response_500 = ErrorBody.from_dict(response.json())
+
+        return response_500
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -89,7 +94,8 @@ def sync_detailed(
 ) -> Response[ErrorBody | str]:
     """Get Job Report
 
-     The design report of a finished simulation or optimization (figures and tables).
+     The design report of a finished simulation, optimization or sweep (figures and
+    tables), rendered in a report process (BHA_REPORT_PROCESSES).
 
     Args:
         job_id (str): Job id (32 hex digits).
@@ -124,7 +130,8 @@ def sync(
 ) -> ErrorBody | str | None:
     """Get Job Report
 
-     The design report of a finished simulation or optimization (figures and tables).
+     The design report of a finished simulation, optimization or sweep (figures and
+    tables), rendered in a report process (BHA_REPORT_PROCESSES).
 
     Args:
         job_id (str): Job id (32 hex digits).
@@ -154,7 +161,8 @@ async def asyncio_detailed(
 ) -> Response[ErrorBody | str]:
     """Get Job Report
 
-     The design report of a finished simulation or optimization (figures and tables).
+     The design report of a finished simulation, optimization or sweep (figures and
+    tables), rendered in a report process (BHA_REPORT_PROCESSES).
 
     Args:
         job_id (str): Job id (32 hex digits).
@@ -187,7 +195,8 @@ async def asyncio(
 ) -> ErrorBody | str | None:
     """Get Job Report
 
-     The design report of a finished simulation or optimization (figures and tables).
+     The design report of a finished simulation, optimization or sweep (figures and
+    tables), rendered in a report process (BHA_REPORT_PROCESSES).
 
     Args:
         job_id (str): Job id (32 hex digits).
