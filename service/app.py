@@ -358,8 +358,11 @@ _REPORT_TYPES = {"html": "text/html; charset=utf-8", "pdf": "application/pdf"}
             },
         },
         **_JOB_ERRORS,
-        409: {"model": errors.ErrorBody, "description": "The job has no result (yet)."},
-        500: {"model": errors.ErrorBody, "description": "The report could not be drawn (a bug)."},
+        409: {
+            "model": errors.ErrorBody,
+            "description": "The job has no result (yet), or none a report can draw.",
+        },
+        500: {"model": errors.ErrorBody, "description": "The report process failed (a bug)."},
     },
     tags=["jobs"],
 )
@@ -387,7 +390,9 @@ async def get_job_report(
         format = "pdf" if "application/pdf" in request.headers.get("accept", "") else "html"
     try:
         content = await reports.render(job.result, job.kind, format)
-    except (ReportError, ReportFailed) as exc:
+    except ReportError as exc:  # e.g. an optimization that simulated no design
+        raise errors.ApiError(409, ["path", "job_id"], str(exc), "no_report") from None
+    except ReportFailed as exc:
         raise errors.ApiError(500, ["server"], str(exc), "report_failed") from None
     return Response(content, media_type=_REPORT_TYPES[format])
 

@@ -4,8 +4,9 @@ Each job runs in its own child (multiprocessing, spawn) leading its own process 
 a cancellation or a stop ends it and the simulation pool it started, and a crash of the
 optimizer never takes the worker down. The worker polls the child, the job's cancel flag,
 its stop event, its parent and its deadline every ``poll_interval_s``, and writes the
-job's latest progress or its heartbeat; a job whose heartbeat is older than ``heartbeat_timeout_s``
-(its worker died, in this or another service process) is re-queued by any worker. A store
+job's latest progress or its heartbeat; a job whose heartbeat is older than
+``heartbeat_timeout_s`` (its worker died, in this or another service process) is
+re-queued by any worker. A store
 write that fails is retried for ``store_retry_s``; then a heartbeat is skipped, and a
 job's outcome is kept in the spool directory until a worker loop can record it. The pool
 restarts a worker process that died, waiting longer after each death that follows a

@@ -149,9 +149,9 @@ def test_a_sweep_past_its_time_limit_ends_timed_out_with_its_finished_points(ser
     """The job process returns its finished points at the deadline (the rest not_run), and
     the pool still running points is ended with its group."""
     sweep = {
-        "case": short_case(0.3),
-        "grid": {"rotary_speed_rpm": [40.0 + i for i in range(200)]},
-        "options": {"time_limit_s": 6.0},
+        "case": short_case(0.2),
+        "grid": {"rotary_speed_rpm": [40.0 + 0.1 * i for i in range(1000)]},
+        "options": {"time_limit_s": 10.0},  # the pool's start and first points, not all
     }
     server = server_factory()
     status, _, job = server.call("POST", "/v1/sweeps", sweep)
@@ -160,11 +160,11 @@ def test_a_sweep_past_its_time_limit_ends_timed_out_with_its_finished_points(ser
     members = [pgid, *_pool_workers(pgid)]
     done = server.wait(job["id"], {"timed_out", "succeeded", "failed"}, timeout_s=30)
     assert done["status"] == "timed_out", done["error"]
-    assert done["error"].startswith("time limit of 6 s reached")
+    assert done["error"].startswith("time limit of 10 s reached")
     points, work = done["result"]["points"], done["result"]["work"]
     statuses = [p["status"] for p in points]
-    assert len(points) == 200 and work["not_run"] == statuses.count("not_run") > 0
-    assert statuses.count("ok") == 200 - work["not_run"] > 0, statuses
+    assert len(points) == 1000 and work["not_run"] == statuses.count("not_run") > 0
+    assert statuses.count("ok") == 1000 - work["not_run"] > 0, statuses
     assert _gone_within(members, pgid, 5.0), group_members(pgid)
     status, _, _ = server.call("DELETE", f"/v1/jobs/{job['id']}")
     assert status == 409  # finished
