@@ -22,11 +22,12 @@ from sqlalchemy import Engine
 
 from model.schema import Case, CaseError
 from optimizer.request import OptimizeRequest
-from reports import render_html, render_pdf
+from reports import ReportError
 from results.simulation import ModesResult, SimulationResult
 from results.units import UNITS_DESCRIPTION, FieldUnitsResult, Units, in_units
 from service import auth, documents, errors, store
-from service.analysis import AnalysisFailed, AnalysisPool, TimeLimitExceeded
+from service.analysis import AnalysisFailed, AnalysisPool, PoolBusy, TimeLimitExceeded
+from service.reports import ReportFailed, ReportPool
 from service.schemas import (
     Health,
     ImportedCase,
@@ -67,6 +68,17 @@ _JSON_BODY = [Depends(auth.media_types("application/json"))]
 _ANALYSIS_ERRORS = {
     **_BODY_ERRORS,
     500: {"model": errors.ErrorBody, "description": "The model failed on this case (a bug)."},
+    503: {
+        "model": errors.ErrorBody,
+        "description": "Every analysis process is busy and BHA_MAX_WAITING_ANALYSES "
+        "requests wait already; try again after Retry-After.",
+        "headers": {
+            "Retry-After": {
+                "description": "Seconds to wait before trying again (BHA_BUSY_RETRY_AFTER_S).",
+                "schema": {"type": "integer"},
+            }
+        },
+    },
 }
 
 
@@ -82,10 +94,15 @@ def _analysis(request: Request) -> AnalysisPool:
     return request.app.state.analysis
 
 
+def _reports(request: Request) -> ReportPool:
+    return request.app.state.reports
+
+
 SettingsDep = Annotated[Settings, Depends(_settings)]
 EngineDep = Annotated[Engine, Depends(_engine)]
 AnalysisDep = Annotated[AnalysisPool, Depends(_analysis)]
 ClientDep = Annotated[auth.Client, Depends(auth.authenticate)]
+ReportsDep = Annotated[ReportPool, Depends(_reports)]
 BodyDep = Annotated[bytes, Depends(documents.read_body)]
 JobId = Annotated[str, Path(pattern="^[0-9a-f]{32}$", description="Job id (32 hex digits).")]
 
@@ -106,9 +123,20 @@ def healthz() -> Health:
 
 
 async def _analyse(pool: AnalysisPool, kind: str, case: Case, settings: Settings) -> dict:
-    """Run ``kind`` in the analysis pool; the time limit and model failures as API errors."""
+    """Run ``kind`` in the analysis pool; the time limit, a full queue and model failures
+    as API errors."""
     try:
         return await pool.run(kind, case)
+    except PoolBusy as exc:
+        raise errors.ApiError(
+            503,
+            ["queue"],
+            f"every analysis process is busy and {exc.args[0]} requests wait already "
+            f"(BHA_MAX_WAITING_ANALYSES = {settings.max_waiting_analyses}); try again in "
+            f"{settings.busy_retry_after_s} s",
+            "busy",
+            {"Retry-After": str(settings.busy_retry_after_s)},
+        ) from None
     except TimeLimitExceeded:
         raise errors.ApiError(
             422,
@@ -370,7 +398,11 @@ _REPORT_TYPES = {"html": "text/html; charset=utf-8", "pdf": "application/pdf"}
             },
         },
         **_JOB_ERRORS,
-        409: {"model": errors.ErrorBody, "description": "The job has no result (yet)."},
+        409: {
+            "model": errors.ErrorBody,
+            "description": "The job has no result (yet), or none a report can draw.",
+        },
+        500: {"model": errors.ErrorBody, "description": "The report process failed (a bug)."},
     },
     tags=["jobs"],
 )
@@ -378,6 +410,7 @@ async def get_job_report(
     job_id: JobId,
     engine: EngineDep,
     client: ClientDep,
+    reports: ReportsDep,
     request: Request,
     format: Annotated[
         Literal["html", "pdf"] | None,
@@ -391,7 +424,8 @@ async def get_job_report(
         ),
     ] = None,
 ) -> Response:
-    """The design report of a finished simulation or optimization (figures and tables)."""
+    """The design report of a finished simulation, optimization or sweep (figures and
+    tables), rendered in a report process (BHA_REPORT_PROCESSES)."""
     job = _found(await asyncio.to_thread(store.get, engine, job_id, client.sees), job_id)
     if job.result is None:
         raise errors.ApiError(
@@ -403,10 +437,12 @@ async def get_job_report(
     if format is None:
         format = "pdf" if "application/pdf" in request.headers.get("accept", "") else "html"
     units = units or job.request.get("units") or "si"
-    if format == "pdf":
-        content = await asyncio.to_thread(render_pdf, job.result, job.kind, units)
-    else:
-        content = (await asyncio.to_thread(render_html, job.result, job.kind, units)).encode()
+    try:
+        content = await reports.render(job.result, job.kind, format, units)
+    except ReportError as exc:  # e.g. an optimization that simulated no design
+        raise errors.ApiError(409, ["path", "job_id"], str(exc), "no_report") from None
+    except ReportFailed as exc:
+        raise errors.ApiError(500, ["server"], str(exc), "report_failed") from None
     return Response(content, media_type=_REPORT_TYPES[format])
 
 
@@ -455,12 +491,17 @@ async def _lifespan(app: FastAPI) -> AsyncIterator[None]:
     pool.start()
     app.state.engine = engine
     app.state.analysis = AnalysisPool(
-        settings.analysis_processes, settings.simulate_time_limit_s, settings.cache_limits()
+        settings.analysis_processes,
+        settings.simulate_time_limit_s,
+        settings.cache_limits(),
+        settings.max_waiting_analyses,
     )
+    app.state.reports = ReportPool(settings.report_processes)
     try:
         yield
     finally:
         await asyncio.to_thread(app.state.analysis.stop)
+        await asyncio.to_thread(app.state.reports.stop)
         await asyncio.to_thread(pool.stop)
         engine.dispose()
 

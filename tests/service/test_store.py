@@ -138,3 +138,22 @@ def test_a_store_before_owners_gains_the_owner_column_its_jobs_anonymous(tmp_pat
     assert "ix_jobs_owner" in indexes
     engine.dispose()
     assert store.get(store.connect(f"sqlite:///{path}"), "j1").owner == store.ANONYMOUS  # again
+
+
+def test_a_job_past_its_time_limit_is_timed_out_by_its_own_attempt_only(tmp_path):
+    engine = _engine(tmp_path)
+    job = store.create(engine, {"n": 1}, "a")
+    assert not store.time_out(engine, job, "late")  # queued: not ours to time out
+    stale = store.claim_next(engine)
+    store.requeue_running(engine, max_attempts=3)
+    fresh = store.claim_next(engine)
+    assert not store.time_out(engine, stale, "late")
+    assert store.time_out(engine, fresh, "time limit of 1 s reached", {"partial": True})
+    done = store.get(engine, job.id)
+    assert (done.status, done.error, done.result) == (
+        "timed_out",
+        "time limit of 1 s reached",
+        {"partial": True},
+    )
+    assert done.status in store.FINISHED and store.find_succeeded(engine, "a") is None
+    assert store.cancel(engine, job.id).status == "timed_out"  # finished: unchanged
