@@ -155,5 +155,6 @@ def test_a_job_past_its_time_limit_is_timed_out_by_its_own_attempt_only(tmp_path
         "time limit of 1 s reached",
         {"partial": True},
     )
-    assert done.status in store.FINISHED and store.find_succeeded(engine, "a") is None
+    assert done.status in store.FINISHED
+    assert store.find_succeeded(engine, "a", "optimize", store.ANONYMOUS) is None
     assert store.cancel(engine, job.id).status == "timed_out"  # finished: unchanged
