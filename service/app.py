@@ -19,6 +19,7 @@ from fastapi.middleware.cors import CORSMiddleware
 from fastapi.openapi.utils import get_openapi
 from pydantic.json_schema import models_json_schema
 from sqlalchemy import Engine
+from sqlalchemy.exc import SQLAlchemyError
 
 from model.schema import Case, CaseError
 from optimizer.request import OptimizeRequest
@@ -35,11 +36,13 @@ from service.schemas import (
     JobKind,
     JobPage,
     JobStatus,
+    JobSummary,
     TubularImport,
     detail,
     summary,
 )
 from service.settings import Settings, get_settings
+from service.version import code_version
 from service.witsml import WitsmlError, import_tubular
 from service.worker import WorkerPool
 from sweeps.points import points
@@ -80,6 +83,19 @@ _ANALYSIS_ERRORS = {
         },
     },
 }
+_QUEUE_ERRORS = {
+    429: {
+        "model": errors.ErrorBody,
+        "description": "This client has BHA_MAX_QUEUED_JOBS_PER_OWNER jobs queued already "
+        "(a cached request too); try again after Retry-After.",
+        "headers": {
+            "Retry-After": {
+                "description": "Seconds to wait before trying again (BHA_QUEUE_RETRY_AFTER_S).",
+                "schema": {"type": "integer"},
+            }
+        },
+    }
+}
 
 
 def _settings(request: Request) -> Settings:
@@ -116,10 +132,24 @@ health = APIRouter()
 v1 = APIRouter(prefix="/v1", dependencies=[Depends(auth.authenticate)])
 
 
-@health.get("/healthz", operation_id="healthz", response_model=Health, tags=["service"])
-def healthz() -> Health:
-    """The service answers (no authentication)."""
-    return Health(status="ok")
+@health.get(
+    "/healthz",
+    operation_id="healthz",
+    response_model=Health,
+    responses={
+        503: {"model": errors.ErrorBody, "description": "The job database does not answer."}
+    },
+    tags=["service"],
+)
+def healthz(engine: EngineDep) -> Health:
+    """The service and its job database answer, and the database's size (no
+    authentication)."""
+    try:
+        size = store.size_bytes(engine)
+    except SQLAlchemyError as exc:
+        msg = f"the job database does not answer: {type(exc).__name__}"
+        raise errors.ApiError(503, ["database"], msg, "database_unavailable") from None
+    return Health(status="ok", database_bytes=size)
 
 
 async def _analyse(pool: AnalysisPool, kind: str, case: Case, settings: Settings) -> dict:
@@ -178,7 +208,7 @@ async def simulate(
     document = case.model_dump(mode="json")
     digest = documents.request_sha256(document)
     job_id = await asyncio.to_thread(
-        store.record, engine, "simulate", document, digest, result, client.name
+        store.record, engine, "simulate", document, digest, result, client.name, code_version()
     )
     response.headers["Content-Location"] = f"/v1/jobs/{job_id}"
     response.headers["Link"] = f'</v1/jobs/{job_id}/report>; rel="report"'
@@ -242,7 +272,7 @@ async def import_case(raw: BodyDep, request: Request) -> ImportedCase:
     operation_id="optimize",
     status_code=202,
     response_model=JobDetail,
-    responses=_ANALYSIS_ERRORS,
+    responses={**_ANALYSIS_ERRORS, **_QUEUE_ERRORS},
     openapi_extra=_body_schema("OptimizeRequest"),
     dependencies=_JSON_BODY,
     tags=["jobs"],
@@ -257,8 +287,8 @@ async def submit_optimize(
 ) -> JobDetail:
     """Queue an optimization; 202 with the job and its Location (/v1/jobs/{id}).
 
-    A request identical to one of this client's already succeeded is answered from it at
-    once (status succeeded, ``cached_from`` its job id).
+    A request identical to one of this client's already succeeded under the same code
+    version is answered from it at once (status succeeded, ``cached_from`` its job id).
     """
     optimize_request = documents.read_optimize_request(raw, settings)
     try:  # refused here, not as a failed job: the baseline must be simulable
@@ -289,10 +319,11 @@ def _queue(
     steps: int,
 ) -> JobDetail:
     """A queued job of ``kind`` and ``client`` (or one answered from an identical
-    succeeded request of the same client)."""
+    succeeded request of the same client and code version)."""
     document = documents.canonical_json(request)
     digest = documents.request_sha256(document)
-    cached = store.find_succeeded(engine, digest, kind, client.name)
+    version = code_version()
+    cached = store.find_succeeded(engine, digest, kind, client.name, version)
     try:
         job = store.create(
             engine,
@@ -301,19 +332,35 @@ def _queue(
             kind=kind,
             starts_total=steps,
             max_queued=settings.max_queued_jobs,
+            max_queued_per_owner=settings.max_queued_jobs_per_owner,
             cached=cached,
             owner=client.name,
+            version=version,
         )
     except store.QueueFull as exc:
-        raise errors.ApiError(
-            422,
-            ["queue"],
-            f"the job queue is full ({exc.args[0]} jobs queued, BHA_MAX_QUEUED_JOBS = "
-            f"{settings.max_queued_jobs}); try again when some have run",
-            "queue_full",
-        ) from None
+        raise _queue_full(exc, settings) from None
     response.headers["Location"] = f"/v1/jobs/{job.id}"
     return detail(job)
+
+
+def _queue_full(exc: store.QueueFull, settings: Settings) -> errors.ApiError:
+    """The error of a full queue: 429 with Retry-After for the client's own, 422 for all."""
+    if exc.per_owner:
+        return errors.ApiError(
+            429,
+            ["queue"],
+            f"this client has {exc.queued} jobs queued (BHA_MAX_QUEUED_JOBS_PER_OWNER = "
+            f"{exc.limit}); try again in {settings.queue_retry_after_s} s, when some have run",
+            "owner_queue_full",
+            {"Retry-After": str(settings.queue_retry_after_s)},
+        )
+    return errors.ApiError(
+        422,
+        ["queue"],
+        f"the job queue is full ({exc.queued} jobs queued, BHA_MAX_QUEUED_JOBS = "
+        f"{exc.limit}); try again when some have run",
+        "queue_full",
+    )
 
 
 @v1.post(
@@ -321,7 +368,7 @@ def _queue(
     operation_id="sweep",
     status_code=202,
     response_model=JobDetail,
-    responses=_BODY_ERRORS,
+    responses={**_BODY_ERRORS, **_QUEUE_ERRORS},
     openapi_extra=_body_schema("SweepRequest"),
     dependencies=_JSON_BODY,
     tags=["jobs"],
@@ -449,27 +496,31 @@ async def get_job_report(
 @v1.delete(
     "/jobs/{job_id}",
     operation_id="cancel_job",
-    response_model=JobDetail,
+    response_model=JobSummary,
     responses={
-        202: {"model": JobDetail, "description": "Running: it stops within a poll."},
+        200: {
+            "model": JobSummary,
+            "description": "Queued: cancelled. Finished: deleted (its summary as it was).",
+        },
+        202: {"model": JobSummary, "description": "Running: it stops within a poll."},
         **_JOB_ERRORS,
-        409: {"model": errors.ErrorBody, "description": "The job already finished."},
+        409: {
+            "model": errors.ErrorBody,
+            "description": "The job finished while it was being cancelled; DELETE again "
+            "deletes it.",
+        },
     },
     tags=["jobs"],
 )
 def cancel_job(
     job_id: JobId, engine: EngineDep, client: ClientDep, response: Response
-) -> JobDetail:
-    """Cancel a job of the client: a queued one at once (200), a running one within a
-    poll (202)."""
-    before = _found(store.get(engine, job_id, client.sees), job_id)
+) -> dict[str, Any]:
+    """Cancel a queued job of the client at once (200) or a running one within a poll
+    (202); delete a finished one (200, with its summary). A deleted job's result stays
+    with the jobs answered from it (cached_from)."""
+    before = _found(store.get_summary(engine, job_id, client.sees), job_id)
     if before.status in store.FINISHED:
-        raise errors.ApiError(
-            409,
-            ["path", "job_id"],
-            f"job {job_id} already {before.status}; a finished job cannot be cancelled",
-            "job_finished",
-        )
+        return summary(_found(store.delete(engine, job_id, client.sees), job_id))
     job = _found(store.cancel(engine, job_id, client.sees), job_id)
     if job.status == "running":
         response.status_code = 202
@@ -477,10 +528,10 @@ def cancel_job(
         raise errors.ApiError(
             409,
             ["path", "job_id"],
-            f"job {job_id} already {job.status}; a finished job cannot be cancelled",
+            f"job {job_id} {job.status} while it was being cancelled; DELETE again deletes it",
             "job_finished",
         )
-    return detail(job)
+    return summary(job)
 
 
 @asynccontextmanager

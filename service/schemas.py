@@ -53,7 +53,13 @@ class TubularImport(_Response):
 
 
 class Health(_Response):
-    status: Literal["ok"] = Field(description="'ok' when the service answers (text).")
+    status: Literal["ok"] = Field(
+        description="'ok' when the service and its job database answer (text)."
+    )
+    database_bytes: int | None = Field(
+        description="Size of the job database, bytes (SQLite: its main file's pages, without "
+        "the WAL; PostgreSQL: pg_database_size; null for another database)."
+    )
 
 
 class Progress(_Response):

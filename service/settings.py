@@ -53,6 +53,27 @@ class Settings(BaseSettings):
     max_modes: int = Field(48, gt=0, description="axial_modes + lateral_modes limit (count)")
     max_body_bytes: int = Field(2 * 1024 * 1024, gt=0, description="request body limit, bytes")
     max_queued_jobs: int = Field(100, ge=0, description="queued jobs limit (count)")
+    max_queued_jobs_per_owner: int = Field(
+        20,
+        ge=0,
+        description="queued jobs limit of one client (count); one more, or a cached request "
+        "then, is answered 429 with Retry-After",
+    )
+    queue_retry_after_s: int = Field(
+        30, ge=1, description="Retry-After of a 429 when a client's queue is full, s"
+    )
+    job_retention_days: float = Field(
+        30.0, gt=0, description="a finished optimize or sweep job is deleted this long after, days"
+    )
+    simulation_retention_days: float = Field(
+        1.0, gt=0, description="a kept simulate job is deleted this long after, days"
+    )
+    purge_interval_s: float = Field(
+        60.0, gt=0, description="each worker deletes expired jobs this often, s"
+    )
+    purge_batch: int = Field(
+        100, gt=0, description="expired jobs one worker deletes at most per purge (count)"
+    )
     max_sweep_points: int = Field(
         10_000, gt=0, description="simulations of one sweep or optimization limit (count)"
     )

@@ -5,6 +5,9 @@ cancelled too).
 Every transition is one UPDATE guarded by the status it leaves, so API and worker
 processes sharing the database never both move a job. Every job has an owner (the client
 that submitted it); reads take an ``owner`` (None: any owner's job, as for an admin).
+Owners take turns in the queue (claim_next). A job answered from the cache holds no copy
+of the result: ``result_of`` names the job that holds it, and a deleted job hands its
+result on to the jobs that refer to it (delete, purge). Listings read summaries only.
 """
 
 from __future__ import annotations
@@ -19,6 +22,7 @@ from typing import Any
 from sqlalchemy import (
     Boolean,
     Column,
+    Connection,
     Engine,
     Integer,
     MetaData,
@@ -63,23 +67,31 @@ jobs = Table(
     Column("heartbeat_at", String(32)),  # last sign of life of the worker running it
     Column("progress_detail", Text),  # JSON: what the running job last said of itself
     Column("owner", String(64), nullable=False, server_default=ANONYMOUS, index=True),
+    Column("result_of", String(32), index=True),  # id of the job holding this one's result
+    Column("version", String(64)),  # code version that answered the request (service/version.py)
 )
+QUEUED_KINDS = ("optimize", "sweep")  # the kinds that wait in the queue (simulate runs at once)
+SUMMARY = [c for c in jobs.columns if c.name not in ("seq", "request", "result")]
 
 
 class QueueFull(Exception):
-    """The number of queued jobs reached the limit."""
+    """The queued jobs reached a limit: ``queued`` of ``limit``, of one owner (``per_owner``)
+    or of everyone."""
+
+    def __init__(self, queued: int, limit: int, per_owner: bool) -> None:
+        super().__init__(queued, limit, per_owner)
+        self.queued, self.limit, self.per_owner = queued, limit, per_owner
 
 
 @dataclass(frozen=True)
 class Job:
-    """One row of the job table, with the JSON columns decoded."""
+    """One row of the job table, with the JSON columns decoded; a summary leaves out the
+    request and the result."""
 
     id: str
     kind: str
     status: str
-    request: dict
     request_sha256: str
-    result: dict | None
     error: str | None
     cached_from: str | None
     attempts: int
@@ -92,6 +104,10 @@ class Job:
     heartbeat_at: str | None
     owner: str
     progress_detail: dict | None = None
+    result_of: str | None = None
+    version: str | None = None
+    request: dict | None = None  # None in a summary (list_jobs, find_succeeded)
+    result: dict | None = None
 
 
 def now(offset_s: float = 0.0) -> str:
@@ -139,8 +155,8 @@ def _sqlite_pragmas(dbapi_connection: Any, _record: Any) -> None:
 def _job(row: Any) -> Job:
     data = dict(row._mapping)
     data.pop("seq", None)
-    data["request"] = json.loads(data["request"])
-    data["result"] = None if data["result"] is None else json.loads(data["result"])
+    for name in ("request", "result"):
+        data[name] = None if data.get(name) is None else json.loads(data[name])
     detail = data.get("progress_detail")
     data["progress_detail"] = None if detail is None else json.loads(detail)
     data["cancel_requested"] = bool(data["cancel_requested"])
@@ -155,13 +171,16 @@ def create(
     kind: str = "optimize",
     starts_total: int = 1,
     max_queued: int | None = None,
+    max_queued_per_owner: int | None = None,
     cached: Job | None = None,
     owner: str = ANONYMOUS,
+    version: str | None = None,
 ) -> Job:
     """Insert a queued job of ``owner``, or with ``cached`` (a job of the same owner) a job
-    already succeeded with its result.
+    already succeeded that refers to its result (no copy).
 
-    Raises QueueFull when ``max_queued`` jobs are queued already (not for a cached job).
+    Raises QueueFull when ``max_queued`` jobs are queued already, or ``max_queued_per_owner``
+    of ``owner``'s, for a cached job too (it is refused as a queued one would be).
     """
     stamp = now()
     values: dict[str, Any] = {
@@ -176,26 +195,31 @@ def create(
         "starts_done": 0,
         "created_at": stamp,
         "owner": owner,
+        "version": version,
     }
     if cached is not None:
         values.update(
             status="succeeded",
-            result=json.dumps(cached.result, allow_nan=False),
+            result_of=cached.result_of or cached.id,
             cached_from=cached.cached_from or cached.id,
             starts_done=starts_total,
             started_at=stamp,
             finished_at=stamp,
         )
     with engine.begin() as conn:
-        if cached is None and max_queued is not None:
-            queued = conn.execute(
-                select(func.count()).select_from(jobs).where(jobs.c.status == "queued")
-            ).scalar_one()
-            if queued >= max_queued:
-                raise QueueFull(queued)
+        _check_queue(conn, owner, max_queued, max_queued_per_owner)
         conn.execute(jobs.insert().values(**values))
-        row = conn.execute(select(jobs).where(jobs.c.id == values["id"])).one()
-    return _job(row)
+    return get(engine, values["id"])
+
+
+def _check_queue(conn: Any, owner: str, limit: int | None, per_owner: int | None) -> None:
+    queued = jobs.c.status == "queued"
+    scopes = (((queued,), limit, False), ((queued, jobs.c.owner == owner), per_owner, True))
+    for where, bound, mine in scopes:
+        if bound is not None:
+            count = conn.execute(select(func.count()).select_from(jobs).where(*where)).scalar_one()
+            if count >= bound:
+                raise QueueFull(count, bound, mine)
 
 
 def record(
@@ -205,6 +229,7 @@ def record(
     request_sha256: str,
     result: dict,
     owner: str = ANONYMOUS,
+    version: str | None = None,
 ) -> str:
     """Insert a job of ``owner`` that ran in the request itself (a simulation), succeeded
     with ``result``; returns its id."""
@@ -224,6 +249,7 @@ def record(
         "started_at": stamp,
         "finished_at": stamp,
         "owner": owner,
+        "version": version,
     }
     with engine.begin() as conn:
         conn.execute(jobs.insert().values(**values))
@@ -234,10 +260,27 @@ def _owned(job_id: str, owner: str | None) -> list:
     return [jobs.c.id == job_id] + ([] if owner is None else [jobs.c.owner == owner])
 
 
+def _with_result() -> Any:
+    # A job's own columns, its result read from the job it refers to when it holds none.
+    source = jobs.alias("source")
+    own = [c for c in jobs.columns if c.name != "result"]
+    result = func.coalesce(jobs.c.result, source.c.result).label("result")
+    joined = jobs.outerjoin(source, source.c.id == jobs.c.result_of)
+    return select(*own, result).select_from(joined)
+
+
 def get(engine: Engine, job_id: str, owner: str | None = None) -> Job | None:
-    """The job ``job_id`` if it is ``owner``'s (None: anyone's)."""
+    """The job ``job_id`` if it is ``owner``'s (None: anyone's), with its result (its
+    source's, for a cached job)."""
     with engine.connect() as conn:
-        row = conn.execute(select(jobs).where(*_owned(job_id, owner))).first()
+        row = conn.execute(_with_result().where(*_owned(job_id, owner))).first()
+    return None if row is None else _job(row)
+
+
+def get_summary(engine: Engine, job_id: str, owner: str | None = None) -> Job | None:
+    """The job ``job_id`` of ``owner`` (None: anyone's) without its request and result."""
+    with engine.connect() as conn:
+        row = conn.execute(select(*SUMMARY).where(*_owned(job_id, owner))).first()
     return None if row is None else _job(row)
 
 
@@ -249,30 +292,34 @@ def list_jobs(
     kind: str | None = None,
     owner: str | None = None,
 ) -> tuple[list[Job], int]:
-    """Jobs of ``owner`` (None: everyone's) newest first, one page of ``limit`` from
-    ``offset``, and the total count."""
+    """Summaries (no request, no result) of the jobs of ``owner`` (None: everyone's) newest
+    first, one page of ``limit`` from ``offset``, and the total count."""
     where = [] if status is None else [jobs.c.status == status]
     where += [] if kind is None else [jobs.c.kind == kind]
     where += [] if owner is None else [jobs.c.owner == owner]
     with engine.connect() as conn:
         total = conn.execute(select(func.count()).select_from(jobs).where(*where)).scalar_one()
         rows = conn.execute(
-            select(jobs).where(*where).order_by(jobs.c.seq.desc()).limit(limit).offset(offset)
+            select(*SUMMARY).where(*where).order_by(jobs.c.seq.desc()).limit(limit).offset(offset)
         ).all()
     return [_job(row) for row in rows], total
 
 
-def find_succeeded(engine: Engine, request_sha256: str, kind: str, owner: str) -> Job | None:
-    """The oldest succeeded job of ``owner`` of this kind and request hash (its result is
-    the owner's cache: one client is never answered with another's job)."""
+def find_succeeded(
+    engine: Engine, request_sha256: str, kind: str, owner: str, version: str | None = None
+) -> Job | None:
+    """A summary of the oldest succeeded job of ``owner`` of this kind, request hash and
+    code ``version`` (its result is the owner's cache: one client is never answered with
+    another's job, nor with a result of other code)."""
     with engine.connect() as conn:
         row = conn.execute(
-            select(jobs)
+            select(*SUMMARY)
             .where(
                 jobs.c.request_sha256 == request_sha256,
                 jobs.c.status == "succeeded",
                 jobs.c.kind == kind,
                 jobs.c.owner == owner,
+                jobs.c.version == version if version is not None else jobs.c.version.is_(None),
             )
             .order_by(jobs.c.seq)
             .limit(1)
@@ -281,11 +328,35 @@ def find_succeeded(engine: Engine, request_sha256: str, kind: str, owner: str) -
 
 
 def claim_next(engine: Engine) -> Job | None:
-    """Move the oldest queued job to running (one atomic UPDATE); None when none is queued."""
-    oldest = select(func.min(jobs.c.seq)).where(jobs.c.status == "queued").scalar_subquery()
+    """Move the next queued job to running (one atomic UPDATE); None when none is queued.
+
+    Fair across owners: the next job is the oldest queued one of the owner whose last
+    start of a queued kind is the oldest (an owner never started first), so owners take
+    turns, and one owner's 100 queued jobs hold another's first for one run at most."""
+    queued, started, waiting = jobs.alias("queued"), jobs.alias("started"), jobs.alias("waiting")
+    owners = select(waiting.c.owner).where(waiting.c.status == "queued")
+    last_start = (
+        select(started.c.owner, func.max(started.c.started_at).label("at"))
+        .where(
+            started.c.owner.in_(owners),
+            started.c.kind.in_(QUEUED_KINDS),
+            started.c.result_of.is_(None),
+        )
+        .group_by(started.c.owner)
+        .subquery("last_start")
+    )
+    turn = func.coalesce(last_start.c.at, "")
+    following = (
+        select(queued.c.seq)
+        .select_from(queued.outerjoin(last_start, last_start.c.owner == queued.c.owner))
+        .where(queued.c.status == "queued")
+        .order_by(turn, queued.c.seq)
+        .limit(1)
+        .scalar_subquery()
+    )
     statement = (
         jobs.update()
-        .where(jobs.c.seq == oldest, jobs.c.status == "queued")
+        .where(jobs.c.seq == following, jobs.c.status == "queued")
         .values(
             status="running", attempts=jobs.c.attempts + 1, started_at=now(), heartbeat_at=now()
         )
@@ -346,12 +417,13 @@ def conclude(
 
 
 def finish_cached(engine: Engine, job: Job, source: Job) -> bool:
-    """Mark the claimed ``job`` succeeded with the result of ``source`` (same request hash)."""
+    """Mark the claimed ``job`` succeeded with a reference to the result of ``source`` (a
+    summary of a job of the same request hash)."""
     return _update(
         engine,
         _running(job),
         status="succeeded",
-        result=json.dumps(source.result, allow_nan=False),
+        result_of=source.result_of or source.id,
         cached_from=source.cached_from or source.id,
         starts_done=jobs.c.starts_total,
         finished_at=now(),
@@ -416,7 +488,8 @@ def cancel(engine: Engine, job_id: str, owner: str | None = None) -> Job | None:
     """Cancel a job of ``owner`` (None: anyone's): a queued one at once, a running one on
     the worker's next poll.
 
-    Returns the job after the request (None if unknown); a finished job is unchanged.
+    Returns the job's summary after the request (None if unknown); a finished job is
+    unchanged.
     """
     stamp = now()
     job = _owned(job_id, owner)
@@ -429,7 +502,7 @@ def cancel(engine: Engine, job_id: str, owner: str | None = None) -> Job | None:
         conn.execute(
             jobs.update().where(*job, jobs.c.status == "running").values(cancel_requested=True)
         )
-    return get(engine, job_id, owner)
+    return get_summary(engine, job_id, owner)
 
 
 def requeue_running(engine: Engine, max_attempts: int, silent_for_s: float = 0.0) -> dict[str, int]:
@@ -461,3 +534,65 @@ def requeue_running(engine: Engine, max_attempts: int, silent_for_s: float = 0.0
             jobs.update().where(*running).values(status="queued", started_at=None)
         ).rowcount
     return {"requeued": requeued, "failed": failed, "cancelled": cancelled}
+
+
+def delete(engine: Engine, job_id: str, owner: str | None = None) -> Job | None:
+    """Delete the finished job ``job_id`` of ``owner`` (None: anyone's); its summary, or
+    None if there is no such finished job.
+
+    A job whose result others refer to (cached jobs) hands it on first: the oldest of them
+    takes the result over and the others refer to that one, so no reference is left
+    dangling (their cached_from still names the deleted job)."""
+    with engine.begin() as conn:
+        where = (*_owned(job_id, owner), jobs.c.status.in_(FINISHED))
+        row = conn.execute(select(*SUMMARY).where(*where)).first()
+        if row is None:
+            return None
+        _hand_on_result(conn, job_id)
+        conn.execute(jobs.delete().where(*where))
+    return _job(row)
+
+
+def _hand_on_result(conn: Connection, job_id: str) -> None:
+    heir = conn.execute(
+        select(jobs.c.id).where(jobs.c.result_of == job_id).order_by(jobs.c.seq).limit(1)
+    ).scalar_one_or_none()
+    if heir is None:
+        return
+    source = jobs.alias("source")
+    result = select(source.c.result).where(source.c.id == job_id).scalar_subquery()
+    conn.execute(jobs.update().where(jobs.c.id == heir).values(result=result, result_of=None))
+    conn.execute(jobs.update().where(jobs.c.result_of == job_id).values(result_of=heir))
+
+
+def purge(engine: Engine, jobs_before: str, simulations_before: str, limit: int) -> int:
+    """Delete up to ``limit`` finished jobs: optimize and sweep jobs finished before
+    ``jobs_before``, simulate jobs before ``simulations_before`` (ISO stamps, see now());
+    returns how many. Results referred to are handed on as in delete()."""
+    expired = or_(
+        (jobs.c.kind != "simulate") & (jobs.c.finished_at < jobs_before),
+        (jobs.c.kind == "simulate") & (jobs.c.finished_at < simulations_before),
+    )
+    with engine.connect() as conn:
+        ids = conn.execute(
+            select(jobs.c.id)
+            .where(jobs.c.status.in_(FINISHED), expired)
+            .order_by(jobs.c.seq)
+            .limit(limit)
+        ).scalars()
+        ids = list(ids)
+    return sum(delete(engine, job_id) is not None for job_id in ids)
+
+
+def size_bytes(engine: Engine) -> int | None:
+    """The database's size, bytes (SQLite: page_count x page_size, the main file without
+    its WAL; PostgreSQL: pg_database_size; None for another database); raises
+    SQLAlchemyError when it does not answer."""
+    with engine.connect() as conn:
+        if engine.dialect.name == "sqlite":
+            pages = conn.execute(text("PRAGMA page_count")).scalar_one()
+            return pages * conn.execute(text("PRAGMA page_size")).scalar_one()
+        if engine.dialect.name == "postgresql":
+            return conn.execute(text("SELECT pg_database_size(current_database())")).scalar_one()
+        conn.execute(text("SELECT 1"))
+        return None

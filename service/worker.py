@@ -6,7 +6,8 @@ optimizer never takes the worker down. The worker polls the child, the job's can
 its stop event, its parent and its deadline every ``poll_interval_s``, and writes the
 job's latest progress or its heartbeat; a job whose heartbeat is older than
 ``heartbeat_timeout_s`` (its worker died, in this or another service process) is
-re-queued by any worker. A store
+re-queued by any worker. Each worker also deletes jobs past their retention (`purge`), a
+bounded batch every ``purge_interval_s``. A store
 write that fails is retried for ``store_retry_s``; then a heartbeat is skipped, and a
 job's outcome is kept in the spool directory until a worker loop can record it. The pool
 restarts a worker process that died, waiting longer after each death that follows a
@@ -38,6 +39,7 @@ from service import spool, store
 from service.processes import SPAWN, group_members, one_blas_thread_per_child, stop, stop_group
 from service.retry import retried
 from service.settings import Settings
+from service.version import code_version
 from sweeps.orphans import exit_when_orphaned
 
 log = logging.getLogger("bha.worker")
@@ -127,7 +129,7 @@ def run_worker(settings: Settings, stop_event: Any, parent_pid: int) -> None:
     def stopping() -> bool:
         return stop_event.is_set() or os.getppid() != parent_pid
 
-    last_recovery = 0.0
+    last_recovery = last_purge = 0.0
     try:
         while not stopping():
             try:
@@ -135,6 +137,9 @@ def run_worker(settings: Settings, stop_event: Any, parent_pid: int) -> None:
                 if time.monotonic() - last_recovery > settings.heartbeat_timeout_s / 2:
                     _recover(engine, settings)
                     last_recovery = time.monotonic()
+                if time.monotonic() - last_purge > settings.purge_interval_s:
+                    purge(engine, settings)
+                    last_purge = time.monotonic()
                 busy = _next_job(engine, settings, stopping)
             except SQLAlchemyError:  # e.g. the database busy for too long: try again later
                 log.exception("job store error; retrying")
@@ -151,12 +156,29 @@ def _recover(engine: Any, settings: Settings) -> None:
         log.warning("jobs whose worker went silent: %s", counts)
 
 
+def purge(engine: Any, settings: Settings) -> int:
+    """Delete up to ``settings.purge_batch`` jobs past their retention (optimize and sweep
+    jobs ``job_retention_days``, simulate jobs ``simulation_retention_days`` after they
+    finished); returns how many."""
+    day_s = 86400.0
+    deleted = store.purge(
+        engine,
+        store.now(-settings.job_retention_days * day_s),
+        store.now(-settings.simulation_retention_days * day_s),
+        settings.purge_batch,
+    )
+    if deleted:
+        log.info("deleted %d jobs past their retention", deleted)
+    return deleted
+
+
 def _next_job(engine: Any, settings: Settings, stopping: Any) -> bool:
-    """Claim and run the oldest queued job; False when the queue is empty."""
+    """Claim and run the next queued job (store.claim_next: owners in turn); False when
+    the queue is empty."""
     job = store.claim_next(engine)
     if job is None:
         return False
-    cached = store.find_succeeded(engine, job.request_sha256, job.kind, job.owner)
+    cached = store.find_succeeded(engine, job.request_sha256, job.kind, job.owner, code_version())
     if cached is not None:  # an identical request succeeded since this one was queued
         store.finish_cached(engine, job, cached)
         log.info("job %s: succeeded (result of job %s)", job.id, cached.id)

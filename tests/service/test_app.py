@@ -19,7 +19,8 @@ def _locs(response) -> list[list]:
 
 
 def test_healthz_and_openapi(client):
-    assert client.get("/healthz").json() == {"status": "ok"}
+    health = client.get("/healthz").json()
+    assert health["status"] == "ok" and health["database_bytes"] > 0
     doc = client.get("/openapi.json").json()
     assert {"/v1/simulate", "/v1/modes", "/v1/optimize", "/v1/jobs", "/v1/jobs/{job_id}"} <= set(
         doc["paths"]
@@ -197,13 +198,16 @@ def test_queue_limit_is_a_422_naming_the_queue(make_client):
     assert _locs(response) == [["queue"]] and "BHA_MAX_QUEUED_JOBS" in response.text
 
 
-def test_cancel_a_queued_job_then_409(client):
+def test_delete_cancels_a_queued_job_then_deletes_it(client):
     job = client.post("/v1/optimize", json=optimize_request()).json()
     response = client.delete(f"/v1/jobs/{job['id']}")
     assert response.status_code == 200 and response.json()["status"] == "cancelled"
     assert client.get(f"/v1/jobs/{job['id']}").json()["finished_at"]
-    again = client.delete(f"/v1/jobs/{job['id']}")
-    assert again.status_code == 409 and "cannot be cancelled" in again.text
+    deleted = client.delete(f"/v1/jobs/{job['id']}")  # finished: deleted, its summary back
+    assert deleted.status_code == 200 and deleted.json()["id"] == job["id"]
+    assert "result" not in deleted.json() and deleted.json()["status"] == "cancelled"
+    assert client.get(f"/v1/jobs/{job['id']}").status_code == 404
+    assert client.delete(f"/v1/jobs/{job['id']}").status_code == 404
 
 
 def test_report_of_a_job_without_result_is_a_409(client):

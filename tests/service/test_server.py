@@ -48,11 +48,14 @@ def test_simulate_cancel_optimize_across_a_restart(server_factory):
     _, _, page = server.call("GET", "/v1/jobs?limit=10&kind=optimize")
     assert page["total"] == 3  # nothing dropped
 
-    # The identical request is now answered at once; a finished job cannot be cancelled.
+    # The identical request is now answered at once; a finished job is deleted, and the
+    # jobs answered from it keep its result.
     status, _, hit = server.call("POST", "/v1/optimize", optimize_request(1, 1))
     assert status == 202 and hit["status"] == "succeeded" and hit["cached_from"] == first["id"]
     status, _, body = server.call("DELETE", f"/v1/jobs/{first['id']}")
-    assert status == 409 and body["detail"][0]["loc"] == ["path", "job_id"]
+    assert status == 200 and body["id"] == first["id"] and body["status"] == "succeeded"
+    assert server.call("GET", f"/v1/jobs/{first['id']}")[0] == 404
+    assert server.job(second["id"])["result"] == server.job(hit["id"])["result"] == first["result"]
 
 
 def test_a_job_survives_the_service_being_killed(server_factory):

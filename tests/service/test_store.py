@@ -155,5 +155,122 @@ def test_a_job_past_its_time_limit_is_timed_out_by_its_own_attempt_only(tmp_path
         "time limit of 1 s reached",
         {"partial": True},
     )
-    assert done.status in store.FINISHED and store.find_succeeded(engine, "a") is None
+    assert (
+        done.status in store.FINISHED
+        and store.find_succeeded(engine, "a", "optimize", store.ANONYMOUS) is None
+    )
     assert store.cancel(engine, job.id).status == "timed_out"  # finished: unchanged
+
+
+def _raw(engine, job_id, column):
+    with engine.connect() as conn:
+        return conn.execute(
+            store.select(store.jobs.c[column]).where(store.jobs.c.id == job_id)
+        ).scalar_one()
+
+
+def test_owners_take_turns_in_the_queue(tmp_path):
+    engine = _engine(tmp_path)
+    for n in range(5):
+        store.create(engine, {"n": n}, f"a{n}", owner="A")
+    store.create(engine, {"n": 9}, "b", owner="B")
+    first, second = store.claim_next(engine), store.claim_next(engine)  # two workers
+    assert (first.owner, second.owner) == ("A", "B")  # B's job second, not sixth
+    engine = _engine(tmp_path / "one-worker")
+    for n in range(3):
+        store.create(engine, {"n": n}, f"a{n}", owner="A")
+    store.create(engine, {"n": 9}, "b", owner="B")
+    owners = []
+    while (job := store.claim_next(engine)) is not None:  # each finished before the next
+        owners.append(job.owner)
+        store.finish(engine, job, {"status": "optimal"})
+    assert owners == ["A", "B", "A", "A"]
+
+
+def test_an_owner_over_its_queue_limit_is_refused_a_cached_request_too(tmp_path):
+    engine = _engine(tmp_path)
+    store.create(engine, {"n": 0}, "h", owner="A")
+    store.finish(engine, store.claim_next(engine), {"status": "optimal"})
+    hit = store.find_succeeded(engine, "h", "optimize", "A")
+    for n in (1, 2):
+        store.create(engine, {"n": n}, f"a{n}", owner="A", max_queued_per_owner=2)
+    for cached in (None, hit):
+        try:
+            store.create(engine, {"n": 0}, "h", owner="A", max_queued_per_owner=2, cached=cached)
+        except store.QueueFull as exc:
+            assert (exc.queued, exc.limit, exc.per_owner) == (2, 2, True)
+        else:
+            raise AssertionError("not refused")
+    assert store.create(engine, {"n": 3}, "b", owner="B", max_queued_per_owner=2).owner == "B"
+
+
+def test_a_cached_job_refers_to_the_result_and_outlives_its_source(tmp_path):
+    engine = _engine(tmp_path)
+    source = store.create(engine, {"n": 1}, "h")
+    store.finish(engine, store.claim_next(engine), {"status": "optimal"})
+    hit = store.find_succeeded(engine, "h", "optimize", store.ANONYMOUS)
+    assert hit.result is None and hit.request is None  # a summary only
+    refs = [store.create(engine, {"n": 1}, "h", cached=hit) for _ in range(2)]
+    store.create(engine, {"n": 1}, "h")
+    store.finish_cached(engine, store.claim_next(engine), hit)  # the worker's cache path
+    later = store.find_succeeded(engine, "h", "optimize", store.ANONYMOUS)
+    refs.append(store.get(engine, store.list_jobs(engine, 1, 0)[0][0].id))
+    for ref in refs:
+        assert _raw(engine, ref.id, "result") is None  # no copy
+        assert store.get(engine, ref.id).result == {"status": "optimal"}
+        assert ref.cached_from == source.id and later.id == source.id
+    assert store.delete(engine, source.id).id == source.id  # its result goes to the oldest
+    assert store.get(engine, source.id) is None
+    assert _raw(engine, refs[0].id, "result") is not None
+    assert {_raw(engine, r.id, "result_of") for r in refs[1:]} == {refs[0].id}
+    for ref in refs:
+        assert store.get(engine, ref.id).result == {"status": "optimal"}
+    assert store.find_succeeded(engine, "h", "optimize", store.ANONYMOUS).id == refs[0].id
+
+
+def test_listings_select_neither_results_nor_requests(tmp_path):
+    engine = _engine(tmp_path)
+    store.create(engine, {"n": 1}, "h")
+    store.finish(engine, store.claim_next(engine), {"status": "optimal"})
+    statements = []
+    store.event.listen(engine, "before_cursor_execute", lambda *a: statements.append(a[2]))
+    items, total = store.list_jobs(engine, 10, 0)
+    store.find_succeeded(engine, "h", "optimize", store.ANONYMOUS)
+    assert total == 1 and items[0].result is None and items[0].request is None
+    assert len(statements) == 3
+    for statement in statements:
+        columns = statement.split(" FROM ")[0].removeprefix("SELECT ").replace(",", " ").split()
+        assert not {"jobs.result", "jobs.request"} & set(columns), statement
+
+
+def test_the_cache_is_keyed_by_the_code_version(tmp_path):
+    engine = _engine(tmp_path)
+    store.create(engine, {"n": 1}, "h", version="src-old")
+    store.finish(engine, store.claim_next(engine), {"status": "optimal"})
+    assert store.find_succeeded(engine, "h", "optimize", store.ANONYMOUS, "src-new") is None
+    assert store.find_succeeded(engine, "h", "optimize", store.ANONYMOUS, "src-old") is not None
+    assert store.find_succeeded(engine, "h", "optimize", store.ANONYMOUS) is None  # no version
+
+
+def test_purge_deletes_expired_finished_jobs_a_bounded_batch_at_a_time(tmp_path):
+    engine = _engine(tmp_path)
+    old = [store.create(engine, {"n": n}, f"o{n}") for n in range(3)]
+    for _ in old:
+        store.finish(engine, store.claim_next(engine), {"status": "optimal"})
+    simulation = store.record(engine, "simulate", {}, "s", {"r": 1})
+    queued = store.create(engine, {"n": 9}, "q")
+    with engine.begin() as conn:  # all finished long ago
+        conn.execute(store.jobs.update().values(finished_at="2000-01-01T00:00:00.000Z"))
+    jobs_before, simulations_before = store.now(-30 * 86400), store.now(-86400)
+    assert store.purge(engine, jobs_before, "1999", limit=2) == 2  # the simulation is younger
+    assert store.purge(engine, jobs_before, "1999", limit=2) == 1
+    assert store.get(engine, simulation) is not None
+    assert store.purge(engine, jobs_before, simulations_before, limit=2) == 1
+    assert store.list_jobs(engine, 10, 0)[0] == [store.get_summary(engine, queued.id)]
+
+
+def test_the_size_of_the_database(tmp_path):
+    engine = _engine(tmp_path)
+    before = store.size_bytes(engine)
+    store.record(engine, "simulate", {}, "s", {"big": "x" * 1_000_000})
+    assert 0 < before < store.size_bytes(engine)

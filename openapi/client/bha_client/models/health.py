@@ -13,19 +13,26 @@ T = TypeVar("T", bound="Health")
 class Health:
     """
     Attributes:
-        status (Literal['ok']): 'ok' when the service answers (text).
+        database_bytes (int | None): Size of the job database, bytes (SQLite: its main file's pages, without the WAL;
+            PostgreSQL: pg_database_size; null for another database).
+        status (Literal['ok']): 'ok' when the service and its job database answer (text).
     """
 
+    database_bytes: int | None
     status: Literal["ok"]
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
+        database_bytes: int | None
+        database_bytes = self.database_bytes
+
         status = self.status
 
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
             {
+                "database_bytes": database_bytes,
                 "status": status,
             }
         )
@@ -35,11 +42,20 @@ class Health:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         d = dict(src_dict)
+
+        def _parse_database_bytes(data: object) -> int | None:
+            if data is None:
+                return data
+            return cast(int | None, data)
+
+        database_bytes = _parse_database_bytes(d.pop("database_bytes"))
+
         status = cast(Literal["ok"], d.pop("status"))
         if status != "ok":
             raise ValueError(f"status must match const 'ok', got '{status}'")
 
         health = cls(
+            database_bytes=database_bytes,
             status=status,
         )
 

@@ -7,7 +7,7 @@ import httpx
 from ... import errors
 from ...client import AuthenticatedClient, Client
 from ...models.error_body import ErrorBody
-from ...models.job_detail import JobDetail
+from ...models.job_summary import JobSummary
 from ...types import Response
 
 
@@ -25,14 +25,14 @@ def _get_kwargs(
     return _kwargs
 
 
-def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> ErrorBody | JobDetail | None:
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> ErrorBody | JobSummary | None:
     if response.status_code == 200:
-        response_200 = JobDetail.from_dict(response.json())
+        response_200 = JobSummary.from_dict(response.json())
 
         return response_200
 
     if response.status_code == 202:
-        response_202 = JobDetail.from_dict(response.json())
+        response_202 = JobSummary.from_dict(response.json())
 
         return response_202
 
@@ -74,7 +74,7 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[ErrorBody | JobDetail]:
+) -> Response[ErrorBody | JobSummary]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -87,11 +87,12 @@ def sync_detailed(
     job_id: str,
     *,
     client: AuthenticatedClient,
-) -> Response[ErrorBody | JobDetail]:
+) -> Response[ErrorBody | JobSummary]:
     """Cancel Job
 
-     Cancel a job of the client: a queued one at once (200), a running one within a
-    poll (202).
+     Cancel a queued job of the client at once (200) or a running one within a poll
+    (202); delete a finished one (200, with its summary). A deleted job's result stays
+    with the jobs answered from it (cached_from).
 
     Args:
         job_id (str): Job id (32 hex digits).
@@ -101,7 +102,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[ErrorBody | JobDetail]
+        Response[ErrorBody | JobSummary]
     """
 
     kwargs = _get_kwargs(
@@ -119,11 +120,12 @@ def sync(
     job_id: str,
     *,
     client: AuthenticatedClient,
-) -> ErrorBody | JobDetail | None:
+) -> ErrorBody | JobSummary | None:
     """Cancel Job
 
-     Cancel a job of the client: a queued one at once (200), a running one within a
-    poll (202).
+     Cancel a queued job of the client at once (200) or a running one within a poll
+    (202); delete a finished one (200, with its summary). A deleted job's result stays
+    with the jobs answered from it (cached_from).
 
     Args:
         job_id (str): Job id (32 hex digits).
@@ -133,7 +135,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        ErrorBody | JobDetail
+        ErrorBody | JobSummary
     """
 
     return sync_detailed(
@@ -146,11 +148,12 @@ async def asyncio_detailed(
     job_id: str,
     *,
     client: AuthenticatedClient,
-) -> Response[ErrorBody | JobDetail]:
+) -> Response[ErrorBody | JobSummary]:
     """Cancel Job
 
-     Cancel a job of the client: a queued one at once (200), a running one within a
-    poll (202).
+     Cancel a queued job of the client at once (200) or a running one within a poll
+    (202); delete a finished one (200, with its summary). A deleted job's result stays
+    with the jobs answered from it (cached_from).
 
     Args:
         job_id (str): Job id (32 hex digits).
@@ -160,7 +163,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[ErrorBody | JobDetail]
+        Response[ErrorBody | JobSummary]
     """
 
     kwargs = _get_kwargs(
@@ -176,11 +179,12 @@ async def asyncio(
     job_id: str,
     *,
     client: AuthenticatedClient,
-) -> ErrorBody | JobDetail | None:
+) -> ErrorBody | JobSummary | None:
     """Cancel Job
 
-     Cancel a job of the client: a queued one at once (200), a running one within a
-    poll (202).
+     Cancel a queued job of the client at once (200) or a running one within a poll
+    (202); delete a finished one (200, with its summary). A deleted job's result stays
+    with the jobs answered from it (cached_from).
 
     Args:
         job_id (str): Job id (32 hex digits).
@@ -190,7 +194,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        ErrorBody | JobDetail
+        ErrorBody | JobSummary
     """
 
     return (

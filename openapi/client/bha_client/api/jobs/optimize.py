@@ -66,6 +66,11 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
         return response_422
 
+    if response.status_code == 429:
+        response_429 = ErrorBody.from_dict(response.json())
+
+        return response_429
+
     if response.status_code == 500:
         response_500 = ErrorBody.from_dict(response.json())
 
@@ -102,8 +107,8 @@ def sync_detailed(
 
      Queue an optimization; 202 with the job and its Location (/v1/jobs/{id}).
 
-    A request identical to one of this client's already succeeded is answered from it at
-    once (status succeeded, ``cached_from`` its job id).
+    A request identical to one of this client's already succeeded under the same code
+    version is answered from it at once (status succeeded, ``cached_from`` its job id).
 
     Args:
         body (OptimizeRequest):
@@ -136,8 +141,8 @@ def sync(
 
      Queue an optimization; 202 with the job and its Location (/v1/jobs/{id}).
 
-    A request identical to one of this client's already succeeded is answered from it at
-    once (status succeeded, ``cached_from`` its job id).
+    A request identical to one of this client's already succeeded under the same code
+    version is answered from it at once (status succeeded, ``cached_from`` its job id).
 
     Args:
         body (OptimizeRequest):
@@ -165,8 +170,8 @@ async def asyncio_detailed(
 
      Queue an optimization; 202 with the job and its Location (/v1/jobs/{id}).
 
-    A request identical to one of this client's already succeeded is answered from it at
-    once (status succeeded, ``cached_from`` its job id).
+    A request identical to one of this client's already succeeded under the same code
+    version is answered from it at once (status succeeded, ``cached_from`` its job id).
 
     Args:
         body (OptimizeRequest):
@@ -197,8 +202,8 @@ async def asyncio(
 
      Queue an optimization; 202 with the job and its Location (/v1/jobs/{id}).
 
-    A request identical to one of this client's already succeeded is answered from it at
-    once (status succeeded, ``cached_from`` its job id).
+    A request identical to one of this client's already succeeded under the same code
+    version is answered from it at once (status succeeded, ``cached_from`` its job id).
 
     Args:
         body (OptimizeRequest):

@@ -1,0 +1,99 @@
+"""Fair queues, the cached-request path, the version-keyed cache, retention and health
+over the in-process client."""
+
+from __future__ import annotations
+
+import pytest
+from sqlalchemy import create_engine
+
+from service import store
+from service.settings import Settings
+from service.version import code_version
+from service.worker import purge
+from sweeps.executors import Serial
+from sweeps.request import SweepRequest
+from sweeps.run import run_sweep
+from tests.optimizer.requests import short_case
+
+
+def _sweep(rpm: float) -> dict:
+    case = short_case(0.01)
+    case["simulation"].update(axial_modes=2, lateral_modes=2)
+    return {"case": case, "grid": {"rotary_speed_rpm": [rpm]}}
+
+
+@pytest.fixture(scope="module")
+def sweep_result() -> dict:
+    """A real result of the tiny sweep, for a job marked succeeded by hand."""
+    return run_sweep(SweepRequest.model_validate(_sweep(50.0)), Serial()).to_dict()
+
+
+def _raw(engine, job_id: str, column: str):
+    with engine.connect() as conn:
+        return conn.execute(
+            store.select(store.jobs.c[column]).where(store.jobs.c.id == job_id)
+        ).scalar_one()
+
+
+def test_a_client_over_its_queue_limit_gets_a_429_with_retry_after(make_client):
+    client = make_client(max_queued_jobs_per_owner=2, queue_retry_after_s=7)
+    for rpm in (50.0, 60.0):
+        assert client.post("/v1/sweeps", json=_sweep(rpm)).status_code == 202
+    response = client.post("/v1/sweeps", json=_sweep(70.0))
+    assert response.status_code == 429 and response.headers["Retry-After"] == "7"
+    (item,) = response.json()["detail"]
+    assert item["loc"] == ["queue"] and item["type"] == "owner_queue_full"
+    assert "BHA_MAX_QUEUED_JOBS_PER_OWNER = 2" in item["msg"]
+
+
+def test_a_cached_job_shows_its_source_result_without_a_copy(make_client, sweep_result):
+    client = make_client()
+    engine = client.app.state.engine
+    first = client.post("/v1/sweeps", json=_sweep(50.0)).json()
+    assert _raw(engine, first["id"], "version") == code_version()
+    assert store.finish(engine, store.claim_next(engine), sweep_result)
+    again = client.post("/v1/sweeps", json=_sweep(50.0)).json()
+    assert again["status"] == "succeeded" and again["cached_from"] == first["id"]
+    assert _raw(engine, again["id"], "result") is None
+    shown = client.get(f"/v1/jobs/{again['id']}").json()["result"]
+    assert shown == client.get(f"/v1/jobs/{first['id']}").json()["result"] is not None
+    deleted = client.delete(f"/v1/jobs/{first['id']}")  # the source goes, its result stays
+    assert deleted.status_code == 200 and deleted.json()["id"] == first["id"]
+    assert client.get(f"/v1/jobs/{first['id']}").status_code == 404
+    assert client.get(f"/v1/jobs/{again['id']}").json()["result"] == shown
+    page = client.get("/v1/jobs").json()
+    assert [j["id"] for j in page["items"]] == [again["id"]] and "result" not in page["items"][0]
+
+
+def test_a_result_of_another_code_version_is_no_cache_hit(make_client, sweep_result):
+    client = make_client()
+    engine = client.app.state.engine
+    first = client.post("/v1/sweeps", json=_sweep(50.0)).json()
+    assert store.finish(engine, store.claim_next(engine), sweep_result)
+    with engine.begin() as conn:  # as if computed by an older model
+        conn.execute(store.jobs.update().values(version="src-0000000000000000"))
+    again = client.post("/v1/sweeps", json=_sweep(50.0)).json()
+    assert again["status"] == "queued" and again["cached_from"] is None
+    assert again["request_sha256"] == first["request_sha256"]
+
+
+def test_workers_purge_expired_jobs(make_client, tmp_path):
+    client = make_client()
+    engine = client.app.state.engine
+    response = client.post("/v1/simulate", json=short_case(0.01))
+    kept = response.headers["Content-Location"].rsplit("/", 1)[1]
+    settings = Settings(database_url=f"sqlite:///{tmp_path}/jobs.db", purge_batch=5)
+    assert purge(engine, settings) == 0  # kept for a day
+    with engine.begin() as conn:
+        conn.execute(store.jobs.update().values(finished_at=store.now(-2 * 86400)))
+    assert purge(engine, settings) == 1
+    assert client.get(f"/v1/jobs/{kept}").status_code == 404
+
+
+def test_healthz_is_503_when_the_database_does_not_answer(make_client, tmp_path):
+    client = make_client()
+    assert client.get("/healthz").json()["database_bytes"] > 0
+    client.app.state.engine = create_engine(f"sqlite:///{tmp_path}/missing/dir/x.db")
+    response = client.get("/healthz")
+    assert response.status_code == 503
+    assert response.json()["detail"][0]["type"] == "database_unavailable"
