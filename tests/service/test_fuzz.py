@@ -143,7 +143,8 @@ def _tiny_case() -> dict:
 
 
 def test_valid_requests_conform(client):
-    """The success responses too: a tiny case simulated, an optimize job read and cancelled."""
+    """The success responses too: a tiny case simulated, an optimize job read, cancelled
+    and deleted."""
     for path in ("/v1/simulate", "/v1/modes"):
         response = _validate(SCHEMA[path]["POST"].Case(body=_tiny_case(), headers=AUTH), client)
         assert response.status_code == 200, response.text
@@ -152,11 +153,15 @@ def test_valid_requests_conform(client):
     response = _validate(SCHEMA["/v1/optimize"]["POST"].Case(body=body, headers=AUTH), client)
     assert response.status_code == 202, response.text
     job = {"job_id": response.json()["id"]}
-    for method, status in (("GET", 200), ("DELETE", 200), ("DELETE", 409), ("GET", 200)):
-        case = SCHEMA["/v1/jobs/{job_id}"][method].Case(path_parameters=job, headers=AUTH)
-        assert _validate(case, client).status_code == status
-    case = SCHEMA["/v1/jobs"]["GET"].Case(query={"status": "cancelled"}, headers=AUTH)
-    assert _validate(case, client).json()["total"] >= 1
+    job_calls = ((("GET", 200), ("DELETE", 200), ("GET", 200)), (("DELETE", 200), ("GET", 404)))
+    cancelled = []  # the count of cancelled jobs after each group of calls
+    for calls in job_calls:  # cancelled; then deleted
+        for method, status in calls:
+            case = SCHEMA["/v1/jobs/{job_id}"][method].Case(path_parameters=job, headers=AUTH)
+            assert _validate(case, client).status_code == status
+        case = SCHEMA["/v1/jobs"]["GET"].Case(query={"status": "cancelled"}, headers=AUTH)
+        cancelled.append(_validate(case, client).json()["total"])
+    assert cancelled[0] >= 1 and cancelled[1] == cancelled[0] - 1
 
 
 def test_finished_jobs_conform(client):

@@ -166,8 +166,9 @@ def test_a_sweep_past_its_time_limit_ends_timed_out_with_its_finished_points(ser
     assert len(points) == 1000 and work["not_run"] == statuses.count("not_run") > 0
     assert statuses.count("ok") == 1000 - work["not_run"] > 0, statuses
     assert _gone_within(members, pgid, 5.0), group_members(pgid)
-    status, _, _ = server.call("DELETE", f"/v1/jobs/{job['id']}")
-    assert status == 409  # finished
+    status, _, deleted = server.call("DELETE", f"/v1/jobs/{job['id']}")
+    assert status == 200 and deleted["status"] == "timed_out"  # finished: deleted
+    assert server.call("GET", f"/v1/jobs/{job['id']}")[0] == 404
 
 
 def test_a_job_that_does_not_return_by_its_deadline_is_stopped(server_factory):
