@@ -319,11 +319,12 @@ def _queue(
     steps: int,
 ) -> JobDetail:
     """A queued job of ``kind`` and ``client`` (or one answered from an identical
-    succeeded request of the same client and code version)."""
+    succeeded request of the same client, or any client's with BHA_SHARE_CACHE, and code
+    version)."""
     document = documents.canonical_json(request)
     digest = documents.request_sha256(document)
     version = code_version()
-    cached = store.find_succeeded(engine, digest, kind, client.name, version)
+    cached = store.find_succeeded(engine, digest, kind, settings.cache_owner(client.name), version)
     try:
         job = store.create(
             engine,
@@ -384,7 +385,19 @@ def submit_sweep(
     return _queue(engine, settings, response, client, "sweep", sweep_request, steps)
 
 
-@v1.get("/jobs", operation_id="list_jobs", response_model=JobPage, responses=_ERRORS, tags=["jobs"])
+_LIST_ERRORS = {
+    **_ERRORS,
+    403: {
+        "model": errors.ErrorBody,
+        "description": "Without tokens: a peer beyond loopback; with them: a client that is "
+        "not an admin naming another client's jobs (owner).",
+    },
+}
+
+
+@v1.get(
+    "/jobs", operation_id="list_jobs", response_model=JobPage, responses=_LIST_ERRORS, tags=["jobs"]
+)
 def list_jobs(
     engine: EngineDep,
     client: ClientDep,
@@ -392,10 +405,22 @@ def list_jobs(
     offset: Annotated[int, Query(ge=0, le=2**63 - 1, description="Jobs to skip (count).")] = 0,
     status: Annotated[JobStatus | None, Query(description="Only jobs of this status.")] = None,
     kind: Annotated[JobKind | None, Query(description="Only jobs of this kind.")] = None,
+    owner: Annotated[
+        str | None,
+        Query(
+            max_length=64,
+            description="Only jobs of this client (text): an admin's filter; a client may "
+            "name only itself (403 otherwise).",
+        ),
+    ] = None,
 ) -> JobPage:
-    """The client's jobs (an admin's: everyone's) newest first, one page at a time, with
-    the total count."""
-    items, total = store.list_jobs(engine, limit, offset, status, kind, client.sees)
+    """The client's jobs (an admin's: everyone's, or ``owner``'s) newest first, one page at
+    a time, with the total count."""
+    if owner is not None and not client.admin and owner != client.name:
+        raise errors.ApiError(
+            403, ["query", "owner"], "only an admin lists another client's jobs", "forbidden"
+        )
+    items, total = store.list_jobs(engine, limit, offset, status, kind, owner or client.sees)
     return JobPage(items=[summary(j) for j in items], total=total, limit=limit, offset=offset)
 
 

@@ -59,6 +59,12 @@ class Settings(BaseSettings):
         description="queued jobs limit of one client (count); one more, or a cached request "
         "then, is answered 429 with Retry-After",
     )
+    share_cache: bool = Field(
+        False,
+        description="answer a request from any client's identical succeeded job (a team "
+        "that shares its designs; cached_from may then name another client's job); off: "
+        "each client's own only",
+    )
     queue_retry_after_s: int = Field(
         30, ge=1, description="Retry-After of a 429 when a client's queue is full, s"
     )
@@ -208,6 +214,11 @@ class Settings(BaseSettings):
     def tokens(self) -> tuple[ApiToken, ...]:
         """The tokens of BHA_API_TOKENS and BHA_API_TOKENS_FILE (none: anonymous mode)."""
         return self.api_tokens + self.api_tokens_file
+
+    def cache_owner(self, owner: str) -> str | None:
+        """Whose succeeded jobs answer ``owner``'s requests: its own, or (share_cache)
+        anyone's (None)."""
+        return None if self.share_cache else owner
 
     def time_limit_s(self, kind: str) -> float:
         """The wall-clock limit of a job of ``kind`` (optimize or sweep), s."""

@@ -306,11 +306,11 @@ def list_jobs(
 
 
 def find_succeeded(
-    engine: Engine, request_sha256: str, kind: str, owner: str, version: str | None = None
+    engine: Engine, request_sha256: str, kind: str, owner: str | None, version: str | None = None
 ) -> Job | None:
-    """A summary of the oldest succeeded job of ``owner`` of this kind, request hash and
-    code ``version`` (its result is the owner's cache: one client is never answered with
-    another's job, nor with a result of other code)."""
+    """A summary of the oldest succeeded job of ``owner`` (None: of any owner, a shared
+    cache) of this kind, request hash and code ``version`` (its result is the cache: never
+    a result of other code)."""
     with engine.connect() as conn:
         row = conn.execute(
             select(*SUMMARY)
@@ -318,7 +318,7 @@ def find_succeeded(
                 jobs.c.request_sha256 == request_sha256,
                 jobs.c.status == "succeeded",
                 jobs.c.kind == kind,
-                jobs.c.owner == owner,
+                *([] if owner is None else [jobs.c.owner == owner]),
                 jobs.c.version == version if version is not None else jobs.c.version.is_(None),
             )
             .order_by(jobs.c.seq)

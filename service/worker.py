@@ -178,7 +178,8 @@ def _next_job(engine: Any, settings: Settings, stopping: Any) -> bool:
     job = store.claim_next(engine)
     if job is None:
         return False
-    cached = store.find_succeeded(engine, job.request_sha256, job.kind, job.owner, code_version())
+    owner = settings.cache_owner(job.owner)
+    cached = store.find_succeeded(engine, job.request_sha256, job.kind, owner, code_version())
     if cached is not None:  # an identical request succeeded since this one was queued
         store.finish_cached(engine, job, cached)
         log.info("job %s: succeeded (result of job %s)", job.id, cached.id)

@@ -120,3 +120,27 @@ def test_without_tokens_everything_is_anonymous_and_visible(make_client, tmp_pat
     assert job["owner"] == store.ANONYMOUS
     assert client.get("/v1/jobs").json()["total"] == 2
     assert client.get(f"/v1/jobs/{named.id}").json()["owner"] == "alice"
+
+
+def test_an_admin_lists_one_client_s_jobs_and_a_client_only_its_own(make_client):
+    client = make_client(api_tokens=TOKENS)
+    mine, theirs = _submit(client, ALICE, 50.0), _submit(client, BOB, 60.0)
+    page = client.get("/v1/jobs?owner=bob", headers=ROOT).json()
+    assert [j["id"] for j in page["items"]] == [theirs["id"]]
+    own = client.get("/v1/jobs?owner=alice", headers=ALICE).json()
+    assert [j["id"] for j in own["items"]] == [mine["id"]]
+    refused = client.get("/v1/jobs?owner=bob", headers=ALICE)
+    assert refused.status_code == 403 and refused.json()["detail"][0]["loc"] == ["query", "owner"]
+
+
+def test_a_shared_cache_answers_one_client_with_another_s_result(make_client, sweep_result):
+    """BHA_SHARE_CACHE: a team that shares designs; off (the default), see above."""
+    client = make_client(api_tokens=TOKENS, share_cache=True)
+    first = _submit(client, ALICE)
+    engine = client.app.state.engine
+    store.finish(engine, store.claim_next(engine), sweep_result)
+    again = _submit(client, BOB)
+    assert again["owner"] == "bob" and again["status"] == "succeeded"
+    assert again["cached_from"] == first["id"]
+    result = client.get(f"/v1/jobs/{again['id']}", headers=BOB).json()["result"]
+    assert result["kind"] == "sweep"

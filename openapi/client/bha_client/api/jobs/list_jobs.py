@@ -18,6 +18,7 @@ def _get_kwargs(
     offset: int | Unset = 0,
     status: ListJobsStatusType0 | None | Unset = UNSET,
     kind: ListJobsKindType0 | None | Unset = UNSET,
+    owner: None | str | Unset = UNSET,
 ) -> dict[str, Any]:
 
     params: dict[str, Any] = {}
@@ -43,6 +44,13 @@ def _get_kwargs(
     else:
         json_kind = kind
     params["kind"] = json_kind
+
+    json_owner: None | str | Unset
+    if isinstance(owner, Unset):
+        json_owner = UNSET
+    else:
+        json_owner = owner
+    params["owner"] = json_owner
 
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
@@ -103,17 +111,20 @@ def sync_detailed(
     offset: int | Unset = 0,
     status: ListJobsStatusType0 | None | Unset = UNSET,
     kind: ListJobsKindType0 | None | Unset = UNSET,
+    owner: None | str | Unset = UNSET,
 ) -> Response[ErrorBody | JobPage]:
     """List Jobs
 
-     The client's jobs (an admin's: everyone's) newest first, one page at a time, with
-    the total count.
+     The client's jobs (an admin's: everyone's, or ``owner``'s) newest first, one page at
+    a time, with the total count.
 
     Args:
         limit (int | Unset): Page size (count). Default: 50.
         offset (int | Unset): Jobs to skip (count). Default: 0.
         status (ListJobsStatusType0 | None | Unset): Only jobs of this status.
         kind (ListJobsKindType0 | None | Unset): Only jobs of this kind.
+        owner (None | str | Unset): Only jobs of this client (text): an admin's filter; a client
+            may name only itself (403 otherwise).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -128,6 +139,7 @@ def sync_detailed(
         offset=offset,
         status=status,
         kind=kind,
+        owner=owner,
     )
 
     response = client.get_httpx_client().request(
@@ -144,17 +156,20 @@ def sync(
     offset: int | Unset = 0,
     status: ListJobsStatusType0 | None | Unset = UNSET,
     kind: ListJobsKindType0 | None | Unset = UNSET,
+    owner: None | str | Unset = UNSET,
 ) -> ErrorBody | JobPage | None:
     """List Jobs
 
-     The client's jobs (an admin's: everyone's) newest first, one page at a time, with
-    the total count.
+     The client's jobs (an admin's: everyone's, or ``owner``'s) newest first, one page at
+    a time, with the total count.
 
     Args:
         limit (int | Unset): Page size (count). Default: 50.
         offset (int | Unset): Jobs to skip (count). Default: 0.
         status (ListJobsStatusType0 | None | Unset): Only jobs of this status.
         kind (ListJobsKindType0 | None | Unset): Only jobs of this kind.
+        owner (None | str | Unset): Only jobs of this client (text): an admin's filter; a client
+            may name only itself (403 otherwise).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -170,6 +185,7 @@ def sync(
         offset=offset,
         status=status,
         kind=kind,
+        owner=owner,
     ).parsed
 
 
@@ -180,17 +196,20 @@ async def asyncio_detailed(
     offset: int | Unset = 0,
     status: ListJobsStatusType0 | None | Unset = UNSET,
     kind: ListJobsKindType0 | None | Unset = UNSET,
+    owner: None | str | Unset = UNSET,
 ) -> Response[ErrorBody | JobPage]:
     """List Jobs
 
-     The client's jobs (an admin's: everyone's) newest first, one page at a time, with
-    the total count.
+     The client's jobs (an admin's: everyone's, or ``owner``'s) newest first, one page at
+    a time, with the total count.
 
     Args:
         limit (int | Unset): Page size (count). Default: 50.
         offset (int | Unset): Jobs to skip (count). Default: 0.
         status (ListJobsStatusType0 | None | Unset): Only jobs of this status.
         kind (ListJobsKindType0 | None | Unset): Only jobs of this kind.
+        owner (None | str | Unset): Only jobs of this client (text): an admin's filter; a client
+            may name only itself (403 otherwise).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -205,6 +224,7 @@ async def asyncio_detailed(
         offset=offset,
         status=status,
         kind=kind,
+        owner=owner,
     )
 
     response = await client.get_async_httpx_client().request(**kwargs)
@@ -219,17 +239,20 @@ async def asyncio(
     offset: int | Unset = 0,
     status: ListJobsStatusType0 | None | Unset = UNSET,
     kind: ListJobsKindType0 | None | Unset = UNSET,
+    owner: None | str | Unset = UNSET,
 ) -> ErrorBody | JobPage | None:
     """List Jobs
 
-     The client's jobs (an admin's: everyone's) newest first, one page at a time, with
-    the total count.
+     The client's jobs (an admin's: everyone's, or ``owner``'s) newest first, one page at
+    a time, with the total count.
 
     Args:
         limit (int | Unset): Page size (count). Default: 50.
         offset (int | Unset): Jobs to skip (count). Default: 0.
         status (ListJobsStatusType0 | None | Unset): Only jobs of this status.
         kind (ListJobsKindType0 | None | Unset): Only jobs of this kind.
+        owner (None | str | Unset): Only jobs of this client (text): an admin's filter; a client
+            may name only itself (403 otherwise).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -246,5 +269,6 @@ async def asyncio(
             offset=offset,
             status=status,
             kind=kind,
+            owner=owner,
         )
     ).parsed
