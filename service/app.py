@@ -48,6 +48,13 @@ from service.worker import WorkerPool
 from sweeps.points import points
 from sweeps.request import SweepRequest
 
+CacheQuery = Annotated[
+    bool,
+    Query(
+        description="false: run the request afresh, not answered from an identical "
+        "succeeded one (the cache), by this service or its workers."
+    ),
+]
 UnitsQuery = Annotated[Units, Query(description="The result's units: " + UNITS_DESCRIPTION)]
 _ERRORS: dict[int | str, dict[str, Any]] = {
     code: {"model": errors.ErrorBody, "description": text}
@@ -284,11 +291,13 @@ async def submit_optimize(
     pool: AnalysisDep,
     client: ClientDep,
     response: Response,
+    cache: CacheQuery = True,
 ) -> JobDetail:
     """Queue an optimization; 202 with the job and its Location (/v1/jobs/{id}).
 
     A request identical to one of this client's already succeeded under the same code
-    version is answered from it at once (status succeeded, ``cached_from`` its job id).
+    version is answered from it at once (status succeeded, ``cached_from`` its job id),
+    unless ``cache=false``.
     """
     optimize_request = documents.read_optimize_request(raw, settings)
     try:  # refused here, not as a failed job: the baseline must be simulable
@@ -306,6 +315,7 @@ async def submit_optimize(
         "optimize",
         optimize_request,
         optimize_request.options.max_evaluations,
+        cache,
     )
 
 
@@ -317,6 +327,7 @@ def _queue(
     kind: str,
     request,
     steps: int,
+    use_cache: bool = True,
 ) -> JobDetail:
     """A queued job of ``kind`` and ``client`` (or one answered from an identical
     succeeded request of the same client, or any client's with BHA_SHARE_CACHE, and code
@@ -324,7 +335,10 @@ def _queue(
     document = documents.canonical_json(request)
     digest = documents.request_sha256(document)
     version = code_version()
-    cached = store.find_succeeded(engine, digest, kind, settings.cache_owner(client.name), version)
+    cached = None
+    if use_cache:
+        owner = settings.cache_owner(client.name)
+        cached = store.find_succeeded(engine, digest, kind, owner, version)
     try:
         job = store.create(
             engine,
@@ -337,6 +351,7 @@ def _queue(
             cached=cached,
             owner=client.name,
             version=version,
+            fresh=not use_cache,
         )
     except store.QueueFull as exc:
         raise _queue_full(exc, settings) from None
@@ -375,14 +390,19 @@ def _queue_full(exc: store.QueueFull, settings: Settings) -> errors.ApiError:
     tags=["jobs"],
 )
 def submit_sweep(
-    raw: BodyDep, settings: SettingsDep, engine: EngineDep, client: ClientDep, response: Response
+    raw: BodyDep,
+    settings: SettingsDep,
+    engine: EngineDep,
+    client: ClientDep,
+    response: Response,
+    cache: CacheQuery = True,
 ) -> JobDetail:
     """Queue a sweep (a vibration map over a grid and/or a Monte Carlo sample); 202 with
     the job and its Location. Progress counts points; an identical sweep of the same client
     shares a result."""
     sweep_request = documents.read_sweep_request(raw, settings)
     steps = len(points(sweep_request))
-    return _queue(engine, settings, response, client, "sweep", sweep_request, steps)
+    return _queue(engine, settings, response, client, "sweep", sweep_request, steps, cache)
 
 
 _LIST_ERRORS = {
@@ -644,8 +664,10 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             allow_headers=["Authorization", "Content-Type"],
             expose_headers=["Location"],
         )
+    if settings.allowed_hosts:
+        app.add_middleware(auth.AllowedHosts, hosts=settings.allowed_hosts)
     if not (settings.tokens() or settings.allow_anonymous):  # outermost: before CORS too
-        app.add_middleware(auth.LoopbackOnly)
+        app.add_middleware(auth.LoopbackOnly, hosts=settings.allowed_hosts)
     app.include_router(health)
     app.include_router(v1)
     app.openapi = lambda: _openapi(app)  # type: ignore[method-assign]

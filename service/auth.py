@@ -100,21 +100,50 @@ def _refusal(status: int, loc: list[str], msg: str, kind: str) -> JSONResponse:
     return JSONResponse({"detail": [{"loc": loc, "msg": msg, "type": kind}]}, status_code=status)
 
 
-class LoopbackOnly:
-    """ASGI middleware of anonymous mode: loopback peers (403) under a loopback Host (421)."""
+def _host_name(header: str) -> str:
+    """The host name of a Host header, its port left out ('' when it is not one)."""
+    match = _HOST.fullmatch(header.strip())
+    return "" if match is None else (match["v6"] or match["name"]).lower()
 
-    def __init__(self, app: Any) -> None:
-        self.app = app
+
+class AllowedHosts:
+    """ASGI middleware of BHA_ALLOWED_HOSTS: a Host naming neither loopback nor one of
+    `hosts` is refused (421), so a DNS name rebound to this service's address is not
+    answered."""
+
+    def __init__(self, app: Any, hosts: tuple[str, ...]) -> None:
+        self.app, self.hosts = app, {h.lower() for h in hosts}
 
     async def __call__(self, scope: dict, receive: Callable, send: Callable) -> None:
         if scope["type"] == "http":
-            refusal = _refuse(scope)
+            host = dict(scope["headers"]).get(b"host", b"").decode("latin-1")
+            if not (_loopback_host(host) or _host_name(host) in self.hosts):
+                refusal = _refusal(
+                    421,
+                    ["header", "Host"],
+                    f"Host {host or 'missing'} is not one of BHA_ALLOWED_HOSTS",
+                    "misdirected_host",
+                )
+                return await refusal(scope, receive, send)
+        return await self.app(scope, receive, send)
+
+
+class LoopbackOnly:
+    """ASGI middleware of anonymous mode: loopback peers (403) under a loopback Host, or one
+    of BHA_ALLOWED_HOSTS `hosts` (421)."""
+
+    def __init__(self, app: Any, hosts: tuple[str, ...] = ()) -> None:
+        self.app, self.hosts = app, {h.lower() for h in hosts}
+
+    async def __call__(self, scope: dict, receive: Callable, send: Callable) -> None:
+        if scope["type"] == "http":
+            refusal = _refuse(scope, self.hosts)
             if refusal is not None:
                 return await refusal(scope, receive, send)
         return await self.app(scope, receive, send)
 
 
-def _refuse(scope: dict) -> JSONResponse | None:
+def _refuse(scope: dict, hosts: set[str]) -> JSONResponse | None:
     peer = scope.get("client")  # None on a Unix socket: local
     if peer is not None and not loopback_name(peer[0]):
         return _refusal(
@@ -125,7 +154,7 @@ def _refuse(scope: dict) -> JSONResponse | None:
             "not_loopback",
         )
     host = dict(scope["headers"]).get(b"host", b"").decode("latin-1")
-    if not _loopback_host(host):
+    if not (_loopback_host(host) or _host_name(host) in hosts):
         return _refusal(
             421,
             ["header", "Host"],

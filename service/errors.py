@@ -1,12 +1,15 @@
 """Error bodies of the service: {"detail": [{"loc": [...], "msg": "...", "type": "..."}]}.
 
 Every 4xx names the part of the request that is wrong in ``loc`` (``body`` and the field
-path, ``path``, ``query`` or ``header`` and the parameter, ``queue``, or ``client``: the peer).
+path, ``path``, ``query`` or ``header`` and the parameter, ``queue``, or ``client``: the peer);
+a bug is a 500 at ``server`` with an error id, logged with it.
 """
 
 from __future__ import annotations
 
+import logging
 import re
+import uuid
 from typing import Any
 
 from fastapi import FastAPI, Request
@@ -18,6 +21,7 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 from model.schema import CaseError, validation_issues
 
 Loc = list[str | int]
+log = logging.getLogger("bha.service")
 
 _PATH_PREFIX = re.compile(r"^([A-Za-z_]\w*(?:\[\d+\]|\.[A-Za-z_]\w*)*): ")
 _PATH_PART = re.compile(r"\[(\d+)\]|\.?([A-Za-z_]\w*)")
@@ -119,10 +123,26 @@ async def _http(_request: Request, exc: StarletteHTTPException) -> JSONResponse:
     return JSONResponse(_body(detail), status_code=exc.status_code, headers=exc.headers)
 
 
+async def _bug(request: Request, exc: Exception) -> JSONResponse:
+    """Any other exception: a bug. Logged with an error id; the client gets the id only,
+    never the internal text."""
+    error_id = uuid.uuid4().hex[:12]
+    log.error(
+        "internal error %s in %s %s", error_id, request.method, request.url.path, exc_info=exc
+    )
+    item = {
+        "loc": ["server"],
+        "msg": f"internal error {error_id}: logged on the service; report this id",
+        "type": "internal_error",
+    }
+    return JSONResponse(_body([item]), status_code=500)
+
+
 def install(app: FastAPI) -> None:
     """Register the handlers that give every error this body shape."""
     app.add_exception_handler(ApiError, _api_error)
     app.add_exception_handler(RequestValidationError, _request_validation)
     app.add_exception_handler(ValidationError, _validation)
     app.add_exception_handler(CaseError, _case_error)
+    app.add_exception_handler(Exception, _bug)
     app.add_exception_handler(StarletteHTTPException, _http)

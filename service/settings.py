@@ -156,6 +156,12 @@ class Settings(BaseSettings):
         description="without tokens, serve peers beyond loopback under any Host name too "
         "(anyone who reaches the service may use it)",
     )
+    allowed_hosts: CommaList = Field(
+        (),
+        description="host names (without port) the service answers to, comma-separated; a "
+        "request whose Host names another is refused (421); empty: any with tokens, "
+        "loopback names without",
+    )
     cors_origins: CommaList = Field((), description="CORS origins, comma-separated")
     poll_interval_s: float = Field(0.5, gt=0, description="worker queue and cancel poll, s")
     heartbeat_timeout_s: float = Field(
@@ -224,7 +230,7 @@ class Settings(BaseSettings):
         """The wall-clock limit of a job of ``kind`` (optimize or sweep), s."""
         return self.sweep_time_limit_s if kind == "sweep" else self.optimize_time_limit_s
 
-    @field_validator("cors_origins", mode="before")
+    @field_validator("cors_origins", "allowed_hosts", mode="before")
     @classmethod
     def _split_commas(cls, value: object) -> object:
         if isinstance(value, str):

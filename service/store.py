@@ -69,6 +69,7 @@ jobs = Table(
     Column("owner", String(64), nullable=False, server_default=ANONYMOUS, index=True),
     Column("result_of", String(32), index=True),  # id of the job holding this one's result
     Column("version", String(64)),  # code version that answered the request (service/version.py)
+    Column("fresh", Boolean),  # the request asked for a run of its own (?cache=false)
 )
 QUEUED_KINDS = ("optimize", "sweep")  # the kinds that wait in the queue (simulate runs at once)
 SUMMARY = [c for c in jobs.columns if c.name not in ("seq", "request", "result")]
@@ -106,6 +107,7 @@ class Job:
     progress_detail: dict | None = None
     result_of: str | None = None
     version: str | None = None
+    fresh: bool | None = None  # True: never answered from the cache
     request: dict | None = None  # None in a summary (list_jobs, find_succeeded)
     result: dict | None = None
 
@@ -160,6 +162,7 @@ def _job(row: Any) -> Job:
     detail = data.get("progress_detail")
     data["progress_detail"] = None if detail is None else json.loads(detail)
     data["cancel_requested"] = bool(data["cancel_requested"])
+    data["fresh"] = bool(data.get("fresh"))
     return Job(**data)
 
 
@@ -175,9 +178,11 @@ def create(
     cached: Job | None = None,
     owner: str = ANONYMOUS,
     version: str | None = None,
+    fresh: bool = False,
 ) -> Job:
     """Insert a queued job of ``owner``, or with ``cached`` (a job of the same owner) a job
-    already succeeded that refers to its result (no copy).
+    already succeeded that refers to its result (no copy); a ``fresh`` one is never
+    answered from the cache, even by a worker.
 
     Raises QueueFull when ``max_queued`` jobs are queued already, or ``max_queued_per_owner``
     of ``owner``'s, for a cached job too (it is refused as a queued one would be).
@@ -196,6 +201,7 @@ def create(
         "created_at": stamp,
         "owner": owner,
         "version": version,
+        "fresh": fresh,
     }
     if cached is not None:
         values.update(

@@ -179,7 +179,9 @@ def _next_job(engine: Any, settings: Settings, stopping: Any) -> bool:
     if job is None:
         return False
     owner = settings.cache_owner(job.owner)
-    cached = store.find_succeeded(engine, job.request_sha256, job.kind, owner, code_version())
+    cached = None
+    if not job.fresh:
+        cached = store.find_succeeded(engine, job.request_sha256, job.kind, owner, code_version())
     if cached is not None:  # an identical request succeeded since this one was queued
         store.finish_cached(engine, job, cached)
         log.info("job %s: succeeded (result of job %s)", job.id, cached.id)

@@ -133,3 +133,24 @@ def test_uvicorn_on_all_addresses_without_tokens_answers_loopback_only(tmp_path)
         assert json.loads(refused.value.read())["detail"][0]["loc"] == ["client"]
     finally:
         server.stop()
+
+
+@pytest.mark.parametrize(
+    ("tokens", "peer"), [((), "127.0.0.1"), (("t",), "192.0.2.7")], ids=["anonymous", "tokens"]
+)
+def test_allowed_hosts_are_answered_and_no_other(make_client, tokens, peer):
+    """BHA_ALLOWED_HOSTS: the listed names and loopback are answered, any other Host 421 (a
+    DNS name rebound to the service), with tokens too."""
+    client = make_client(peer=peer, api_tokens=tokens, allowed_hosts="bha.example, BHA2.example")
+    auth = {"Authorization": "Bearer t"} if tokens else {}
+    for host, status in (
+        ("bha.example:8000", 200),
+        ("bha2.example", 200),
+        ("127.0.0.1:8000", 200),
+        ("evil.example", 421),
+        ("bha.example.evil", 421),
+    ):
+        response = client.get("/v1/jobs", headers={"Host": host, **auth})
+        assert response.status_code == status, (host, response.text)
+        if status == 421:
+            assert _loc_and_type(response) == (["header", "Host"], "misdirected_host")

@@ -289,3 +289,28 @@ def test_an_optimization_of_more_simulations_than_the_service_runs_is_refused(ma
     assert response.status_code == 422, response.text
     assert _locs(response) == [["body", "options", "max_evaluations"]]
     assert "up to 90 simulations" in response.text and "BHA_MAX_SWEEP_POINTS" in response.text
+
+
+def test_a_bug_is_a_json_500_with_an_id_and_no_internal_text(tmp_path, monkeypatch, caplog):
+    """Any exception a handler did not expect: the client gets an error id, the log the rest."""
+    from fastapi.testclient import TestClient
+
+    from service import store
+    from service.app import create_app
+    from service.settings import Settings
+
+    def broken(*_args, **_kwargs):
+        raise RuntimeError("secret internal detail")
+
+    monkeypatch.setattr(store, "list_jobs", broken)
+    app = create_app(Settings(database_url=f"sqlite:///{tmp_path}/jobs.db", workers=0))
+    with TestClient(
+        app, base_url="http://127.0.0.1", client=("127.0.0.1", 50000), raise_server_exceptions=False
+    ) as client:
+        response = client.get("/v1/jobs")
+    assert response.status_code == 500
+    (item,) = response.json()["detail"]
+    assert item["loc"] == ["server"] and item["type"] == "internal_error"
+    assert "secret" not in response.text
+    error_id = item["msg"].split()[2].rstrip(":")
+    assert any(error_id in r.getMessage() for r in caplog.records)

@@ -77,6 +77,23 @@ def test_a_result_of_another_code_version_is_no_cache_hit(make_client, sweep_res
     assert again["request_sha256"] == first["request_sha256"]
 
 
+def test_cache_false_runs_afresh_and_no_worker_answers_it_from_the_cache(make_client, sweep_result):
+    """?cache=false: queued though an identical request succeeded, and the worker that
+    claims it runs it rather than answering it from that job."""
+    from service.worker import _next_job
+
+    client = make_client()
+    engine = client.app.state.engine
+    client.post("/v1/sweeps", json=_sweep(50.0))
+    assert store.finish(engine, store.claim_next(engine), sweep_result)
+    fresh = client.post("/v1/sweeps?cache=false", json=_sweep(50.0)).json()
+    assert fresh["status"] == "queued" and fresh["cached_from"] is None
+    settings = client.app.state.settings.model_copy(update={"poll_interval_s": 0.1})
+    assert _next_job(engine, settings, lambda: False)
+    done = client.get(f"/v1/jobs/{fresh['id']}").json()
+    assert done["status"] == "succeeded" and done["cached_from"] is None and done["attempts"] == 1
+
+
 def test_workers_purge_expired_jobs(make_client, tmp_path):
     client = make_client()
     engine = client.app.state.engine

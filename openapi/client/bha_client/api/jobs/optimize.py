@@ -8,18 +8,26 @@ from ...client import AuthenticatedClient, Client
 from ...models.error_body import ErrorBody
 from ...models.job_detail import JobDetail
 from ...models.optimize_request import OptimizeRequest
-from ...types import Response
+from ...types import UNSET, Response, Unset
 
 
 def _get_kwargs(
     *,
     body: OptimizeRequest,
+    cache: bool | Unset = True,
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
+
+    params: dict[str, Any] = {}
+
+    params["cache"] = cache
+
+    params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
     _kwargs: dict[str, Any] = {
         "method": "post",
         "url": "/v1/optimize",
+        "params": params,
     }
 
     _kwargs["json"] = body.to_dict()
@@ -102,15 +110,19 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
     body: OptimizeRequest,
+    cache: bool | Unset = True,
 ) -> Response[ErrorBody | JobDetail]:
     """Submit Optimize
 
      Queue an optimization; 202 with the job and its Location (/v1/jobs/{id}).
 
     A request identical to one of this client's already succeeded under the same code
-    version is answered from it at once (status succeeded, ``cached_from`` its job id).
+    version is answered from it at once (status succeeded, ``cached_from`` its job id),
+    unless ``cache=false``.
 
     Args:
+        cache (bool | Unset): false: run the request afresh, not answered from an identical
+            succeeded one (the cache), by this service or its workers. Default: True.
         body (OptimizeRequest):
 
     Raises:
@@ -123,6 +135,7 @@ def sync_detailed(
 
     kwargs = _get_kwargs(
         body=body,
+        cache=cache,
     )
 
     response = client.get_httpx_client().request(
@@ -136,15 +149,19 @@ def sync(
     *,
     client: AuthenticatedClient,
     body: OptimizeRequest,
+    cache: bool | Unset = True,
 ) -> ErrorBody | JobDetail | None:
     """Submit Optimize
 
      Queue an optimization; 202 with the job and its Location (/v1/jobs/{id}).
 
     A request identical to one of this client's already succeeded under the same code
-    version is answered from it at once (status succeeded, ``cached_from`` its job id).
+    version is answered from it at once (status succeeded, ``cached_from`` its job id),
+    unless ``cache=false``.
 
     Args:
+        cache (bool | Unset): false: run the request afresh, not answered from an identical
+            succeeded one (the cache), by this service or its workers. Default: True.
         body (OptimizeRequest):
 
     Raises:
@@ -158,6 +175,7 @@ def sync(
     return sync_detailed(
         client=client,
         body=body,
+        cache=cache,
     ).parsed
 
 
@@ -165,15 +183,19 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
     body: OptimizeRequest,
+    cache: bool | Unset = True,
 ) -> Response[ErrorBody | JobDetail]:
     """Submit Optimize
 
      Queue an optimization; 202 with the job and its Location (/v1/jobs/{id}).
 
     A request identical to one of this client's already succeeded under the same code
-    version is answered from it at once (status succeeded, ``cached_from`` its job id).
+    version is answered from it at once (status succeeded, ``cached_from`` its job id),
+    unless ``cache=false``.
 
     Args:
+        cache (bool | Unset): false: run the request afresh, not answered from an identical
+            succeeded one (the cache), by this service or its workers. Default: True.
         body (OptimizeRequest):
 
     Raises:
@@ -186,6 +208,7 @@ async def asyncio_detailed(
 
     kwargs = _get_kwargs(
         body=body,
+        cache=cache,
     )
 
     response = await client.get_async_httpx_client().request(**kwargs)
@@ -197,15 +220,19 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
     body: OptimizeRequest,
+    cache: bool | Unset = True,
 ) -> ErrorBody | JobDetail | None:
     """Submit Optimize
 
      Queue an optimization; 202 with the job and its Location (/v1/jobs/{id}).
 
     A request identical to one of this client's already succeeded under the same code
-    version is answered from it at once (status succeeded, ``cached_from`` its job id).
+    version is answered from it at once (status succeeded, ``cached_from`` its job id),
+    unless ``cache=false``.
 
     Args:
+        cache (bool | Unset): false: run the request afresh, not answered from an identical
+            succeeded one (the cache), by this service or its workers. Default: True.
         body (OptimizeRequest):
 
     Raises:
@@ -220,5 +247,6 @@ async def asyncio(
         await asyncio_detailed(
             client=client,
             body=body,
+            cache=cache,
         )
     ).parsed

@@ -8,18 +8,26 @@ from ...client import AuthenticatedClient, Client
 from ...models.error_body import ErrorBody
 from ...models.job_detail import JobDetail
 from ...models.sweep_request import SweepRequest
-from ...types import Response
+from ...types import UNSET, Response, Unset
 
 
 def _get_kwargs(
     *,
     body: SweepRequest,
+    cache: bool | Unset = True,
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
+
+    params: dict[str, Any] = {}
+
+    params["cache"] = cache
+
+    params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
     _kwargs: dict[str, Any] = {
         "method": "post",
         "url": "/v1/sweeps",
+        "params": params,
     }
 
     _kwargs["json"] = body.to_dict()
@@ -92,6 +100,7 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
     body: SweepRequest,
+    cache: bool | Unset = True,
 ) -> Response[ErrorBody | JobDetail]:
     """Submit Sweep
 
@@ -100,6 +109,8 @@ def sync_detailed(
     shares a result.
 
     Args:
+        cache (bool | Unset): false: run the request afresh, not answered from an identical
+            succeeded one (the cache), by this service or its workers. Default: True.
         body (SweepRequest):
 
     Raises:
@@ -112,6 +123,7 @@ def sync_detailed(
 
     kwargs = _get_kwargs(
         body=body,
+        cache=cache,
     )
 
     response = client.get_httpx_client().request(
@@ -125,6 +137,7 @@ def sync(
     *,
     client: AuthenticatedClient,
     body: SweepRequest,
+    cache: bool | Unset = True,
 ) -> ErrorBody | JobDetail | None:
     """Submit Sweep
 
@@ -133,6 +146,8 @@ def sync(
     shares a result.
 
     Args:
+        cache (bool | Unset): false: run the request afresh, not answered from an identical
+            succeeded one (the cache), by this service or its workers. Default: True.
         body (SweepRequest):
 
     Raises:
@@ -146,6 +161,7 @@ def sync(
     return sync_detailed(
         client=client,
         body=body,
+        cache=cache,
     ).parsed
 
 
@@ -153,6 +169,7 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
     body: SweepRequest,
+    cache: bool | Unset = True,
 ) -> Response[ErrorBody | JobDetail]:
     """Submit Sweep
 
@@ -161,6 +178,8 @@ async def asyncio_detailed(
     shares a result.
 
     Args:
+        cache (bool | Unset): false: run the request afresh, not answered from an identical
+            succeeded one (the cache), by this service or its workers. Default: True.
         body (SweepRequest):
 
     Raises:
@@ -173,6 +192,7 @@ async def asyncio_detailed(
 
     kwargs = _get_kwargs(
         body=body,
+        cache=cache,
     )
 
     response = await client.get_async_httpx_client().request(**kwargs)
@@ -184,6 +204,7 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
     body: SweepRequest,
+    cache: bool | Unset = True,
 ) -> ErrorBody | JobDetail | None:
     """Submit Sweep
 
@@ -192,6 +213,8 @@ async def asyncio(
     shares a result.
 
     Args:
+        cache (bool | Unset): false: run the request afresh, not answered from an identical
+            succeeded one (the cache), by this service or its workers. Default: True.
         body (SweepRequest):
 
     Raises:
@@ -206,5 +229,6 @@ async def asyncio(
         await asyncio_detailed(
             client=client,
             body=body,
+            cache=cache,
         )
     ).parsed
