@@ -91,19 +91,18 @@ def loopback_name(host: str) -> bool:
     return address.is_loopback or (mapped is not None and mapped.is_loopback)
 
 
-def _loopback_host(header: str) -> bool:
-    match = _HOST.fullmatch(header.strip())
-    return match is not None and loopback_name(match["v6"] or match["name"])
-
-
-def _refusal(status: int, loc: list[str], msg: str, kind: str) -> JSONResponse:
-    return JSONResponse({"detail": [{"loc": loc, "msg": msg, "type": kind}]}, status_code=status)
-
-
 def _host_name(header: str) -> str:
     """The host name of a Host header, its port left out ('' when it is not one)."""
     match = _HOST.fullmatch(header.strip())
     return "" if match is None else (match["v6"] or match["name"]).lower()
+
+
+def _loopback_host(header: str) -> bool:
+    return loopback_name(_host_name(header))
+
+
+def _refusal(status: int, loc: list[str], msg: str, kind: str) -> JSONResponse:
+    return JSONResponse({"detail": [{"loc": loc, "msg": msg, "type": kind}]}, status_code=status)
 
 
 class AllowedHosts:
