@@ -13,6 +13,7 @@ from pydantic import Field, ValidationError, ValidationInfo, field_validator
 from pydantic_core import PydanticCustomError
 from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
 from sqlalchemy.engine import make_url
+from sqlalchemy.exc import ArgumentError
 
 from model.cache import CacheLimits
 from service.tokens import ApiToken, TokenError, parse_entries
@@ -20,6 +21,7 @@ from service.tokens import ApiToken, TokenError, parse_entries
 _LIMITS = CacheLimits()  # the model's defaults
 
 DEFAULT_DATABASE_URL = "sqlite:///data/bha.db"
+STORE_URLS = "a SQLite (sqlite:///path) or PostgreSQL (postgresql://user@host/database) URL"
 
 CommaList = Annotated[tuple[str, ...], NoDecode]
 TokenList = Annotated[tuple[ApiToken, ...], NoDecode]
@@ -229,6 +231,21 @@ class Settings(BaseSettings):
     def time_limit_s(self, kind: str) -> float:
         """The wall-clock limit of a job of ``kind`` (optimize or sweep), s."""
         return self.sweep_time_limit_s if kind == "sweep" else self.optimize_time_limit_s
+
+    @field_validator("database_url")
+    @classmethod
+    def _store_url(cls, value: str) -> str:
+        try:
+            url = make_url(value)
+        except ArgumentError:
+            raise PydanticCustomError("store_url", STORE_URLS) from None
+        if url.drivername == "postgresql":
+            url = url.set(drivername="postgresql+psycopg")
+        if url.drivername not in ("sqlite", "sqlite+pysqlite", "postgresql+psycopg"):
+            raise PydanticCustomError(
+                "store_url", STORE_URLS + ", not {name}", {"name": url.drivername}
+            )
+        return url.render_as_string(hide_password=False)
 
     @field_validator("cors_origins", "allowed_hosts", mode="before")
     @classmethod

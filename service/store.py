@@ -71,6 +71,7 @@ jobs = Table(
     Column("version", String(64)),  # code version that answered the request (service/version.py)
     Column("fresh", Boolean),  # the request asked for a run of its own (?cache=false)
 )
+ADMISSION_LOCK = 0x6268615F6A6F6273  # PostgreSQL advisory lock key of job submissions ("bha_jobs")
 QUEUED_KINDS = ("optimize", "sweep")  # the kinds that wait in the queue (simulate runs at once)
 SUMMARY = [c for c in jobs.columns if c.name not in ("seq", "request", "result")]
 
@@ -213,14 +214,26 @@ def create(
             finished_at=stamp,
         )
     with engine.begin() as conn:
-        _check_queue(conn, owner, max_queued, max_queued_per_owner)
+        _admit_one_at_a_time(conn)
         conn.execute(jobs.insert().values(**values))
+        _check_queue(conn, owner, max_queued, max_queued_per_owner, values["id"])
     return get(engine, values["id"])
 
 
-def _check_queue(conn: Any, owner: str, limit: int | None, per_owner: int | None) -> None:
-    queued = jobs.c.status == "queued"
-    scopes = (((queued,), limit, False), ((queued, jobs.c.owner == owner), per_owner, True))
+def _admit_one_at_a_time(conn: Connection) -> None:
+    # Submissions are counted against the queue limits one at a time, so two at once
+    # cannot both take the last place. PostgreSQL: a transaction-scoped advisory lock;
+    # SQLite: the INSERT that follows takes the database's write lock until the commit.
+    if conn.dialect.name == "postgresql":
+        conn.execute(select(func.pg_advisory_xact_lock(ADMISSION_LOCK)))
+
+
+def _check_queue(
+    conn: Connection, owner: str, limit: int | None, per_owner: int | None, new_id: str
+) -> None:
+    # Raises QueueFull (rolling the new job back) when the jobs queued before it fill a limit.
+    earlier = (jobs.c.status == "queued", jobs.c.id != new_id)
+    scopes = ((earlier, limit, False), ((*earlier, jobs.c.owner == owner), per_owner, True))
     for where, bound, mine in scopes:
         if bound is not None:
             count = conn.execute(select(func.count()).select_from(jobs).where(*where)).scalar_one()
@@ -338,7 +351,9 @@ def claim_next(engine: Engine) -> Job | None:
 
     Fair across owners: the next job is the oldest queued one of the owner whose last
     start of a queued kind is the oldest (an owner never started first), so owners take
-    turns, and one owner's 100 queued jobs hold another's first for one run at most."""
+    turns, and one owner's 100 queued jobs hold another's first for one run at most.
+    Claims at once from several processes take different jobs: on PostgreSQL a job another
+    claim has locked is skipped (SKIP LOCKED), on SQLite claims take turns at the write lock."""
     queued, started, waiting = jobs.alias("queued"), jobs.alias("started"), jobs.alias("waiting")
     owners = select(waiting.c.owner).where(waiting.c.status == "queued")
     last_start = (
@@ -358,6 +373,7 @@ def claim_next(engine: Engine) -> Job | None:
         .where(queued.c.status == "queued")
         .order_by(turn, queued.c.seq)
         .limit(1)
+        .with_for_update(of=queued, skip_locked=True)  # PostgreSQL: past jobs being claimed
         .scalar_subquery()
     )
     statement = (

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import json
 import os
 import signal
@@ -19,6 +20,7 @@ import pytest
 from service.app import create_app
 from service.settings import Settings
 from tests.optimizer.requests import request, short_case
+from tests.postgres import PostgresServer
 
 with warnings.catch_warnings():  # starlette's note about its httpx client, not ours
     warnings.filterwarnings("ignore", message="Using `httpx` with `starlette.testclient`")
@@ -75,16 +77,20 @@ def _free_port() -> int:
 
 
 class Server:
-    """`python -m uvicorn service.app:app` on a free port, on the given database, listening
-    on ``host`` (loopback by default; it is always called on 127.0.0.1)."""
+    """`python -m uvicorn service.app:app` on a free port, on the given database (a SQLite
+    file, or a store's URL), listening on ``host`` (loopback by default; it is always
+    called on 127.0.0.1). Outcomes waiting for the database spool beside the log."""
 
-    def __init__(self, database: Path, log: Path, host: str = "127.0.0.1", **env: str) -> None:
+    def __init__(
+        self, database: Path | str, log: Path, host: str = "127.0.0.1", **env: str
+    ) -> None:
         self.port = _free_port()
         self.base = f"http://127.0.0.1:{self.port}"
         env = {
             **os.environ,
-            "BHA_DATABASE_URL": f"sqlite:///{database}",
+            "BHA_DATABASE_URL": database if isinstance(database, str) else f"sqlite:///{database}",
             "BHA_WORKERS": "1",
+            "BHA_SPOOL_DIR": str(log.parent / "spool"),
             **env,
         }
         self.log = log.open("ab")
@@ -151,13 +157,41 @@ class Server:
         return self.process.returncode
 
 
+@pytest.fixture(scope="session")
+def postgres():
+    """A PostgreSQL server on loopback for the session (tests/postgres.py)."""
+    server = PostgresServer()
+    yield server
+    server.stop()
+
+
 @pytest.fixture
-def server_factory(tmp_path):
-    """Starts servers on one database in tmp_path (extra BHA_* variables as keywords)."""
+def store_url(tmp_path) -> str:
+    """The job store of a test's servers: a fresh SQLite file."""
+    return f"sqlite:///{tmp_path}/bha.db"
+
+
+@pytest.fixture(params=["sqlite", "postgresql"])
+def new_store_url(request, tmp_path):
+    """A factory of fresh job stores, the test run on each backend: SQLite files in their
+    own folders of tmp_path (not made yet), new PostgreSQL databases."""
+    count = itertools.count()
+
+    def make() -> str:
+        if request.param == "sqlite":
+            return f"sqlite:///{tmp_path}/store-{next(count)}/jobs.db"
+        return request.getfixturevalue("postgres").database_url()
+
+    return make
+
+
+@pytest.fixture
+def server_factory(tmp_path, store_url):
+    """Starts servers on one store, ``store_url`` (extra BHA_* variables as keywords)."""
     servers: list[Server] = []
 
     def start(**env: str) -> Server:
-        servers.append(Server(tmp_path / "bha.db", tmp_path / "server.log", **env))
+        servers.append(Server(store_url, tmp_path / "server.log", **env))
         return servers[-1]
 
     yield start

@@ -1,4 +1,5 @@
-"""The service as deployed: a real uvicorn process on loopback, worker processes, SQLite.
+"""The service as deployed: a real uvicorn process on loopback, worker processes, and
+its job store, each test on SQLite and on PostgreSQL.
 
 Jobs survive a restart: the server is stopped with jobs queued and running, started again
 on the same database, and every job still ends succeeded.
@@ -6,8 +7,19 @@ on the same database, and every job still ends succeeded.
 
 from __future__ import annotations
 
+import time
+
+import pytest
+
 from tests.optimizer.requests import short_case
-from tests.service.conftest import optimize_request
+from tests.service.conftest import JOB_TIMEOUT_S, optimize_request
+
+
+@pytest.fixture
+def store_url(new_store_url) -> str:
+    """Every test of this module on both stores."""
+    return new_store_url()
+
 
 NO_DETAIL = {"phase": None, "round": None, "best_severity_n": None, "elapsed_s": None}
 
@@ -86,3 +98,30 @@ def test_a_sweep_job_runs_to_completion_with_its_points(server_factory):
         {"rotary_speed_rpm": 45.0},
         {"rotary_speed_rpm": 55.0},
     ]
+
+
+def test_two_services_on_one_store_share_the_queue_without_double_claims(server_factory):
+    # Two API processes, one worker each, on one store (two hosts of a team). The second
+    # starts while the first runs a job, and leaves it alone (its heartbeat is fresh);
+    # jobs posted to either run on both, at once, each exactly once.
+    first = server_factory()
+    jobs = []
+    for rpm in (41.0, 43.0, 47.0, 53.0):
+        sweep = {"case": short_case(0.5), "grid": {"rotary_speed_rpm": [rpm]}}
+        status, _, job = first.call("POST", "/v1/sweeps", sweep)
+        assert status == 202, job
+        jobs.append(job["id"])
+    first.wait(jobs[0], {"running"})
+    second = server_factory()
+    most_running, deadline = 0, time.monotonic() + JOB_TIMEOUT_S
+    while time.monotonic() < deadline:
+        _, _, page = second.call("GET", "/v1/jobs?limit=10&kind=sweep")
+        statuses = [item["status"] for item in page["items"]]
+        most_running = max(most_running, statuses.count("running"))
+        if all(status in ("succeeded", "failed", "cancelled") for status in statuses):
+            break
+        time.sleep(0.05)
+    assert most_running == 2  # both services' workers ran jobs, one each at a time
+    for job_id in jobs:
+        done = second.job(job_id)
+        assert done["status"] == "succeeded" and done["attempts"] == 1, done

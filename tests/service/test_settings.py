@@ -89,12 +89,20 @@ def test_analysis_and_job_processes_bound_their_model_caches(monkeypatch):
         ("BHA_WORKERS", "two", "BHA_WORKERS: input should be a valid integer"),
         ("BHA_MAX_MODES", "0", "BHA_MAX_MODES: input should be greater than 0 (got '0')"),
         ("BHA_SIMULATE_TIME_LIMIT_S", "-1", "BHA_SIMULATE_TIME_LIMIT_S: input should be greater"),
+        ("BHA_DATABASE_URL", "data/bha.db", "BHA_DATABASE_URL: a SQLite (sqlite:///path) or"),
+        ("BHA_DATABASE_URL", "mysql://db/bha", "PostgreSQL (postgresql://user@host/database) "
+         "URL, not mysql (got 'mysql://db/bha')"),
     ],
-)
+)  # fmt: skip
 def test_bad_variable_names_itself(monkeypatch, name, value, words):
     monkeypatch.setenv(name, value)
     with pytest.raises(SettingsError, match=re.escape(words)):
         load_settings()
+
+
+def test_a_postgresql_url_takes_the_psycopg_driver(monkeypatch):
+    monkeypatch.setenv("BHA_DATABASE_URL", "postgresql://bha:s%40cret@db-host:5433/bha")
+    assert load_settings().database_url == "postgresql+psycopg://bha:s%40cret@db-host:5433/bha"
 
 
 def _serve(*args: str, **env: str) -> subprocess.CompletedProcess:

@@ -1,16 +1,37 @@
-"""The job store: atomic claims, restart re-queueing with an attempt limit, the cache."""
+"""The job store: atomic claims, restart re-queueing with an attempt limit, the cache;
+every test on SQLite and on PostgreSQL."""
 
 from __future__ import annotations
+
+import threading
+from concurrent.futures import ThreadPoolExecutor
+
+import pytest
+from sqlalchemy import Column, MetaData, Table, create_engine, text
 
 from service import store
 
 
-def _engine(tmp_path):
-    return store.connect(f"sqlite:///{tmp_path}/sub/jobs.db")  # the folder is created
+@pytest.fixture
+def new_engine(new_store_url):
+    """A factory of engines on fresh stores (a SQLite file's folder is created)."""
+    engines = []
+
+    def make():
+        engines.append(store.connect(new_store_url()))
+        return engines[-1]
+
+    yield make
+    for engine in engines:
+        engine.dispose()
 
 
-def test_claim_takes_the_oldest_queued_job_once(tmp_path):
-    engine = _engine(tmp_path)
+@pytest.fixture
+def engine(new_engine):
+    return new_engine()
+
+
+def test_claim_takes_the_oldest_queued_job_once(engine):
     first = store.create(engine, {"n": 1}, "a")
     second = store.create(engine, {"n": 2}, "b")
     claimed = store.claim_next(engine)
@@ -19,8 +40,7 @@ def test_claim_takes_the_oldest_queued_job_once(tmp_path):
     assert store.claim_next(engine) is None
 
 
-def test_jobs_left_running_are_requeued_then_failed_after_three_attempts(tmp_path):
-    engine = _engine(tmp_path)
+def test_jobs_left_running_are_requeued_then_failed_after_three_attempts(engine):
     job = store.create(engine, {"n": 1}, "a")
     for attempt in (1, 2):
         assert store.claim_next(engine).attempts == attempt  # then the service dies
@@ -32,8 +52,7 @@ def test_jobs_left_running_are_requeued_then_failed_after_three_attempts(tmp_pat
     assert failed.status == "failed" and "interrupted 3 times" in failed.error
 
 
-def test_a_stale_worker_cannot_write_over_a_new_attempt(tmp_path):
-    engine = _engine(tmp_path)
+def test_a_stale_worker_cannot_write_over_a_new_attempt(engine):
     store.create(engine, {"n": 1}, "a")
     stale = store.claim_next(engine)
     store.requeue_running(engine, max_attempts=3)
@@ -43,8 +62,7 @@ def test_a_stale_worker_cannot_write_over_a_new_attempt(tmp_path):
     assert store.get(engine, fresh.id).result == {"new": True}
 
 
-def test_cancel_of_a_running_job_is_a_request_the_restart_honours(tmp_path):
-    engine = _engine(tmp_path)
+def test_cancel_of_a_running_job_is_a_request_the_restart_honours(engine):
     job = store.create(engine, {"n": 1}, "a")
     store.claim_next(engine)
     assert store.cancel(engine, job.id).status == "running"
@@ -53,8 +71,7 @@ def test_cancel_of_a_running_job_is_a_request_the_restart_honours(tmp_path):
     assert store.get(engine, job.id).status == "cancelled"
 
 
-def test_cached_job_is_born_succeeded(tmp_path):
-    engine = _engine(tmp_path)
+def test_cached_job_is_born_succeeded(engine):
     job = store.create(engine, {"n": 1}, "h", starts_total=2)
     store.finish(engine, store.claim_next(engine), {"status": "optimal"})
     hit = store.find_succeeded(engine, "h", "optimize", store.ANONYMOUS)
@@ -63,8 +80,7 @@ def test_cached_job_is_born_succeeded(tmp_path):
     assert copy.result == {"status": "optimal"} and copy.starts_done == 2
 
 
-def test_progress_is_recorded_for_the_running_attempt_only(tmp_path):
-    engine = _engine(tmp_path)
+def test_progress_is_recorded_for_the_running_attempt_only(engine):
     store.create(engine, {"n": 1}, "a", starts_total=4)
     job = store.claim_next(engine)
     assert store.set_progress(engine, job, 2)
@@ -73,8 +89,7 @@ def test_progress_is_recorded_for_the_running_attempt_only(tmp_path):
     assert not store.set_progress(engine, job, 3)
 
 
-def test_only_a_job_whose_worker_went_silent_is_requeued(tmp_path):
-    engine = _engine(tmp_path)
+def test_only_a_job_whose_worker_went_silent_is_requeued(engine):
     job = store.create(engine, {"n": 1}, "a")
     claimed = store.claim_next(engine)
     assert store.requeue_running(engine, 3, silent_for_s=30.0)["requeued"] == 0  # alive
@@ -84,26 +99,40 @@ def test_only_a_job_whose_worker_went_silent_is_requeued(tmp_path):
     assert not store.heartbeat(engine, claimed)  # no longer its job
 
 
-def test_a_store_of_an_earlier_version_gains_the_new_columns(tmp_path):
-    import sqlite3
+def _earlier_store(url: str, without: str, status: str) -> None:
+    """A jobs table of an earlier version (every column but ``without``) with one job."""
+    columns = [
+        Column(c.name, c.type, primary_key=c.primary_key)
+        for c in store.jobs.columns
+        if c.name != without
+    ]
+    engine = create_engine(url)
+    old = Table("jobs", MetaData(), *columns)
+    old.create(engine)
+    with engine.begin() as conn:
+        conn.execute(
+            old.insert().values(
+                id="j1", kind="optimize", status=status, request="{}",
+                request_sha256="h", attempts=1, cancel_requested=False, starts_total=1,
+                starts_done=0, created_at="x",
+            )
+        )  # fmt: skip
+    engine.dispose()
 
-    path = tmp_path / "old.db"
-    with sqlite3.connect(path) as db:  # the jobs table before heartbeat_at existed
-        columns = [c for c in store.jobs.columns if c.name != "heartbeat_at"]
-        spec = ", ".join(f"{c.name} {c.type.compile()}" for c in columns)
-        db.execute(f"CREATE TABLE jobs ({spec})")
-        db.execute(
-            "INSERT INTO jobs (seq, id, kind, status, request, request_sha256, attempts, "
-            "cancel_requested, starts_total, starts_done, created_at) "
-            "VALUES (1, 'j1', 'optimize', 'running', '{}', 'h', 1, 0, 1, 0, 'x')"
-        )
-    engine = store.connect(f"sqlite:///{path}")
+
+def test_a_store_of_an_earlier_version_gains_the_new_columns(new_store_url):
+    url = new_store_url()
+    store.connect(url).dispose()  # the folder of a SQLite file
+    with create_engine(url).begin() as conn:
+        conn.execute(text("DROP TABLE jobs"))
+    _earlier_store(url, without="heartbeat_at", status="running")
+    engine = store.connect(url)
     assert store.get(engine, "j1").heartbeat_at is None
     assert store.requeue_running(engine, 3, silent_for_s=30.0)["requeued"] == 1  # never beat
+    engine.dispose()
 
 
-def test_reads_and_the_cache_are_per_owner(tmp_path):
-    engine = _engine(tmp_path)
+def test_reads_and_the_cache_are_per_owner(engine):
     mine = store.create(engine, {"n": 1}, "h", owner="alice")
     theirs = store.create(engine, {"n": 1}, "h", owner="bob")
     assert store.get(engine, mine.id, "alice").owner == "alice"
@@ -117,31 +146,25 @@ def test_reads_and_the_cache_are_per_owner(tmp_path):
     assert store.find_succeeded(engine, "h", "optimize", "bob") is None
 
 
-def test_a_store_before_owners_gains_the_owner_column_its_jobs_anonymous(tmp_path):
-    import sqlite3
-
-    path = tmp_path / "old.db"
-    with sqlite3.connect(path) as db:  # the jobs table of the version before owners
-        columns = [c for c in store.jobs.columns if c.name != "owner"]
-        spec = ", ".join(f"{c.name} {c.type.compile()}" for c in columns)
-        db.execute(f"CREATE TABLE jobs ({spec})")
-        db.execute(
-            "INSERT INTO jobs (seq, id, kind, status, request, request_sha256, attempts, "
-            "cancel_requested, starts_total, starts_done, created_at) "
-            "VALUES (1, 'j1', 'optimize', 'queued', '{}', 'h', 0, 0, 1, 0, 'x')"
-        )
-    engine = store.connect(f"sqlite:///{path}")
+def test_a_store_before_owners_gains_the_owner_column_its_jobs_anonymous(new_store_url):
+    url = new_store_url()
+    store.connect(url).dispose()
+    with create_engine(url).begin() as conn:
+        conn.execute(text("DROP TABLE jobs"))
+    _earlier_store(url, without="owner", status="queued")
+    engine = store.connect(url)
     assert store.get(engine, "j1").owner == store.ANONYMOUS
     assert store.get(engine, "j1", "alice") is None
     assert store.create(engine, {}, "h2", owner="alice").owner == "alice"
     indexes = {i["name"] for i in store.inspect(engine).get_indexes("jobs")}
     assert "ix_jobs_owner" in indexes
     engine.dispose()
-    assert store.get(store.connect(f"sqlite:///{path}"), "j1").owner == store.ANONYMOUS  # again
+    engine = store.connect(url)
+    assert store.get(engine, "j1").owner == store.ANONYMOUS  # again
+    engine.dispose()
 
 
-def test_a_job_past_its_time_limit_is_timed_out_by_its_own_attempt_only(tmp_path):
-    engine = _engine(tmp_path)
+def test_a_job_past_its_time_limit_is_timed_out_by_its_own_attempt_only(engine):
     job = store.create(engine, {"n": 1}, "a")
     assert not store.time_out(engine, job, "late")  # queued: not ours to time out
     stale = store.claim_next(engine)
@@ -167,14 +190,13 @@ def _raw(engine, job_id, column):
         ).scalar_one()
 
 
-def test_owners_take_turns_in_the_queue(tmp_path):
-    engine = _engine(tmp_path)
+def test_owners_take_turns_in_the_queue(engine, new_engine):
     for n in range(5):
         store.create(engine, {"n": n}, f"a{n}", owner="A")
     store.create(engine, {"n": 9}, "b", owner="B")
     first, second = store.claim_next(engine), store.claim_next(engine)  # two workers
     assert (first.owner, second.owner) == ("A", "B")  # B's job second, not sixth
-    engine = _engine(tmp_path / "one-worker")
+    engine = new_engine()  # one worker
     for n in range(3):
         store.create(engine, {"n": n}, f"a{n}", owner="A")
     store.create(engine, {"n": 9}, "b", owner="B")
@@ -185,8 +207,7 @@ def test_owners_take_turns_in_the_queue(tmp_path):
     assert owners == ["A", "B", "A", "A"]
 
 
-def test_an_owner_over_its_queue_limit_is_refused_a_cached_request_too(tmp_path):
-    engine = _engine(tmp_path)
+def test_an_owner_over_its_queue_limit_is_refused_a_cached_request_too(engine):
     store.create(engine, {"n": 0}, "h", owner="A")
     store.finish(engine, store.claim_next(engine), {"status": "optimal"})
     hit = store.find_succeeded(engine, "h", "optimize", "A")
@@ -202,8 +223,7 @@ def test_an_owner_over_its_queue_limit_is_refused_a_cached_request_too(tmp_path)
     assert store.create(engine, {"n": 3}, "b", owner="B", max_queued_per_owner=2).owner == "B"
 
 
-def test_a_cached_job_refers_to_the_result_and_outlives_its_source(tmp_path):
-    engine = _engine(tmp_path)
+def test_a_cached_job_refers_to_the_result_and_outlives_its_source(engine):
     source = store.create(engine, {"n": 1}, "h")
     store.finish(engine, store.claim_next(engine), {"status": "optimal"})
     hit = store.find_succeeded(engine, "h", "optimize", store.ANONYMOUS)
@@ -226,8 +246,7 @@ def test_a_cached_job_refers_to_the_result_and_outlives_its_source(tmp_path):
     assert store.find_succeeded(engine, "h", "optimize", store.ANONYMOUS).id == refs[0].id
 
 
-def test_listings_select_neither_results_nor_requests(tmp_path):
-    engine = _engine(tmp_path)
+def test_listings_select_neither_results_nor_requests(engine):
     store.create(engine, {"n": 1}, "h")
     store.finish(engine, store.claim_next(engine), {"status": "optimal"})
     statements = []
@@ -241,8 +260,7 @@ def test_listings_select_neither_results_nor_requests(tmp_path):
         assert not {"jobs.result", "jobs.request"} & set(columns), statement
 
 
-def test_the_cache_is_keyed_by_the_code_version(tmp_path):
-    engine = _engine(tmp_path)
+def test_the_cache_is_keyed_by_the_code_version(engine):
     store.create(engine, {"n": 1}, "h", version="src-old")
     store.finish(engine, store.claim_next(engine), {"status": "optimal"})
     assert store.find_succeeded(engine, "h", "optimize", store.ANONYMOUS, "src-new") is None
@@ -250,8 +268,7 @@ def test_the_cache_is_keyed_by_the_code_version(tmp_path):
     assert store.find_succeeded(engine, "h", "optimize", store.ANONYMOUS) is None  # no version
 
 
-def test_purge_deletes_expired_finished_jobs_a_bounded_batch_at_a_time(tmp_path):
-    engine = _engine(tmp_path)
+def test_purge_deletes_expired_finished_jobs_a_bounded_batch_at_a_time(engine):
     old = [store.create(engine, {"n": n}, f"o{n}") for n in range(3)]
     for _ in old:
         store.finish(engine, store.claim_next(engine), {"status": "optimal"})
@@ -267,8 +284,44 @@ def test_purge_deletes_expired_finished_jobs_a_bounded_batch_at_a_time(tmp_path)
     assert store.list_jobs(engine, 10, 0)[0] == [store.get_summary(engine, queued.id)]
 
 
-def test_the_size_of_the_database(tmp_path):
-    engine = _engine(tmp_path)
+def test_the_size_of_the_database(engine):
     before = store.size_bytes(engine)
     store.record(engine, "simulate", {}, "s", {"big": "x" * 1_000_000})
     assert 0 < before < store.size_bytes(engine)
+
+
+def _together(threads: int, work) -> list:
+    """``work(n)`` in ``threads`` threads started at once; their returns."""
+    barrier = threading.Barrier(threads)
+
+    def run(n):
+        barrier.wait()
+        return work(n)
+
+    with ThreadPoolExecutor(threads) as pool:
+        return list(pool.map(run, range(threads)))
+
+
+def test_concurrent_claims_take_each_job_once(engine):
+    for n in range(40):
+        store.create(engine, {"n": n}, f"h{n}", owner=f"owner-{n % 3}")
+
+    def claim_all(_n):
+        claimed = []
+        while (job := store.claim_next(engine)) is not None:
+            claimed.append(job.id)
+        return claimed
+
+    claims = [job_id for claimed in _together(8, claim_all) for job_id in claimed]
+    assert len(claims) == len(set(claims)) == 40  # none twice, none left
+
+
+def test_concurrent_submissions_keep_the_queue_limits(engine):
+    def submit(n):
+        try:
+            return store.create(engine, {"n": n}, f"h{n}", owner="A", max_queued_per_owner=3)
+        except store.QueueFull:
+            return None
+
+    accepted = [job for job in _together(8, submit) if job is not None]
+    assert len(accepted) == 3 == store.list_jobs(engine, 10, 0, status="queued")[1]

@@ -1,0 +1,118 @@
+"""A real PostgreSQL server for the tests: a throwaway cluster on loopback.
+
+Debian's ``postgresql`` package (scripts/system-packages.sh installs it) provides the
+server; the cluster lives in a temporary folder, listens on 127.0.0.1 at a free port with
+trust authentication, and is removed when stopped. The server refuses to run as root, so
+under root the cluster belongs to the ``postgres`` user the package creates.
+"""
+
+from __future__ import annotations
+
+import glob
+import os
+import pwd
+import shutil
+import socket
+import subprocess
+import tempfile
+import time
+import uuid
+from pathlib import Path
+
+import psycopg
+
+
+def _bindir() -> Path:
+    """The newest installed server's bin folder (/usr/lib/postgresql/<version>/bin)."""
+    found = sorted(glob.glob("/usr/lib/postgresql/*/bin/initdb"), key=_version)
+    if not found:
+        raise RuntimeError(
+            "no PostgreSQL server: /usr/lib/postgresql/*/bin/initdb is missing "
+            "(sh scripts/system-packages.sh installs Debian's postgresql)"
+        )
+    return Path(found[-1]).parent
+
+
+def _version(initdb: str) -> int:
+    return int(Path(initdb).parts[-3])
+
+
+def _free_port() -> int:
+    with socket.socket() as sock:
+        sock.bind(("127.0.0.1", 0))
+        return sock.getsockname()[1]
+
+
+class PostgresServer:
+    """A PostgreSQL cluster started on loopback; ``database_url()`` makes a fresh database."""
+
+    def __init__(self) -> None:
+        bindir = _bindir()
+        self.root = Path(tempfile.mkdtemp(prefix="bha-postgres-"))
+        self.port = _free_port()
+        user = "postgres" if os.geteuid() == 0 else None  # initdb and postgres refuse root
+        if user is not None:
+            account = pwd.getpwnam(user)
+            os.chown(self.root, account.pw_uid, account.pw_gid)
+        data = self.root / "data"
+        subprocess.run(
+            [bindir / "initdb", "-D", data, "-U", "postgres", "--auth=trust", "-E", "UTF8"],
+            user=user,
+            check=True,
+            capture_output=True,
+        )
+        settings = {
+            "listen_addresses": "127.0.0.1",
+            "port": str(self.port),
+            "unix_socket_directories": str(self.root),
+            "fsync": "off",  # a test cluster: durability is not under test here
+            "synchronous_commit": "off",
+            "full_page_writes": "off",
+            "max_connections": "200",
+        }
+        options = [arg for key, value in settings.items() for arg in ("-c", f"{key}={value}")]
+        self.log = (self.root / "server.log").open("ab")
+        self.process = subprocess.Popen(
+            [bindir / "postgres", "-D", data, *options],
+            user=user,
+            stdout=self.log,
+            stderr=subprocess.STDOUT,
+            start_new_session=True,
+        )
+        self._wait_ready()
+
+    def _admin(self) -> psycopg.Connection:
+        return psycopg.connect(
+            host="127.0.0.1", port=self.port, user="postgres", dbname="postgres", autocommit=True
+        )
+
+    def _wait_ready(self, timeout_s: float = 30.0) -> None:
+        deadline = time.monotonic() + timeout_s
+        while True:
+            if self.process.poll() is not None:
+                raise RuntimeError(f"postgres exited: {(self.root / 'server.log').read_text()}")
+            try:
+                self._admin().close()
+                return
+            except psycopg.OperationalError:
+                if time.monotonic() > deadline:
+                    raise
+                time.sleep(0.1)
+
+    def database_url(self) -> str:
+        """A SQLAlchemy URL of a new, empty database of this server."""
+        name = "bha_" + uuid.uuid4().hex[:12]
+        with self._admin() as conn:
+            conn.execute(f'CREATE DATABASE "{name}"')
+        return f"postgresql+psycopg://postgres@127.0.0.1:{self.port}/{name}"
+
+    def stop(self) -> None:
+        """Fast shutdown (SIGINT: clients disconnected), then the cluster removed."""
+        self.process.send_signal(2)
+        try:
+            self.process.wait(30)
+        except subprocess.TimeoutExpired:
+            self.process.kill()
+            self.process.wait(10)
+        self.log.close()
+        shutil.rmtree(self.root, ignore_errors=True)
