@@ -65,6 +65,18 @@ _ERRORS: dict[int | str, dict[str, Any]] = {
         (422, "Invalid input, or a limit of the service exceeded; loc names the field."),
     )
 }
+_RETRY_AFTER = {
+    "Retry-After": {
+        "description": "Seconds to wait before trying again (BHA_BUSY_RETRY_AFTER_S).",
+        "schema": {"type": "integer"},
+    }
+}
+_ERRORS[503] = {
+    "model": errors.ErrorBody,
+    "description": "The job database does not answer (database_unavailable); try again "
+    "after Retry-After.",
+    "headers": _RETRY_AFTER,
+}
 _JOB_ERRORS = {
     **_ERRORS,
     404: {"model": errors.ErrorBody, "description": "No such job of this client."},
@@ -81,13 +93,9 @@ _ANALYSIS_ERRORS = {
     503: {
         "model": errors.ErrorBody,
         "description": "Every analysis process is busy and BHA_MAX_WAITING_ANALYSES "
-        "requests wait already; try again after Retry-After.",
-        "headers": {
-            "Retry-After": {
-                "description": "Seconds to wait before trying again (BHA_BUSY_RETRY_AFTER_S).",
-                "schema": {"type": "integer"},
-            }
-        },
+        "requests wait already (busy), or the job database does not answer "
+        "(database_unavailable); try again after Retry-After.",
+        "headers": _RETRY_AFTER,
     },
 }
 _QUEUE_ERRORS = {

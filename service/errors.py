@@ -2,7 +2,8 @@
 
 Every 4xx names the part of the request that is wrong in ``loc`` (``body`` and the field
 path, ``path``, ``query`` or ``header`` and the parameter, ``queue``, or ``client``: the peer);
-a bug is a 500 at ``server`` with an error id, logged with it.
+the job database not answering is a 503 at ``database``; a bug is a 500 at ``server``
+with an error id, logged with it.
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 from pydantic import BaseModel, Field, ValidationError
+from sqlalchemy.exc import OperationalError
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from model.schema import CaseError, validation_issues
@@ -123,6 +125,20 @@ async def _http(_request: Request, exc: StarletteHTTPException) -> JSONResponse:
     return JSONResponse(_body(detail), status_code=exc.status_code, headers=exc.headers)
 
 
+async def _database_away(request: Request, exc: OperationalError) -> JSONResponse:
+    """The job database does not answer (away, restarting, locked past the wait): 503 and
+    a retry, not a bug."""
+    log.warning("job database error in %s %s: %s", request.method, request.url.path, exc.orig)
+    retry_s = request.app.state.settings.busy_retry_after_s
+    item = {
+        "loc": ["database"],
+        "msg": f"the job database does not answer ({type(exc.orig).__name__}); try again "
+        f"in {retry_s} s",
+        "type": "database_unavailable",
+    }
+    return JSONResponse(_body([item]), status_code=503, headers={"Retry-After": str(retry_s)})
+
+
 async def _bug(request: Request, exc: Exception) -> JSONResponse:
     """Any other exception: a bug. Logged with an error id; the client gets the id only,
     never the internal text."""
@@ -144,5 +160,6 @@ def install(app: FastAPI) -> None:
     app.add_exception_handler(RequestValidationError, _request_validation)
     app.add_exception_handler(ValidationError, _validation)
     app.add_exception_handler(CaseError, _case_error)
+    app.add_exception_handler(OperationalError, _database_away)
     app.add_exception_handler(Exception, _bug)
     app.add_exception_handler(StarletteHTTPException, _http)

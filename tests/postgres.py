@@ -12,6 +12,7 @@ import glob
 import os
 import pwd
 import shutil
+import signal
 import socket
 import subprocess
 import tempfile
@@ -44,7 +45,8 @@ def _free_port() -> int:
 
 
 class PostgresServer:
-    """A PostgreSQL cluster started on loopback; ``database_url()`` makes a fresh database."""
+    """A PostgreSQL cluster started on loopback; ``database_url()`` makes a fresh database,
+    ``halt()`` and ``start()`` take the server away and bring it back (an outage)."""
 
     def __init__(self) -> None:
         bindir = _bindir()
@@ -61,6 +63,12 @@ class PostgresServer:
             check=True,
             capture_output=True,
         )
+        self._command = [bindir / "postgres", "-D", data, *self._options()]
+        self._user = user
+        self.log = (self.root / "server.log").open("ab")
+        self.start()
+
+    def _options(self) -> list[str]:
         settings = {
             "listen_addresses": "127.0.0.1",
             "port": str(self.port),
@@ -70,11 +78,13 @@ class PostgresServer:
             "full_page_writes": "off",
             "max_connections": "200",
         }
-        options = [arg for key, value in settings.items() for arg in ("-c", f"{key}={value}")]
-        self.log = (self.root / "server.log").open("ab")
+        return [arg for key, value in settings.items() for arg in ("-c", f"{key}={value}")]
+
+    def start(self) -> None:
+        """Start the server (again, after halt: its databases as they were)."""
         self.process = subprocess.Popen(
-            [bindir / "postgres", "-D", data, *options],
-            user=user,
+            self._command,
+            user=self._user,
             stdout=self.log,
             stderr=subprocess.STDOUT,
             start_new_session=True,
@@ -106,13 +116,17 @@ class PostgresServer:
             conn.execute(f'CREATE DATABASE "{name}"')
         return f"postgresql+psycopg://postgres@127.0.0.1:{self.port}/{name}"
 
-    def stop(self) -> None:
-        """Fast shutdown (SIGINT: clients disconnected), then the cluster removed."""
-        self.process.send_signal(2)
+    def halt(self) -> None:
+        """Fast shutdown (SIGINT: clients disconnected at once); the cluster is kept."""
+        self.process.send_signal(signal.SIGINT)
         try:
             self.process.wait(30)
         except subprocess.TimeoutExpired:
             self.process.kill()
             self.process.wait(10)
+
+    def stop(self) -> None:
+        """Halt the server and remove the cluster."""
+        self.halt()
         self.log.close()
         shutil.rmtree(self.root, ignore_errors=True)
