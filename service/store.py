@@ -121,12 +121,14 @@ def now(offset_s: float = 0.0) -> str:
 
 
 def connect(url: str) -> Engine:
-    """An engine on ``url`` with the table created; a SQLite file's folder is created too."""
+    """An engine on ``url`` (SQLite or PostgreSQL) with the table created; a SQLite file's
+    folder is created too."""
     parsed = make_url(url)
     sqlite = parsed.get_backend_name() == "sqlite"
     if sqlite and parsed.database not in (None, "", ":memory:"):
         Path(parsed.database).parent.mkdir(parents=True, exist_ok=True)
-    engine = create_engine(url)
+    # A server's connections do not outlive its restart: each is tested as it is taken.
+    engine = create_engine(url, pool_pre_ping=not sqlite)
     if sqlite:
         event.listen(engine, "connect", _sqlite_pragmas)
     metadata.create_all(engine)
