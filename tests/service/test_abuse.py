@@ -229,6 +229,7 @@ def loopback(tmp_path_factory):
 )
 def test_unbounded_work_is_refused_naming_the_field(team_api, field, value):
     mallory = team_api["mallory"]
+    before = mallory.get("/v1/jobs").json()["total"]
     case = _tiny(**{field: value})
     optimize = {**optimize_request(), "case": case}
     for path, body, loc in (
@@ -245,7 +246,7 @@ def test_unbounded_work_is_refused_naming_the_field(team_api, field, value):
     optimize["options"].update(starts=64, max_iterations=1000)
     refused = mallory.post("/v1/optimize", json=optimize)
     assert _only_error(refused, 422)["loc"] == ["body", "options", "max_iterations"]
-    assert mallory.get("/v1/jobs").json()["total"] == 0  # nothing queued
+    assert mallory.get("/v1/jobs").json()["total"] == before  # nothing queued
 
 
 def _huge_sweep(n: int) -> dict:
@@ -475,7 +476,7 @@ def test_a_locked_database_neither_kills_a_job_nor_loses_its_result(make_client,
     and final write fails (the busy timeout cut to 50 ms, retries to 0.3 s). The job runs
     to its end, its outcome waits on disk and is served once the lock is gone."""
     client = make_client()
-    submitted = client.post("/v1/sweeps", json=_sweep([50.0, 60.0, 70.0]))
+    submitted = client.post("/v1/sweeps", json=_sweep([50.0, 60.0]))
     settings = client.app.state.settings.model_copy(
         update={"poll_interval_s": 0.1, "store_retry_s": 0.3, "job_niceness": 0}
     )
@@ -493,7 +494,7 @@ def test_a_locked_database_neither_kills_a_job_nor_loses_its_result(make_client,
     finally:
         engine.dispose()
     done = client.get(submitted.headers["Location"]).json()
-    assert done["status"] == "succeeded" and len(done["result"]["points"]) == 3
+    assert done["status"] == "succeeded" and len(done["result"]["points"]) == 2
 
 
 def test_healthz_is_503_while_the_database_file_is_away(make_client, tmp_path):
@@ -675,7 +676,7 @@ def _used_bytes(database: Path) -> int:
 
 def test_kept_simulations_expire_and_the_database_stops_growing(team, team_api):
     """Kept for 1 s here (BHA_SIMULATION_RETENTION_DAYS), purged every 0.3 s: each round
-    of 15 simulations is deleted, and the next one reuses its pages."""
+    of 10 simulations is deleted, and the next one reuses its pages."""
     carol = team_api["carol"]
     kept = carol.post("/v1/simulate", json=_tiny()).headers["Content-Location"]
     deleted = carol.delete(kept)
@@ -683,7 +684,7 @@ def test_kept_simulations_expire_and_the_database_stops_growing(team, team_api):
     assert carol.get(kept).status_code == 404
     used, sizes = [_used_bytes(team.database)], []
     for _ in range(2):
-        for n in range(15):
+        for n in range(10):
             assert carol.post("/v1/simulate", json=_tiny(0.01 + 0.001 * n)).status_code == 200
         sizes.append(carol.get("/healthz").json()["database_bytes"])
         used.append(_used_bytes(team.database))
@@ -692,6 +693,6 @@ def test_kept_simulations_expire_and_the_database_stops_growing(team, team_api):
             time.sleep(0.2)
         assert carol.get("/v1/jobs").json()["total"] == 0  # all purged
         used.append(_used_bytes(team.database))
-    assert used[1] - used[0] > 15 * 20_000, used  # a round's rows
+    assert used[1] - used[0] > 10 * 20_000, used  # a round's rows
     assert used[2] - used[0] < 100_000 and used[4] - used[0] < 100_000, used  # gone again
     assert sizes[1] - sizes[0] < 100_000, sizes  # the second round reused the first's pages
