@@ -20,7 +20,7 @@ from typing import Any
 
 from model.cache import CacheLimits
 from model.schema import Case, CaseError
-from service.processes import SPAWN, one_blas_thread_per_child, stop
+from service.processes import SPAWN, name_process, one_blas_thread_per_child, stop
 from sweeps.orphans import exit_when_orphaned
 
 
@@ -129,6 +129,7 @@ class AnalysisPool:
 def _serve(connection: Connection, parent_pid: int, cache_limits: CacheLimits) -> None:
     """The analysis process: answer (kind, case JSON) with ('ok', result document),
     ('case_error', 'field: reason') or ('error', why), until the pipe closes."""
+    name_process("bha-analysis")
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the service stops us
     exit_when_orphaned(parent_pid)
     from model.analysis import check_buckling, run_modes, run_simulation

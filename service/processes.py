@@ -22,6 +22,14 @@ def one_blas_thread_per_child() -> None:
         os.environ.setdefault(name, "1")
 
 
+def name_process(name: str) -> None:
+    """Show the calling thread, the main one of a child process, as ``name`` (at most 15
+    characters) in ps, top and /proc/<pid>/comm: an operator tells the service's
+    processes apart (Linux only)."""
+    with contextlib.suppress(OSError):
+        Path("/proc/thread-self/comm").write_text(name[:15])
+
+
 def stop(child: Any) -> None:
     """Terminate a child process, kill it if it does not end within 5 s."""
     child.terminate()

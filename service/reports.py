@@ -16,7 +16,7 @@ from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
 from typing import Literal
 
-from service.processes import SPAWN, one_blas_thread_per_child
+from service.processes import SPAWN, name_process, one_blas_thread_per_child
 from sweeps.orphans import exit_when_orphaned
 
 Format = Literal["html", "pdf"]
@@ -28,6 +28,7 @@ class ReportFailed(Exception):
 
 def _start(parent_pid: int) -> None:
     """A report process: the service stops it (not Ctrl-C), and it ends with its parent."""
+    name_process("bha-report")
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     exit_when_orphaned(parent_pid)
 

@@ -36,7 +36,14 @@ from sqlalchemy.exc import OperationalError, SQLAlchemyError
 
 from model.cache import CacheLimits
 from service import spool, store
-from service.processes import SPAWN, group_members, one_blas_thread_per_child, stop, stop_group
+from service.processes import (
+    SPAWN,
+    group_members,
+    name_process,
+    one_blas_thread_per_child,
+    stop,
+    stop_group,
+)
 from service.retry import retried
 from service.settings import Settings
 from service.version import code_version
@@ -121,6 +128,7 @@ def _exit(signum: int, _frame: Any) -> None:
 def run_worker(settings: Settings, stop_event: Any, parent_pid: int) -> None:
     """The worker loop (its own process): record spooled outcomes, claim, run, record,
     until stopped or orphaned."""
+    name_process("bha-worker")
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the service stops us through stop_event
     signal.signal(signal.SIGTERM, _exit)
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(levelname)s %(name)s %(message)s")
@@ -366,6 +374,7 @@ def _execute(
     done) as it goes, then ('ok', JSON), ('timed_out', JSON of the partial result) or
     ('error', why)."""
     os.setsid()  # the group (and session) of the pool it starts: ended with it
+    name_process("bha-job")
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     os.nice(niceness)  # inherited by the simulation pool it starts
     exit_when_orphaned(worker_pid)

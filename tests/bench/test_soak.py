@@ -1,0 +1,30 @@
+"""The soak benchmark (bench/soak.py) for a minute: four clients, one abusive, on a real
+uvicorn. Nothing lost, no unexpected 5xx, no answer across clients, and the figures it
+reports: latency percentiles and each kind of process's peak memory.
+
+Memory must plateau over the benchmark's 30 minutes; a minute holds mostly the start (the
+models being built, the first jobs and reports), so here each process is only bounded at
+2 GiB, and the plateau left to `python -m bench.soak`."""
+
+from __future__ import annotations
+
+import json
+
+from bench.soak import main
+
+
+def test_a_minute_of_soak_loses_nothing(tmp_path):
+    path = tmp_path / "soak.json"
+    code = main(["--duration-s", "60", "--json", str(path)])
+    summary = json.loads(path.read_text())
+    jobs = summary["jobs"]
+    assert jobs["accepted"] > 0 and jobs["lost"] == 0, jobs
+    assert summary["unexpected_5xx"] == [] and summary["transport_errors"] == []
+    assert summary["crossed_clients"] == []
+    assert code == 0
+    latency = summary["latency_ms"]
+    assert {"simulate", "modes", "job"} <= set(latency), latency
+    assert all(0 < row["p50_ms"] <= row["p95_ms"] <= row["max_ms"] for row in latency.values())
+    rss = summary["rss_mib"]
+    assert {"api", "worker", "analysis", "job"} <= set(rss), rss  # the service names them
+    assert all(0 < row["peak_mib"] < 2048 for row in rss.values()), rss
