@@ -162,7 +162,7 @@ class BhaServe(Server):
 
 @pytest.fixture(scope="module")
 def team(tmp_path_factory):
-    """A real uvicorn with named clients and one worker, its limits cut to seconds."""
+    """A real uvicorn with named clients and one worker, its retention cut to seconds."""
     tmp = tmp_path_factory.mktemp("team")
     server = Server(
         tmp / "bha.db",
@@ -171,10 +171,6 @@ def team(tmp_path_factory):
         BHA_ANALYSIS_PROCESSES="1",
         BHA_POLL_INTERVAL_S="0.2",
         BHA_JOB_NICENESS="0",  # jobs not behind the other tests of a loaded machine
-        BHA_SWEEP_TIME_LIMIT_S="8",  # a tiny sweep's job takes 2-5 s
-        BHA_DEADLINE_GRACE_S="5",
-        BHA_MAX_QUEUED_JOBS_PER_OWNER="3",
-        BHA_QUEUE_RETRY_AFTER_S="9",
         BHA_SIMULATION_RETENTION_DAYS=str(1.0 / 86400),  # 1 s
         BHA_PURGE_INTERVAL_S="0.3",
     )
@@ -258,39 +254,46 @@ def _huge_sweep(n: int) -> dict:
     return {"case": _tiny(), "grid": grid}
 
 
-def test_a_10000_point_sweep_times_out_and_another_client_runs_next(team_api):
+def test_a_10000_point_sweep_times_out_and_another_client_runs_next(server_factory):
     """Mallory floods the queue with the biggest sweeps allowed: her own queue fills (429),
-    each runs to the service's deadline (8 s here: timed_out with its points), and alice's
+    each runs to the service's deadline (3 s here: timed_out with its points), and alice's
     first job runs right after mallory's running one, not after mallory's queue."""
-    mallory, alice = team_api["mallory"], team_api["alice"]
-    accepted, refused = [], None
-    for n in range(8):
-        response = mallory.post("/v1/sweeps", json=_huge_sweep(n))
-        if response.status_code == 429:
-            refused = response
-            break
-        assert response.status_code == 202, response.text
-        accepted.append(response.json()["id"])
-    assert refused is not None and len(accepted) in (3, 4), accepted  # 3 queued (+ 1 running)
-    assert refused.headers["Retry-After"] == "9"
-    assert _only_error(refused, 429)["loc"] == ["queue"]
+    server = server_factory(
+        BHA_API_TOKENS=TOKENS,
+        BHA_POLL_INTERVAL_S="0.2",
+        BHA_SWEEP_TIME_LIMIT_S="3",
+        BHA_DEADLINE_GRACE_S="3",
+        BHA_MAX_QUEUED_JOBS_PER_OWNER="3",
+        BHA_QUEUE_RETRY_AFTER_S="9",
+    )
+    mallory, alice = (
+        httpx.Client(base_url=server.base, headers={"Authorization": f"Bearer {name}-token"})
+        for name in ("mallory", "alice")
+    )
+    with mallory, alice:
+        accepted, refused = [], None
+        for n in range(8):
+            response = mallory.post("/v1/sweeps", json=_huge_sweep(n))
+            if response.status_code == 429:
+                refused = response
+                break
+            assert response.status_code == 202, response.text
+            accepted.append(response.json()["id"])
+        assert refused is not None and len(accepted) in (3, 4), accepted  # 3 queued, 1 running
+        assert refused.headers["Retry-After"] == "9"
+        assert _only_error(refused, 429)["loc"] == ["queue"]
 
-    mine = alice.post("/v1/sweeps", json=_sweep([50.0])).json()
-    assert mine["status"] == "queued", mine
-    started = _wait(alice, mine["id"], {"running", *FINISHED}, timeout_s=60)
-    floods = [mallory.get(f"/v1/jobs/{i}").json() for i in accepted]
-    first, rest = floods[0], floods[1:]
-    assert first["status"] == "timed_out" and first["started_at"] < started["started_at"]
-    assert first["error"].startswith("time limit of 8 s reached")
-    assert _seconds(first["finished_at"], first["started_at"]) < 8 + 5 + 2  # limit, grace
-    work = first["result"]["work"]
-    assert work["points"] == 10_000 and work["not_run"] > 0
-    assert all(j["started_at"] is None for j in rest)  # alice's first, then mallory's next
-    for job_id in accepted:  # mallory gives up: her running and queued jobs end
-        gone = mallory.delete(f"/v1/jobs/{job_id}")
-        assert gone.status_code in (200, 202), gone.text
-        if gone.status_code == 202:  # running: it stops within a poll
-            _wait(mallory, job_id, FINISHED, timeout_s=20)
+        mine = alice.post("/v1/sweeps", json=_sweep([50.0])).json()
+        assert mine["status"] == "queued", mine
+        started = _wait(alice, mine["id"], {"running", *FINISHED}, timeout_s=60)
+        floods = [mallory.get(f"/v1/jobs/{i}").json() for i in accepted]
+        first, rest = floods[0], floods[1:]
+        assert first["status"] == "timed_out" and first["started_at"] < started["started_at"]
+        assert first["error"].startswith("time limit of 3 s reached")
+        assert _seconds(first["finished_at"], first["started_at"]) < 3 + 3 + 2  # limit, grace
+        work = first["result"]["work"]
+        assert work["points"] == 10_000 and work["not_run"] > 0
+        assert all(j["started_at"] is None for j in rest)  # alice's first, then mallory's next
 
 
 # 2. A cached re-post copies the result outside the queue limit; listings decode results.
