@@ -12,15 +12,13 @@ from __future__ import annotations
 
 import asyncio
 import json
-import os
 import signal
 from dataclasses import dataclass, field
 from multiprocessing.connection import Connection
-from typing import Any
 
 from model.cache import CacheLimits
 from model.schema import Case, CaseError
-from service.processes import SPAWN, one_blas_thread_per_child, stop
+from service.processes import ChildEnded, PipeChild
 from sweeps.orphans import exit_when_orphaned
 
 
@@ -34,35 +32,6 @@ class PoolBusy(Exception):
 
 class AnalysisFailed(Exception):
     """The analysis process ended or failed without a result; str says why."""
-
-
-@dataclass
-class _Slot:
-    """One analysis process and the parent's end of its pipe (started on first use)."""
-
-    process: Any = None
-    connection: Connection | None = None
-    ready: bool = False
-
-    def start(self, cache_limits: CacheLimits) -> None:
-        one_blas_thread_per_child()
-        parent_end, child_end = SPAWN.Pipe()
-        self.process = SPAWN.Process(
-            target=_serve,
-            args=(child_end, os.getpid(), cache_limits),
-            name="bha-analysis",
-            daemon=True,
-        )
-        self.process.start()
-        child_end.close()
-        self.connection, self.ready = parent_end, False
-
-    def close(self) -> None:
-        if self.connection is not None:
-            self.connection.close()
-        if self.process is not None and self.process.is_alive():
-            stop(self.process)
-        self.process, self.connection, self.ready = None, None, False
 
 
 @dataclass
@@ -80,7 +49,7 @@ class AnalysisPool:
     def __post_init__(self) -> None:
         self.slots = asyncio.Queue()
         for _ in range(self.size):
-            self.slots.put_nowait(_Slot())
+            self.slots.put_nowait(PipeChild(_serve, (self.cache_limits,), "bha-analysis"))
 
     async def run(self, kind: str, case: Case) -> dict:
         """The result document of ``kind`` ('simulate', 'modes', or 'buckling': {} when
@@ -98,23 +67,13 @@ class AnalysisPool:
         finally:
             self.slots.put_nowait(slot)
 
-    def _call(self, slot: _Slot, kind: str, case_json: str) -> dict:
-        if slot.process is None or not slot.process.is_alive():
-            slot.close()
-            slot.start(self.cache_limits)
+    def _call(self, slot: PipeChild, kind: str, case_json: str) -> dict:
         try:
-            if not slot.ready:  # imports, not the request: outside the time limit
-                slot.connection.recv()
-                slot.ready = True
-            slot.connection.send((kind, case_json))
-            if not slot.connection.poll(self.time_limit_s):
-                slot.close()
-                raise TimeLimitExceeded(self.time_limit_s)
-            outcome, payload = slot.connection.recv()
-        except (EOFError, OSError):
-            code = slot.process.exitcode if slot.process is not None else None
-            slot.close()
-            raise AnalysisFailed(f"the analysis process ended (exit code {code})") from None
+            outcome, payload = slot.ask((kind, case_json), self.time_limit_s)
+        except TimeoutError:
+            raise TimeLimitExceeded(self.time_limit_s) from None
+        except ChildEnded as exc:
+            raise AnalysisFailed(f"the analysis process ended (exit code {exc.args[0]})") from None
         if outcome == "case_error":
             raise CaseError(payload)
         if outcome == "error":

@@ -28,7 +28,7 @@ from results.simulation import ModesResult, SimulationResult
 from results.units import UNITS_DESCRIPTION, FieldUnitsResult, Units, in_units
 from service import auth, documents, errors, store
 from service.analysis import AnalysisFailed, AnalysisPool, PoolBusy, TimeLimitExceeded
-from service.reports import ReportFailed, ReportPool
+from service.reports import ReportFailed, ReportPool, ReportTimeLimit
 from service.schemas import (
     Health,
     ImportedCase,
@@ -495,6 +495,10 @@ _REPORT_TYPES = {"html": "text/html; charset=utf-8", "pdf": "application/pdf"}
             "description": "The job has no result (yet), or none a report can draw.",
         },
         500: {"model": errors.ErrorBody, "description": "The report process failed (a bug)."},
+        504: {
+            "model": errors.ErrorBody,
+            "description": "The render ran longer than BHA_REPORT_TIME_LIMIT_S and was stopped.",
+        },
     },
     tags=["jobs"],
 )
@@ -517,7 +521,8 @@ async def get_job_report(
     ] = None,
 ) -> Response:
     """The design report of a finished simulation, optimization or sweep (figures and
-    tables), rendered in a report process (BHA_REPORT_PROCESSES)."""
+    tables), rendered in a report process (BHA_REPORT_PROCESSES) within
+    BHA_REPORT_TIME_LIMIT_S, once per job, format and units (then from a cache)."""
     job = _found(await asyncio.to_thread(store.get, engine, job_id, client.sees), job_id)
     if job.result is None:
         raise errors.ApiError(
@@ -530,11 +535,13 @@ async def get_job_report(
         format = "pdf" if "application/pdf" in request.headers.get("accept", "") else "html"
     units = units or job.request.get("units") or "si"
     try:
-        content = await reports.render(job.result, job.kind, format, units)
+        content = await reports.report(job, format, units)
     except ReportError as exc:  # e.g. an optimization that simulated no design
         raise errors.ApiError(409, ["path", "job_id"], str(exc), "no_report") from None
     except ReportFailed as exc:
         raise errors.ApiError(500, ["server"], str(exc), "report_failed") from None
+    except ReportTimeLimit as exc:
+        raise errors.ApiError(504, ["server"], str(exc), "report_time_limit") from None
     return Response(content, media_type=_REPORT_TYPES[format])
 
 
@@ -592,7 +599,12 @@ async def _lifespan(app: FastAPI) -> AsyncIterator[None]:
         settings.cache_limits(),
         settings.max_waiting_analyses,
     )
-    app.state.reports = ReportPool(settings.report_processes)
+    app.state.reports = ReportPool(
+        settings.report_processes,
+        settings.report_time_limit_s,
+        settings.max_cached_reports,
+        settings.max_cached_report_bytes,
+    )
     try:
         yield
     finally:

@@ -7,6 +7,9 @@ import multiprocessing
 import os
 import signal
 import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from multiprocessing.connection import Connection
 from pathlib import Path
 from typing import Any
 
@@ -20,6 +23,70 @@ def one_blas_thread_per_child() -> None:
     processes competing for the cores made the model's eigensolves 5-50x slower."""
     for name in BLAS_THREAD_VARIABLES:
         os.environ.setdefault(name, "1")
+
+
+class ChildEnded(Exception):
+    """The child process ended without a reply; args[0] is its exit code (None: unknown)."""
+
+
+@dataclass
+class PipeChild:
+    """A spawned process answering messages over a pipe, one at a time, started on first use
+    and again after it ended or was stopped: ``target(connection, parent_pid, *args)`` sends
+    ('ready', None) once it has imported what it needs, then one reply per message until
+    the pipe closes."""
+
+    target: Callable[..., None]
+    args: tuple = ()
+    name: str = "bha-child"
+    process: Any = None
+    connection: Connection | None = None
+    ready: bool = False
+
+    def ask(self, message: Any, time_limit_s: float | None) -> Any:
+        """The child's reply to ``message``; TimeoutError past ``time_limit_s`` (its start
+        and imports not counted), when the child is stopped (the next message starts a fresh
+        one: only ending the process stops a CasADi or matplotlib call); ChildEnded when it
+        died."""
+        if self.process is None or not self.process.is_alive():
+            self.close()
+            self._start()
+        try:
+            if not self.ready:
+                self.connection.recv()
+                self.ready = True
+            self.connection.send(message)
+            answered = self.connection.poll(time_limit_s)
+            reply = self.connection.recv() if answered else None
+        except (EOFError, OSError):
+            code = self.process.exitcode if self.process is not None else None
+            self.close()
+            raise ChildEnded(code) from None
+        if not answered:
+            self.close()
+            raise TimeoutError(time_limit_s)
+        return reply
+
+    def _start(self) -> None:
+        one_blas_thread_per_child()
+        parent_end, child_end = SPAWN.Pipe()
+        self.process = SPAWN.Process(
+            target=self.target,
+            args=(child_end, os.getpid(), *self.args),
+            name=self.name,
+            daemon=True,
+        )
+        self.process.start()
+        child_end.close()
+        self.connection, self.ready = parent_end, False
+
+    def close(self) -> None:
+        """Close the pipe and stop the process (it starts again on the next message)."""
+        if self.connection is not None:
+            self.connection.close()
+        if self.process is not None and self.process.is_alive():
+            stop(self.process)
+        self.process, self.connection, self.ready = None, None, False
 
 
 def stop(child: Any) -> None:

@@ -121,6 +121,18 @@ class Settings(BaseSettings):
     report_processes: int = Field(
         1, ge=1, description="processes rendering job reports, apart from the analyses (count)"
     )
+    report_time_limit_s: float = Field(
+        120.0,
+        gt=0,
+        description="wall time one report render may take, s; its process is then ended "
+        "and the request answered 504",
+    )
+    max_cached_reports: int = Field(
+        32, ge=0, description="rendered job reports the API process keeps (count)"
+    )
+    max_cached_report_bytes: int = Field(
+        64 * 1024 * 1024, ge=0, description="rendered job reports the API process keeps, bytes"
+    )
     max_connections: int = Field(
         256,
         ge=1,

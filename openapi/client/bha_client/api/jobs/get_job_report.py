@@ -92,6 +92,11 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
         return response_500
 
+    if response.status_code == 504:
+        response_504 = ErrorBody.from_dict(response.json())
+
+        return response_504
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -117,7 +122,8 @@ def sync_detailed(
     """Get Job Report
 
      The design report of a finished simulation, optimization or sweep (figures and
-    tables), rendered in a report process (BHA_REPORT_PROCESSES).
+    tables), rendered in a report process (BHA_REPORT_PROCESSES) within
+    BHA_REPORT_TIME_LIMIT_S, once per job, format and units (then from a cache).
 
     Args:
         job_id (str): Job id (32 hex digits).
@@ -158,7 +164,8 @@ def sync(
     """Get Job Report
 
      The design report of a finished simulation, optimization or sweep (figures and
-    tables), rendered in a report process (BHA_REPORT_PROCESSES).
+    tables), rendered in a report process (BHA_REPORT_PROCESSES) within
+    BHA_REPORT_TIME_LIMIT_S, once per job, format and units (then from a cache).
 
     Args:
         job_id (str): Job id (32 hex digits).
@@ -194,7 +201,8 @@ async def asyncio_detailed(
     """Get Job Report
 
      The design report of a finished simulation, optimization or sweep (figures and
-    tables), rendered in a report process (BHA_REPORT_PROCESSES).
+    tables), rendered in a report process (BHA_REPORT_PROCESSES) within
+    BHA_REPORT_TIME_LIMIT_S, once per job, format and units (then from a cache).
 
     Args:
         job_id (str): Job id (32 hex digits).
@@ -233,7 +241,8 @@ async def asyncio(
     """Get Job Report
 
      The design report of a finished simulation, optimization or sweep (figures and
-    tables), rendered in a report process (BHA_REPORT_PROCESSES).
+    tables), rendered in a report process (BHA_REPORT_PROCESSES) within
+    BHA_REPORT_TIME_LIMIT_S, once per job, format and units (then from a cache).
 
     Args:
         job_id (str): Job id (32 hex digits).
