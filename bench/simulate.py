@@ -22,20 +22,21 @@ from pathlib import Path
 
 from model import build
 from model.analysis import run_simulation
+from model.compile_options import CompileOptions
 from model.examples import example_case, with_simulation
 
 ROOT = Path(__file__).resolve().parents[1]
 CASE = ROOT / "examples" / "cases" / "vertical-12in-vard.json"
 
 
-def _row(label: str, case, mode: str, repeat: int) -> str:
-    os.environ["BHA_COMPILE"] = mode
+def _row(label: str, case, mode: str, repeat: int, cache: Path) -> str:
+    build.compile_models(CompileOptions(mode, cache))
     build._BUILT.clear()  # a model of its own per mode
     start = time.perf_counter()
     model = build.built_model(case)
     built = time.perf_counter() - start
     start = time.perf_counter()
-    model.compiled_residual()  # BHA_COMPILE=wait: compiles (or loads) here
+    model.compiled_residual()  # mode wait: compiles (or loads) here
     compile_s = time.perf_counter() - start
     best = None
     for _ in range(repeat):
@@ -77,7 +78,7 @@ def main() -> None:
     parser.add_argument("--repeat", type=int, default=3)
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as cache:
-        os.environ["BHA_CACHE_DIR"] = cache
+        os.environ["BHA_CACHE_DIR"] = cache  # the `bha simulate` processes' below
         case = example_case()
         inclined = example_case("inclined-12in-30deg")
         cases = (
@@ -96,7 +97,7 @@ def main() -> None:
         print("|---|---|---|---|---|---|---|---|---|---|---|")
         for label, c in cases:
             for mode in ("off", "wait"):
-                print(_row(label, c, mode, args.repeat), flush=True)
+                print(_row(label, c, mode, args.repeat, Path(cache)), flush=True)
         print("\n| `bha simulate` process, shared case | wall s | ran compiled |\n|---|---|---|")
         interpreted = _process_s({"BHA_COMPILE": "off"}, args.repeat)
         print("| interpreted (BHA_COMPILE=off) | {:.2f} | {} |".format(*interpreted), flush=True)

@@ -1,8 +1,9 @@
 """Built models, cached per structure: the symbolic work is done once and reused.
 
 The cache is bounded (model/cache.py): the service sets its limits at process start
-(`limit_caches`); an evicted model, or integrator, keeps working for a caller holding it,
-and a rebuild is the same function (the same numbers)."""
+(`limit_caches`), and how its models compile (`compile_models`; model/compiled.py); an
+evicted model, or integrator, keeps working for a caller holding it, and a rebuild is the
+same function (the same numbers)."""
 
 from __future__ import annotations
 
@@ -14,6 +15,7 @@ import numpy as np
 
 from model import compiled
 from model.cache import MIB, CacheLimits, LruCache
+from model.compile_options import CompileOptions, options_from_environ
 from model.equations import Equations, build_equations
 from model.layout import Layout, build_layout
 from model.parameters import case_values, pack, unpack
@@ -48,12 +50,15 @@ class BuiltModel:
         return self.equations.pack_symbolic(reduced, operation), reduced
 
     integrators: LruCache[ca.Function] = field(compare=False, repr=False)  # by grid, tolerances
+    compile_options: CompileOptions = field(compare=False, repr=False)
     residual: dict = field(default_factory=dict, compare=False, repr=False)
 
     def compiled_residual(self) -> ca.Function | None:
         """The compiled residual once it is ready (model.compiled); None until then."""
         if "compiled" not in self.residual:  # started at the first integration
-            self.residual["compiled"] = compiled.compiled_residual(self.equations.dae)
+            self.residual["compiled"] = compiled.compiled_residual(
+                self.equations.dae, self.compile_options
+            )
         entry = self.residual["compiled"]
         return None if entry is None else entry.ready()
 
@@ -121,10 +126,17 @@ def resolution_of(case, layout: Layout) -> Resolution:
 class ModelCache:
     """Built models keyed on their structure (the frozen Layout and Resolution), LRU by
     count and estimated bytes (`model_bytes`); each model's integrators likewise, per
-    model (`integrator_bytes`). At most about model_bytes + models x integrator_bytes."""
+    model (`integrator_bytes`). At most about model_bytes + models x integrator_bytes.
+    Models compile per ``compile_options`` (None: the environment's, read at the first
+    build: model/compile_options.py `options_from_environ`)."""
 
-    def __init__(self, limits: CacheLimits | None = None) -> None:
+    def __init__(
+        self,
+        limits: CacheLimits | None = None,
+        compile_options: CompileOptions | None = None,
+    ) -> None:
         self.models: LruCache[BuiltModel] = LruCache(0)
+        self.compile_options = compile_options
         self.limit(CacheLimits() if limits is None else limits)
 
     def limit(self, limits: CacheLimits) -> None:
@@ -134,10 +146,18 @@ class ModelCache:
         for model in self.models.values():
             model.integrators.limit(limits.integrators, limits.integrator_bytes)
 
+    def options(self) -> CompileOptions:
+        """How the models built from now on compile."""
+        if self.compile_options is None:
+            self.compile_options = options_from_environ()
+        return self.compile_options
+
     def get(self, layout: Layout, resolution: Resolution) -> BuiltModel:
         """The built model of a structure, built if it is not kept."""
         return self.models.get_or_put(
-            (layout, resolution), lambda: _build(layout, resolution, self.limits), model_bytes
+            (layout, resolution),
+            lambda: _build(layout, resolution, self.limits, self.options()),
+            model_bytes,
         )
 
     def clear(self) -> None:
@@ -150,6 +170,18 @@ _BUILT = ModelCache()  # this process's
 def limit_caches(limits: CacheLimits) -> None:
     """Bound this process's built models and their integrators (the service's settings)."""
     _BUILT.limit(limits)
+
+
+def compile_models(options: CompileOptions) -> None:
+    """How this process's models built from now on compile (the service's settings, or the
+    CLI's environment); a process that never calls it reads its environment."""
+    _BUILT.compile_options = options
+
+
+def process_settings() -> tuple[CacheLimits, CompileOptions]:
+    """This process's cache limits and compile options, for a child to run alike
+    (`limit_caches`, `compile_models`: sweeps/executors.py)."""
+    return _BUILT.limits, _BUILT.options()
 
 
 def built_model(case) -> BuiltModel:
@@ -166,7 +198,12 @@ def _integrator_cache(limits: CacheLimits) -> LruCache[ca.Function]:
     return LruCache(limits.integrators, limits.integrator_bytes)
 
 
-def _build(layout: Layout, resolution: Resolution, limits: CacheLimits | None = None) -> BuiltModel:
+def _build(
+    layout: Layout,
+    resolution: Resolution,
+    limits: CacheLimits | None = None,
+    compile_options: CompileOptions | None = None,
+) -> BuiltModel:
     reducer = build_reducer(layout, resolution)
     shapes = {
         reducer.reduce.name_out(i): reducer.reduce.size_out(i)
@@ -178,4 +215,5 @@ def _build(layout: Layout, resolution: Resolution, limits: CacheLimits | None = 
         reducer,
         build_equations(layout, shapes, resolution.nonlinear_order),
         _integrator_cache(CacheLimits() if limits is None else limits),
+        _BUILT.options() if compile_options is None else compile_options,
     )

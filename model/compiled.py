@@ -14,10 +14,14 @@ written to a temporary name and renamed into place: a killed compile leaves no `
 a corrupt or truncated library fails its hash; either is rebuilt. A lock file lets one
 process compile a key while the others go on with the interpreted model.
 
-`BHA_COMPILE`: `background` (default: a new structure compiles in a thread while its
-first simulations run interpreted; the process waits for it at exit so the entry is
-kept), `wait` (compile before the first simulation), `off`. Without a C compiler
-everything runs interpreted.
+The options (model/compile_options.py): mode `background` (default: a new structure
+compiles in a thread while its first simulations run interpreted; the process waits for
+it at exit so the entry is kept), `wait` (compile before the first simulation), `off`;
+the cache directory (`BHA_CACHE_DIR`). Without a C compiler everything runs interpreted.
+The service passes its settings to every process it starts (model/build.py
+`compile_models`); a process no one configured (the CLI, a Dask worker, a script) reads
+`BHA_COMPILE` and `BHA_CACHE_DIR` from its environment, in `options_from_environ` only.
+`CC` names the compiler, as for make.
 """
 
 from __future__ import annotations
@@ -38,9 +42,10 @@ from pathlib import Path
 
 import casadi as ca
 
+from model.compile_options import CompileOptions
+
 NAME = "bha_ode"
 STALE_BUILD_S = 3600.0  # a build directory this old was left by a killed compile
-MODES = ("background", "wait", "off")
 # -O1 for the whole file (seconds to compile); the dense products, where the time goes,
 # at -O3 by the attribute below. No -march, no -ffast-math: the same arithmetic as the
 # interpreter, and a library any host of the same architecture can load.
@@ -66,26 +71,6 @@ _AXPY_ORDER = """    for (i=0; i<ncol_y; ++i) {
     }"""
 _DENSE_PRODUCT = "void casadi_mtimes_dense("
 _FAST = '__attribute__((optimize("O3"))) void casadi_mtimes_dense('
-
-
-class CompileSettingError(ValueError):
-    """A bad BHA_COMPILE value; str names the variable."""
-
-
-def cache_dir() -> Path:
-    """Where compiled models are kept: BHA_CACHE_DIR, else the user's cache directory."""
-    configured = os.environ.get("BHA_CACHE_DIR", "").strip()
-    if configured:
-        return Path(configured)
-    base = os.environ.get("XDG_CACHE_HOME", "").strip() or Path.home() / ".cache"
-    return Path(base) / "bha-design"
-
-
-def compile_mode() -> str:
-    mode = os.environ.get("BHA_COMPILE", "background").strip() or "background"
-    if mode not in MODES:
-        raise CompileSettingError(f"BHA_COMPILE: {mode!r} is not one of {', '.join(MODES)}")
-    return mode
 
 
 def compiler() -> str | None:
@@ -251,12 +236,12 @@ class CompiledResidual:
         return self.function
 
 
-def compiled_residual(dae: dict) -> CompiledResidual | None:
-    """Start the compiled residual of a DAE per BHA_COMPILE; None when off or no compiler."""
-    mode, cc = compile_mode(), compiler()
-    if mode == "off" or cc is None:
+def compiled_residual(dae: dict, options: CompileOptions) -> CompiledResidual | None:
+    """Start the compiled residual of a DAE per ``options``; None when off or no compiler."""
+    cc = compiler()
+    if options.mode == "off" or cc is None:
         return None
     source = generate_source(residual_function(dae))
-    compiled = CompiledResidual(source, cache_key(source, cc), cc, cache_dir())
-    compiled.start(wait=mode == "wait")
+    compiled = CompiledResidual(source, cache_key(source, cc), cc, options.directory())
+    compiled.start(wait=options.mode == "wait")
     return compiled

@@ -35,7 +35,7 @@ from optimizer.search import Sample, Search, to_severity
 from results.optimization import EvaluationRecord, OptimizationResult
 from results.simulation import ResonanceMargin
 from results.statistics import statistics
-from sweeps.executors import Executor, executor_from_env
+from sweeps.executors import Executor, LocalPool
 
 DESIGN_AXIAL_MODES, DESIGN_LATERAL_MODES = 4, 8
 
@@ -102,9 +102,9 @@ def optimize(
     `progress`, when given, is called with a dict of the phase (screening, initial
     designs, search, confirming), the round, the evaluations done and allowed, the best
     full-simulation severity so far (N) and the elapsed time (s). The simulations run on
-    `executor`, by default the sweeps' (a process pool of every core, or the Dask
-    scheduler at BHA_DASK_SCHEDULER). Past `deadline` (time.monotonic(); default: the
-    request's options.time_limit_s from now) nothing more is simulated (status time_limit).
+    `executor` (sweeps/executors.py), by default a process pool of every core. Past
+    `deadline` (time.monotonic(); default: the request's options.time_limit_s from now)
+    nothing more is simulated (status time_limit).
     """
     t0 = time.perf_counter()
     opts = request.options
@@ -122,7 +122,7 @@ def optimize(
         z = feasibility.most_feasible(problem, screened.points[closest], opts.max_iterations)
         if feasibility.slack(problem, physical(variables, z)) >= -FEASIBLE:
             feasible = [z]
-    executor = executor_from_env() if executor is None else executor  # pool, or Dask
+    executor = LocalPool() if executor is None else executor
     search = Search(
         problem,
         cases_of,

@@ -1,7 +1,8 @@
 """Simulate and modes requests in a pool of analysis processes, each under a time limit.
 
 The API process validates the case; one of ``size`` spawned processes runs it, keeping
-its built models cached between requests (model/build.py, within ``cache_limits``), so
+its built models cached between requests (model/build.py, within ``cache_limits``,
+compiled per ``compile_options``), so
 the event loop never waits on CasADi and ``size`` requests run side by side. IDAS has no
 wall-clock stop, so a request over the time limit ends its integration by ending that
 process; the slot is refilled by a fresh process and the caller gets TimeLimitExceeded.
@@ -17,6 +18,7 @@ from dataclasses import dataclass, field
 from multiprocessing.connection import Connection
 
 from model.cache import CacheLimits
+from model.compile_options import CompileOptions, options_from_environ
 from model.schema import Case, CaseError
 from service.processes import ChildEnded, PipeChild
 from sweeps.orphans import exit_when_orphaned
@@ -43,13 +45,15 @@ class AnalysisPool:
     time_limit_s: float
     cache_limits: CacheLimits = field(default_factory=CacheLimits)
     max_waiting: int = 16
+    compile_options: CompileOptions = field(default_factory=options_from_environ)
     slots: asyncio.Queue = field(init=False)
     waiting: int = field(init=False, default=0)  # requests waiting for a slot (count)
 
     def __post_init__(self) -> None:
         self.slots = asyncio.Queue()
         for _ in range(self.size):
-            self.slots.put_nowait(PipeChild(_serve, (self.cache_limits,), "bha-analysis"))
+            limits, options = self.cache_limits, self.compile_options
+            self.slots.put_nowait(PipeChild(_serve, (limits, options), "bha-analysis"))
 
     async def run(self, kind: str, case: Case) -> dict:
         """The result document of ``kind`` ('simulate', 'modes', or 'buckling': {} when
@@ -85,16 +89,22 @@ class AnalysisPool:
             self.slots.get_nowait().close()
 
 
-def _serve(connection: Connection, parent_pid: int, cache_limits: CacheLimits) -> None:
+def _serve(
+    connection: Connection,
+    parent_pid: int,
+    cache_limits: CacheLimits,
+    compile_options: CompileOptions,
+) -> None:
     """The analysis process: answer (kind, case JSON) with ('ok', result document),
     ('case_error', 'field: reason') or ('error', why), until the pipe closes."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the service stops us
     exit_when_orphaned(parent_pid)
     from model.analysis import check_buckling, run_modes, run_simulation
-    from model.build import limit_caches
+    from model.build import compile_models, limit_caches
     from model.schema import parse_case
 
     limit_caches(cache_limits)
+    compile_models(compile_options)
 
     connection.send(("ready", None))
     while True:

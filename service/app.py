@@ -598,6 +598,7 @@ async def _lifespan(app: FastAPI) -> AsyncIterator[None]:
         settings.simulate_time_limit_s,
         settings.cache_limits(),
         settings.max_waiting_analyses,
+        settings.compile_options(),
     )
     app.state.reports = ReportPool(
         settings.report_processes,

@@ -111,14 +111,17 @@ def main(argv: list[str] | None = None) -> int:
         return _report(args)
     if args.command in ("import", "export"):
         return _interchange(args)
-    from model.compiled import CompileSettingError, compile_mode
+    from model.compile_options import CompileSettingError, options_from_environ
 
     try:
-        compile_mode()
+        compile_options = options_from_environ()  # the CLI's: BHA_COMPILE, BHA_CACHE_DIR
     except CompileSettingError as exc:
         sys.stderr.write(f"bha: {exc}\n")
         return EXIT_INPUT
     from model.analysis import run_modes, run_simulation  # heavy imports after parsing
+    from model.build import compile_models
+
+    compile_models(compile_options)
 
     if args.command == "optimize":
         return _optimize(args)
@@ -142,6 +145,14 @@ def main(argv: list[str] | None = None) -> int:
     return 0 if result.success else 1
 
 
+def _executor():
+    """Where the CLI's optimize and sweep simulations run: the Dask scheduler of
+    BHA_DASK_SCHEDULER in its environment, else a pool of all cores (sweeps/executors.py)."""
+    from sweeps.executors import executor_for
+
+    return executor_for(os.environ.get("BHA_DASK_SCHEDULER", ""))
+
+
 def _optimize(args) -> int:
     from tqdm import tqdm
 
@@ -163,7 +174,7 @@ def _optimize(args) -> int:
             bar.update(p["evaluations"] - bar.n)
 
         try:
-            result = optimize(request, progress)
+            result = optimize(request, progress, _executor())
         except CaseError as exc:
             sys.stderr.write(f"bha: {exc}\n")
             return EXIT_INPUT
@@ -188,7 +199,7 @@ def _sweep(args) -> int:
             bar.total = total
             bar.update(done - bar.n)
 
-        result = run_sweep(request, progress=progress)
+        result = run_sweep(request, _executor(), progress)
     _write(result.to_dict(), args.output, args.units or request.units)
     return 0
 
@@ -254,12 +265,13 @@ def _serve(args) -> int:
     from service.auth import loopback_name
     from service.settings import SettingsError, load_settings
 
+    options: dict[str, object] = {}  # the command line's, over the environment's
     if args.workers is not None:
-        os.environ["BHA_WORKERS"] = str(args.workers)  # read by the app uvicorn imports
+        options["workers"] = args.workers
     if args.allow_anonymous:
-        os.environ["BHA_ALLOW_ANONYMOUS"] = "true"
+        options["allow_anonymous"] = True
     try:
-        settings = load_settings()  # refuse a bad BHA_* variable in one line, before uvicorn
+        settings = load_settings(**options)  # a bad BHA_* variable: one line, before uvicorn
     except SettingsError as exc:
         sys.stderr.write(f"bha: {exc}\n")
         return EXIT_INPUT
@@ -269,8 +281,10 @@ def _serve(args) -> int:
             "only; set tokens, or pass --allow-anonymous\n"
         )
         return EXIT_INPUT
+    from service.app import create_app
+
     uvicorn.run(
-        "service.app:app",
+        create_app(settings),
         host=args.host,
         port=args.port,
         limit_concurrency=settings.max_connections,

@@ -15,6 +15,7 @@ from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
 from sqlalchemy.engine import make_url
 
 from model.cache import CacheLimits
+from model.compile_options import CompileOptions
 from service.tokens import ApiToken, TokenError, parse_entries
 
 _LIMITS = CacheLimits()  # the model's defaults
@@ -24,7 +25,6 @@ DEFAULT_DATABASE_URL = "sqlite:///data/bha.db"
 CommaList = Annotated[tuple[str, ...], NoDecode]
 TokenList = Annotated[tuple[ApiToken, ...], NoDecode]
 
-OTHER_VARIABLES = ("BHA_DASK_SCHEDULER",)  # read by sweeps/executors.py, not a setting here
 _SECRET = ("api_tokens",)  # never echoed in an error
 
 
@@ -219,6 +219,11 @@ class Settings(BaseSettings):
     cache_dir: str = Field(
         "", description="compiled-model cache directory (default: the user's cache directory)"
     )
+    dask_scheduler: str = Field(
+        "",
+        description="Dask scheduler address (e.g. tcp://10.0.0.5:8786) whose workers run the "
+        "simulations of optimize and sweep jobs; empty: a process pool of all cores per job",
+    )
 
     def cache_limits(self) -> CacheLimits:
         """The bounds of the model caches of analysis and job processes (model/build.py)."""
@@ -228,6 +233,11 @@ class Settings(BaseSettings):
             integrators=self.max_integrators_per_model,
             integrator_bytes=self.max_integrator_bytes_per_model,
         )
+
+    def compile_options(self) -> CompileOptions:
+        """How analysis and job processes compile their models (model/compiled.py)."""
+        directory = self.cache_dir.strip()
+        return CompileOptions(self.compile, Path(directory) if directory else None)
 
     def tokens(self) -> tuple[ApiToken, ...]:
         """The tokens of BHA_API_TOKENS and BHA_API_TOKENS_FILE (none: anonymous mode)."""
@@ -304,7 +314,7 @@ def _tokens(
 
 def check_names(names: Iterable[str]) -> None:
     """SettingsError for a `BHA_*` name that is no setting, with the closest one that is."""
-    known = [f"BHA_{field.upper()}" for field in Settings.model_fields] + list(OTHER_VARIABLES)
+    known = [f"BHA_{field.upper()}" for field in Settings.model_fields]
     for name in sorted(names):
         if name.upper().startswith("BHA_") and name.upper() not in known:
             close = difflib.get_close_matches(name.upper(), known, n=1)
@@ -312,11 +322,12 @@ def check_names(names: Iterable[str]) -> None:
             raise SettingsError(f"{name}: not a setting of this service{hint}")
 
 
-def load_settings() -> Settings:
-    """Settings from the environment; SettingsError names the first bad or unknown variable."""
+def load_settings(**overrides: object) -> Settings:
+    """Settings from the environment, ``overrides`` (command-line options) taking
+    precedence; SettingsError names the first bad or unknown variable."""
     check_names(os.environ)
     try:
-        return Settings()
+        return Settings(**overrides)
     except ValidationError as exc:
         error = exc.errors()[0]
         field = str(error["loc"][0])

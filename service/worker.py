@@ -34,7 +34,6 @@ from typing import Any
 
 from sqlalchemy.exc import OperationalError, SQLAlchemyError
 
-from model.cache import CacheLimits
 from service import spool, store
 from service.processes import SPAWN, group_members, one_blas_thread_per_child, stop, stop_group
 from service.retry import retried
@@ -197,8 +196,10 @@ def run_job(engine: Any, job: store.Job, settings: Settings, stopping: Any) -> s
 
     The child and its simulation pool run ``settings.job_niceness`` below the service
     (os.nice), so a queue of optimizations and sweeps leaves the cores to the simulate and
-    modes requests a user waits for, and keep their built models within
-    ``settings.cache_limits()``. They form one process group, ended as a whole; the latest
+    modes requests a user waits for, keep their built models within
+    ``settings.cache_limits()`` and compile them per ``settings.compile_options()``, or
+    run the simulations on the workers of ``settings.dask_scheduler``. They form one
+    process group, ended as a whole; the latest
     progress the child sent is written once a poll. The child returns by its deadline, or
     is stopped ``deadline_grace_s`` after it."""
     limit_s = time_limit_s(job, settings)
@@ -211,8 +212,7 @@ def run_job(engine: Any, job: store.Job, settings: Settings, stopping: Any) -> s
             json.dumps(job.request),
             sender,
             os.getpid(),
-            settings.job_niceness,
-            settings.cache_limits(),
+            settings,
             deadline,
         ),
         name=f"bha-job-{job.id}",
@@ -357,22 +357,24 @@ def _execute(
     request_json: str,
     sender: Connection,
     worker_pid: int,
-    niceness: int,
-    cache_limits: CacheLimits,
+    settings: Settings,
     deadline: float,
 ) -> None:
     """The job process, leading its own process group: validate the request, run it
-    (optimize or sweep) until ``deadline`` (time.monotonic()), send ('progress', steps
-    done) as it goes, then ('ok', JSON), ('timed_out', JSON of the partial result) or
-    ('error', why)."""
+    (optimize or sweep) until ``deadline`` (time.monotonic()) as ``settings`` say, send
+    ('progress', steps done) as it goes, then ('ok', JSON), ('timed_out', JSON of the
+    partial result) or ('error', why)."""
     os.setsid()  # the group (and session) of the pool it starts: ended with it
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    os.nice(niceness)  # inherited by the simulation pool it starts
+    os.nice(settings.job_niceness)  # inherited by the simulation pool it starts
     exit_when_orphaned(worker_pid)
-    from model.build import limit_caches
+    from model.build import compile_models, limit_caches
     from model.schema import CaseError
+    from sweeps.executors import executor_for
 
-    limit_caches(cache_limits)
+    limit_caches(settings.cache_limits())  # the pool it starts takes these two along
+    compile_models(settings.compile_options())
+    executor = executor_for(settings.dask_scheduler)
 
     def progress(done: int, *_total: int) -> None:
         sender.send(("progress", (done, None)))
@@ -386,14 +388,14 @@ def _execute(
             from sweeps.run import run_sweep
 
             request = SweepRequest.model_validate_json(request_json)
-            swept = run_sweep(request, progress=progress, deadline=deadline)
+            swept = run_sweep(request, executor, progress, deadline)
             partial_result, result = swept.work.not_run > 0, swept.to_dict()
         else:
             from optimizer.request import OptimizeRequest
             from optimizer.solve import optimize
 
             request = OptimizeRequest.model_validate_json(request_json)
-            optimized = optimize(request, optimizer_progress, deadline=deadline)
+            optimized = optimize(request, optimizer_progress, executor, deadline)
             partial_result, result = optimized.status == "time_limit", optimized.to_dict()
         text = json.dumps(result, allow_nan=False)
         message: tuple[str, str] = ("timed_out" if partial_result else "ok", text)

@@ -1,5 +1,9 @@
 """Where sweep points run, behind one interface: in this process, a local process pool
-(default: all cores), or a Dask distributed cluster (``BHA_DASK_SCHEDULER``).
+(default: all cores), or a Dask distributed cluster (`executor_for` a scheduler address:
+the service's BHA_DASK_SCHEDULER setting, or the CLI's environment variable).
+
+A local pool's processes build their models with this process's cache limits and
+compile options (model/build.py); a Dask worker's come from its own environment.
 
 A run may have a deadline (a `time.monotonic()` value): the tasks finished by then are
 yielded, the others cancelled, and the run returns at the deadline without waiting for
@@ -16,6 +20,9 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass, field
 from typing import Any, Protocol
 
+from model.build import compile_models, limit_caches, process_settings
+from model.cache import CacheLimits
+from model.compile_options import CompileOptions
 from sweeps.orphans import exit_when_orphaned
 
 Task = tuple[Any, ...]
@@ -64,6 +71,13 @@ class Serial(_Stateless):
             yield index, fn(*task)
 
 
+def _start_worker(parent_pid: int, limits: CacheLimits, options: CompileOptions) -> None:
+    """A local pool process: it ends with its parent, and builds models as the parent does."""
+    exit_when_orphaned(parent_pid)
+    limit_caches(limits)
+    compile_models(options)
+
+
 @dataclass
 class LocalPool:
     """A pool of ``workers`` spawned processes; each keeps its built models between points,
@@ -80,8 +94,8 @@ class LocalPool:
             self._pool = ProcessPoolExecutor(
                 self.workers,
                 mp_context=context,
-                initializer=exit_when_orphaned,
-                initargs=(os.getpid(),),
+                initializer=_start_worker,
+                initargs=(os.getpid(), *process_settings()),
             )
         self._depth += 1
         return self
@@ -130,7 +144,8 @@ class DaskCluster(_Stateless):
                 client.cancel(list(futures))
 
 
-def executor_from_env() -> Executor:
-    """Dask when BHA_DASK_SCHEDULER names a scheduler, else a pool of all cores."""
-    address = os.environ.get("BHA_DASK_SCHEDULER", "").strip()
+def executor_for(dask_scheduler: str = "") -> Executor:
+    """Dask when ``dask_scheduler`` names a scheduler (e.g. tcp://10.0.0.5:8786), else a
+    pool of all cores."""
+    address = dask_scheduler.strip()
     return DaskCluster(address) if address else LocalPool()

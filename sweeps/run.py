@@ -9,7 +9,7 @@ from collections.abc import Callable
 from results.statistics import statistics, vibration_statistics
 from results.sweep import SweepResult
 from sweeps.evaluate import evaluate
-from sweeps.executors import Executor, executor_from_env
+from sweeps.executors import Executor, LocalPool
 from sweeps.points import grid_axes, points
 from sweeps.request import SweepRequest
 
@@ -23,6 +23,7 @@ def run_sweep(
     """The sweep result: ``points`` in the request's order (grid product, then samples),
     the grid axes, the statistics of the sample (per grid point when both), work counters.
 
+    The points run on ``executor``, by default a process pool of every core.
     ``progress(done, total)`` is called as points finish. The points not finished by
     ``deadline`` (time.monotonic(); default: the request's options.time_limit_s from now)
     are not run: status not_run, counted in work.not_run.
@@ -31,7 +32,7 @@ def run_sweep(
     limit_s = request.options.time_limit_s
     if deadline is None and limit_s is not None:
         deadline = time.monotonic() + limit_s
-    executor = executor_from_env() if executor is None else executor
+    executor = LocalPool() if executor is None else executor
     case = request.case.model_dump(mode="json")
     inputs = points(request)
     results: list[dict | None] = [None] * len(inputs)

@@ -17,6 +17,7 @@ import pytest
 
 from model import compiled
 from model.build import _build, case_parameters, resolution_of
+from model.compile_options import CompileOptions, CompileSettingError, options_from_environ
 from model.examples import example_case
 from model.layout import build_layout
 from model.simulate import initial_state, integrate
@@ -32,22 +33,21 @@ def _small_source() -> str:
     return compiled.generate_source(compiled.residual_function(dae))
 
 
-def _fresh_model(case):
-    """A built model of the case's structure, not the process's cached one."""
+def _fresh_model(case, options: CompileOptions):
+    """A built model of the case's structure compiled per ``options``, not the process's
+    cached one."""
     layout = build_layout(case)
-    return _build(layout, resolution_of(case, layout))
+    return _build(layout, resolution_of(case, layout), compile_options=options)
 
 
 def _entries(directory: Path) -> list[str]:
     return sorted(f.name for f in directory.iterdir() if f.suffix in (".so", ".json"))
 
 
-def test_compiled_and_interpreted_give_the_same_simulation(tmp_path, monkeypatch):
+def test_compiled_and_interpreted_give_the_same_simulation(tmp_path):
     """10 s of the shared case with contact: every sample of every coordinate to 1e-10."""
-    monkeypatch.setenv("BHA_CACHE_DIR", str(tmp_path))
-    monkeypatch.setenv("BHA_COMPILE", "wait")
     case = example_case()
-    model = _fresh_model(case)  # a model of its own: compiles
+    model = _fresh_model(case, CompileOptions("wait", tmp_path))  # compiles
     p = case_parameters(case, model)
     sim = case.simulation
     args = (sim.duration_s, sim.output_sample_rate_hz, sim.relative_tolerance)
@@ -70,19 +70,20 @@ def test_compiled_and_interpreted_give_the_same_simulation(tmp_path, monkeypatch
     assert len(list(tmp_path.glob("*.json"))) == 1
 
 
-def test_simulation_without_a_compiler_runs_interpreted(monkeypatch):
-    monkeypatch.setenv("BHA_COMPILE", "background")
+def test_simulation_without_a_compiler_runs_interpreted(monkeypatch, tmp_path):
     monkeypatch.setenv("CC", "/nonexistent/cc")
     case = example_case()
-    model = _fresh_model(case)
+    model = _fresh_model(case, CompileOptions("background", tmp_path))
     trajectory, _, _ = integrate(model, case_parameters(case, model), 0.5, 100.0, 1e-6, 1e-6)
     assert trajectory.success and not trajectory.compiled
 
 
-def test_a_bad_compile_setting_names_the_variable(monkeypatch):
-    monkeypatch.setenv("BHA_COMPILE", "always")
-    with pytest.raises(compiled.CompileSettingError, match="BHA_COMPILE"):
-        compiled.compile_mode()
+def test_the_options_of_a_process_no_one_configured_come_from_its_environment(tmp_path):
+    environ = {"BHA_COMPILE": " wait ", "BHA_CACHE_DIR": str(tmp_path)}
+    assert options_from_environ(environ) == CompileOptions("wait", tmp_path)
+    assert options_from_environ({"BHA_COMPILE": ""}) == CompileOptions("background")
+    with pytest.raises(CompileSettingError, match="BHA_COMPILE: 'always' is not one of"):
+        options_from_environ({"BHA_COMPILE": "always"})
 
 
 def test_two_processes_compiling_one_structure_at_once(tmp_path):

@@ -5,6 +5,7 @@ simulate not held up behind them), and a full analysis queue (503 with Retry-Aft
 
 from __future__ import annotations
 
+import os
 import time
 from concurrent.futures import ThreadPoolExecutor
 
@@ -142,9 +143,14 @@ def test_bha_serve_runs_uvicorn_with_its_limits(monkeypatch):
 
     for name, value in {"BHA_MAX_CONNECTIONS": "32", "BHA_KEEP_ALIVE_TIMEOUT_S": "3"}.items():
         monkeypatch.setenv(name, value)
+    for name in ("BHA_WORKERS", "BHA_ALLOW_ANONYMOUS"):
+        monkeypatch.delenv(name, raising=False)
     calls = []
-    monkeypatch.setattr(uvicorn, "run", lambda app, **options: calls.append(options))
-    assert cli.main(["serve", "--port", "8123"]) == 0
-    (options,) = calls
+    monkeypatch.setattr(uvicorn, "run", lambda app, **options: calls.append((app, options)))
+    assert cli.main(["serve", "--port", "8123", "--workers", "3", "--allow-anonymous"]) == 0
+    ((app, options),) = calls
     assert options["limit_concurrency"] == 32 and options["timeout_keep_alive"] == 3
     assert options["h11_max_incomplete_event_size"] == 16 * 1024
+    settings = app.state.settings  # the command line's options, not written to the environment
+    assert settings.workers == 3 and settings.allow_anonymous and settings.max_connections == 32
+    assert "BHA_WORKERS" not in os.environ and "BHA_ALLOW_ANONYMOUS" not in os.environ

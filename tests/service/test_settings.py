@@ -8,11 +8,13 @@ import subprocess
 import sys
 import threading
 import time
+from pathlib import Path
 
 import pytest
 
 from model import build
 from model.cache import CacheLimits
+from model.compile_options import CompileOptions
 from service import analysis, worker
 from service.processes import SPAWN
 from service.settings import Settings, SettingsError, load_settings
@@ -59,28 +61,35 @@ def test_the_analysis_pool_gets_the_cache_limits(make_client):
     assert (limits.models, limits.integrators) == (2, 3)
 
 
-def test_analysis_and_job_processes_bound_their_model_caches(monkeypatch):
-    """Each process entry point applies the limits it is given before any request."""
+def test_analysis_and_job_processes_build_models_as_the_settings_say(monkeypatch, tmp_path):
+    """Each process entry point applies the cache limits and compile options it is given
+    before any request."""
     monkeypatch.setattr(analysis.signal, "signal", lambda *args: None)  # not the main thread
     for module in (analysis, worker):
         monkeypatch.setattr(module, "exit_when_orphaned", lambda pid: None)
     monkeypatch.setattr(worker.os, "setsid", lambda: None)  # keep the test's own session
+    before = build.process_settings()
     try:
-        limits = CacheLimits(models=2, integrators=3)
+        limits, options = CacheLimits(models=2, integrators=3), CompileOptions("wait", tmp_path)
         ours, theirs = SPAWN.Pipe()
-        serving = threading.Thread(target=analysis._serve, args=(theirs, 0, limits))
+        serving = threading.Thread(target=analysis._serve, args=(theirs, 0, limits, options))
         serving.start()
         assert ours.recv() == ("ready", None)
         ours.close()  # the pipe closes: the analysis process returns
         serving.join(30.0)
-        assert not serving.is_alive() and build._BUILT.limits == limits
-        limits = CacheLimits(models=4, integrators=5)
+        assert not serving.is_alive() and build.process_settings() == (limits, options)
+        settings = Settings(
+            job_niceness=0, max_built_models=4, max_integrators_per_model=5, cache_dir="/x"
+        )
         receiver, sender = SPAWN.Pipe(duplex=False)
         deadline = time.monotonic() + 60.0
-        worker._execute("sweep", "{}", sender, 0, 0, limits, deadline)  # invalid: an error
-        assert receiver.recv()[0] == "error" and build._BUILT.limits == limits
+        worker._execute("sweep", "{}", sender, 0, settings, deadline)  # invalid: an error
+        assert receiver.recv()[0] == "error"
+        expected = (settings.cache_limits(), CompileOptions("off", Path("/x")))  # tests/conftest.py
+        assert build.process_settings() == expected
     finally:
-        build.limit_caches(CacheLimits())
+        build.limit_caches(before[0])
+        build.compile_models(before[1])
 
 
 @pytest.mark.parametrize(
@@ -142,8 +151,8 @@ def test_an_unknown_variable_names_the_closest_setting(monkeypatch):
         "BHA_API_TOKEN: not a setting of this service; did you mean BHA_API_TOKENS?"
     )
     monkeypatch.delenv("BHA_API_TOKEN")
-    monkeypatch.setenv("BHA_DASK_SCHEDULER", "tcp://127.0.0.1:8786")  # read by sweeps/
-    assert load_settings().tokens() == ()
+    monkeypatch.setenv("BHA_DASK_SCHEDULER", "tcp://127.0.0.1:8786")
+    assert load_settings().dask_scheduler == "tcp://127.0.0.1:8786"
 
 
 def test_tokens_are_kept_as_hashes_only(tmp_path):

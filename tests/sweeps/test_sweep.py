@@ -194,3 +194,22 @@ def test_a_pool_run_returns_at_its_deadline_without_waiting_for_running_tasks():
     start = time.monotonic()
     finished = list(pool.run(time.sleep, [(3.0,), (3.0,)], deadline=start + 0.5))
     assert finished == [] and time.monotonic() - start < 2.0
+
+
+def test_a_pool_builds_models_as_the_process_that_started_it(tmp_path):
+    """Its workers take this process's cache limits and compile options (the service's
+    settings in a job process), not their environment's."""
+    from model import build
+    from model.cache import CacheLimits
+    from model.compile_options import CompileOptions
+
+    before = build.process_settings()
+    ours = (CacheLimits(models=3, integrators=2), CompileOptions("wait", tmp_path))
+    try:
+        build.limit_caches(ours[0])
+        build.compile_models(ours[1])
+        (answer,) = LocalPool(workers=1).run(build.process_settings, [()])
+    finally:
+        build.limit_caches(before[0])
+        build.compile_models(before[1])
+    assert answer == (0, ours)
