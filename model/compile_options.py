@@ -4,6 +4,7 @@ service's settings carry these into every process it starts."""
 from __future__ import annotations
 
 import os
+import shutil
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -29,6 +30,10 @@ class CompileOptions:
                 f"BHA_COMPILE: {self.mode!r} is not one of {', '.join(MODES)}"
             )
 
+    def runs(self) -> str:
+        """The mode models actually run: ``mode``, or off when there is no C compiler."""
+        return self.mode if compiler() is not None else "off"
+
     def directory(self) -> Path:
         """Where compiled models are kept."""
         if self.cache_dir is not None:
@@ -43,3 +48,8 @@ def options_from_environ(environ: Mapping[str, str] = os.environ) -> CompileOpti
     mode = environ.get("BHA_COMPILE", "").strip() or "background"
     directory = environ.get("BHA_CACHE_DIR", "").strip()
     return CompileOptions(mode, Path(directory) if directory else None)
+
+
+def compiler() -> str | None:
+    """The C compiler (CC, else cc), or None when there is none."""
+    return shutil.which(os.environ.get("CC", "cc"))

@@ -42,7 +42,7 @@ from pathlib import Path
 
 import casadi as ca
 
-from model.compile_options import CompileOptions
+from model.compile_options import CompileOptions, compiler
 
 NAME = "bha_ode"
 STALE_BUILD_S = 3600.0  # a build directory this old was left by a killed compile
@@ -71,11 +71,6 @@ _AXPY_ORDER = """    for (i=0; i<ncol_y; ++i) {
     }"""
 _DENSE_PRODUCT = "void casadi_mtimes_dense("
 _FAST = '__attribute__((optimize("O3"))) void casadi_mtimes_dense('
-
-
-def compiler() -> str | None:
-    """The C compiler (CC, else cc), or None when there is none."""
-    return shutil.which(os.environ.get("CC", "cc"))
 
 
 def residual_function(dae: dict) -> ca.Function:

@@ -42,7 +42,7 @@ from service.schemas import (
     summary,
 )
 from service.settings import Settings, get_settings
-from service.version import code_version
+from service.version import result_version
 from service.witsml import WitsmlError, import_tubular
 from service.worker import WorkerPool
 from sweeps.points import points
@@ -215,7 +215,14 @@ async def simulate(
     document = case.model_dump(mode="json")
     digest = documents.request_sha256(document)
     job_id = await asyncio.to_thread(
-        store.record, engine, "simulate", document, digest, result, client.name, code_version()
+        store.record,
+        engine,
+        "simulate",
+        document,
+        digest,
+        result,
+        client.name,
+        result_version(settings),
     )
     response.headers["Content-Location"] = f"/v1/jobs/{job_id}"
     response.headers["Link"] = f'</v1/jobs/{job_id}/report>; rel="report"'
@@ -334,7 +341,7 @@ def _queue(
     version)."""
     document = documents.canonical_json(request)
     digest = documents.request_sha256(document)
-    version = code_version()
+    version = result_version(settings)
     cached = None
     if use_cache:
         owner = settings.cache_owner(client.name)

@@ -1,4 +1,5 @@
-"""The code version a result is computed by, part of the result cache's key."""
+"""The version a result is computed by, part of the result cache's key: the code, and the
+settings that change a result's numbers."""
 
 from __future__ import annotations
 
@@ -10,6 +11,7 @@ import model
 import optimizer
 import results
 import sweeps
+from service.settings import Settings
 
 PACKAGES = (model, optimizer, sweeps, results)  # the code that computes a job's result
 
@@ -26,3 +28,15 @@ def code_version() -> str:
             digest.update(f"{package.__name__}/{path.relative_to(root).as_posix()}\0".encode())
             digest.update(path.read_bytes())
     return "src-" + digest.hexdigest()[:16]
+
+
+def result_version(settings: Settings) -> str:
+    """The code version and the settings that change a result's numbers, as stored with a
+    job and matched by the cache ('src-0123456789abcdef+compile-off'). Only one does: how
+    the model runs, compiled C or interpreted CasADi (the same operations, but not the
+    same bits: they agree to 1e-10, tests/model/test_compiled.py), `background` running
+    a new structure's first simulations interpreted, and off when there is no C compiler.
+    The others bound or place the work and change no number: limits, deadlines, the
+    executor (the serial numbers exactly, tests/sweeps), cache bounds (a rebuilt model is
+    the same function)."""
+    return f"{code_version()}+compile-{settings.compile_options().runs()}"

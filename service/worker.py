@@ -38,7 +38,7 @@ from service import spool, store
 from service.processes import SPAWN, group_members, one_blas_thread_per_child, stop, stop_group
 from service.retry import retried
 from service.settings import Settings
-from service.version import code_version
+from service.version import result_version
 from sweeps.orphans import exit_when_orphaned
 
 log = logging.getLogger("bha.worker")
@@ -180,7 +180,8 @@ def _next_job(engine: Any, settings: Settings, stopping: Any) -> bool:
     owner = settings.cache_owner(job.owner)
     cached = None
     if not job.fresh:
-        cached = store.find_succeeded(engine, job.request_sha256, job.kind, owner, code_version())
+        version = result_version(settings)
+        cached = store.find_succeeded(engine, job.request_sha256, job.kind, owner, version)
     if cached is not None:  # an identical request succeeded since this one was queued
         store.finish_cached(engine, job, cached)
         log.info("job %s: succeeded (result of job %s)", job.id, cached.id)

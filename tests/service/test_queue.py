@@ -6,9 +6,10 @@ from __future__ import annotations
 import pytest
 from sqlalchemy import create_engine
 
+from model.compile_options import compiler
 from service import store
 from service.settings import Settings
-from service.version import code_version
+from service.version import code_version, result_version
 from service.worker import purge
 from sweeps.executors import Serial
 from sweeps.request import SweepRequest
@@ -50,7 +51,7 @@ def test_a_cached_job_shows_its_source_result_without_a_copy(make_client, sweep_
     client = make_client()
     engine = client.app.state.engine
     first = client.post("/v1/sweeps", json=_sweep(50.0)).json()
-    assert _raw(engine, first["id"], "version") == code_version()
+    assert _raw(engine, first["id"], "version") == result_version(client.app.state.settings)
     assert store.finish(engine, store.claim_next(engine), sweep_result)
     again = client.post("/v1/sweeps", json=_sweep(50.0)).json()
     assert again["status"] == "succeeded" and again["cached_from"] == first["id"]
@@ -75,6 +76,40 @@ def test_a_result_of_another_code_version_is_no_cache_hit(make_client, sweep_res
     again = client.post("/v1/sweeps", json=_sweep(50.0)).json()
     assert again["status"] == "queued" and again["cached_from"] is None
     assert again["request_sha256"] == first["request_sha256"]
+
+
+def test_the_result_version_holds_the_settings_that_change_numbers(monkeypatch):
+    interpreted = Settings(compile="off")
+    assert result_version(interpreted) == code_version() + "+compile-off"
+    same_numbers = {"max_connections": 8, "dask_scheduler": "tcp://10.0.0.5:8786"}
+    same_numbers.update(max_built_models=2, cache_dir="/elsewhere", sweep_time_limit_s=60)
+    assert result_version(interpreted.model_copy(update=same_numbers)) == (
+        result_version(interpreted)
+    )
+    if compiler() is not None:
+        versions = {result_version(Settings(compile=m)) for m in ("off", "wait", "background")}
+        assert len(versions) == 3
+    monkeypatch.setenv("CC", "/nonexistent/cc")  # no compiler: every mode runs interpreted
+    assert result_version(Settings(compile="wait")) == result_version(interpreted)
+
+
+@pytest.mark.skipif(compiler() is None, reason="no C compiler: every mode runs interpreted")
+def test_services_whose_settings_change_numbers_do_not_answer_each_other(make_client, sweep_result):
+    """Two services on one database, one running the interpreted model, one the compiled:
+    neither answers the other's requests from the cache; one whose settings differ in
+    nothing that changes numbers does."""
+    interpreted, compiled = make_client(compile="off"), make_client(compile="wait")
+    engine = interpreted.app.state.engine
+    first = interpreted.post("/v1/sweeps", json=_sweep(50.0)).json()
+    assert store.finish(engine, store.claim_next(engine), sweep_result)
+    other = compiled.post("/v1/sweeps", json=_sweep(50.0)).json()
+    assert other["status"] == "queued" and other["cached_from"] is None
+    assert other["request_sha256"] == first["request_sha256"]
+    assert store.finish(engine, store.claim_next(engine), sweep_result)
+    assert compiled.post("/v1/sweeps", json=_sweep(50.0)).json()["cached_from"] == other["id"]
+    assert interpreted.post("/v1/sweeps", json=_sweep(50.0)).json()["cached_from"] == first["id"]
+    alike = make_client(compile="off", max_connections=8, max_built_models=2)
+    assert alike.post("/v1/sweeps", json=_sweep(50.0)).json()["cached_from"] == first["id"]
 
 
 def test_cache_false_runs_afresh_and_no_worker_answers_it_from_the_cache(make_client, sweep_result):
