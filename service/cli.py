@@ -290,6 +290,7 @@ def _serve(args) -> int:
         limit_concurrency=settings.max_connections,
         timeout_keep_alive=settings.keep_alive_timeout_s,
         h11_max_incomplete_event_size=settings.max_header_bytes,
+        timeout_graceful_shutdown=settings.shutdown_timeout_s,
     )
     return 0
 

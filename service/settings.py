@@ -145,6 +145,12 @@ class Settings(BaseSettings):
     max_header_bytes: int = Field(
         16 * 1024, ge=1024, description="request line and headers limit in bha serve, bytes"
     )
+    shutdown_timeout_s: int = Field(
+        30,
+        ge=1,
+        description="requests bha serve still runs this long after it is told to stop are "
+        "cancelled, s (a client that never sends its whole body cannot hold a stop)",
+    )
     job_niceness: int = Field(
         10,
         ge=0,

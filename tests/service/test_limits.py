@@ -151,6 +151,7 @@ def test_bha_serve_runs_uvicorn_with_its_limits(monkeypatch):
     ((app, options),) = calls
     assert options["limit_concurrency"] == 32 and options["timeout_keep_alive"] == 3
     assert options["h11_max_incomplete_event_size"] == 16 * 1024
+    assert options["timeout_graceful_shutdown"] == 30
     settings = app.state.settings  # the command line's options, not written to the environment
     assert settings.workers == 3 and settings.allow_anonymous and settings.max_connections == 32
     assert "BHA_WORKERS" not in os.environ and "BHA_ALLOW_ANONYMOUS" not in os.environ
