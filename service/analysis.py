@@ -1,7 +1,8 @@
 """Simulate and modes requests in a pool of analysis processes, each under a time limit.
 
 The API process validates the case; one of ``size`` spawned processes runs it, keeping
-its built models cached between requests (model/build.py, within ``cache_limits``), so
+its built models cached between requests (model/build.py, within ``cache_limits``,
+compiled per ``compile_options``), so
 the event loop never waits on CasADi and ``size`` requests run side by side. IDAS has no
 wall-clock stop, so a request over the time limit ends its integration by ending that
 process; the slot is refilled by a fresh process and the caller gets TimeLimitExceeded.
@@ -12,15 +13,14 @@ from __future__ import annotations
 
 import asyncio
 import json
-import os
 import signal
 from dataclasses import dataclass, field
 from multiprocessing.connection import Connection
-from typing import Any
 
 from model.cache import CacheLimits
+from model.compile_options import CompileOptions, options_from_environ
 from model.schema import Case, CaseError
-from service.processes import SPAWN, name_process, one_blas_thread_per_child, stop
+from service.processes import ChildEnded, PipeChild, name_process
 from sweeps.orphans import exit_when_orphaned
 
 
@@ -37,35 +37,6 @@ class AnalysisFailed(Exception):
 
 
 @dataclass
-class _Slot:
-    """One analysis process and the parent's end of its pipe (started on first use)."""
-
-    process: Any = None
-    connection: Connection | None = None
-    ready: bool = False
-
-    def start(self, cache_limits: CacheLimits) -> None:
-        one_blas_thread_per_child()
-        parent_end, child_end = SPAWN.Pipe()
-        self.process = SPAWN.Process(
-            target=_serve,
-            args=(child_end, os.getpid(), cache_limits),
-            name="bha-analysis",
-            daemon=True,
-        )
-        self.process.start()
-        child_end.close()
-        self.connection, self.ready = parent_end, False
-
-    def close(self) -> None:
-        if self.connection is not None:
-            self.connection.close()
-        if self.process is not None and self.process.is_alive():
-            stop(self.process)
-        self.process, self.connection, self.ready = None, None, False
-
-
-@dataclass
 class AnalysisPool:
     """``size`` analysis processes; ``run`` waits for a free one, behind at most
     ``max_waiting`` other requests."""
@@ -74,13 +45,15 @@ class AnalysisPool:
     time_limit_s: float
     cache_limits: CacheLimits = field(default_factory=CacheLimits)
     max_waiting: int = 16
+    compile_options: CompileOptions = field(default_factory=options_from_environ)
     slots: asyncio.Queue = field(init=False)
     waiting: int = field(init=False, default=0)  # requests waiting for a slot (count)
 
     def __post_init__(self) -> None:
         self.slots = asyncio.Queue()
         for _ in range(self.size):
-            self.slots.put_nowait(_Slot())
+            limits, options = self.cache_limits, self.compile_options
+            self.slots.put_nowait(PipeChild(_serve, (limits, options), "bha-analysis"))
 
     async def run(self, kind: str, case: Case) -> dict:
         """The result document of ``kind`` ('simulate', 'modes', or 'buckling': {} when
@@ -98,23 +71,13 @@ class AnalysisPool:
         finally:
             self.slots.put_nowait(slot)
 
-    def _call(self, slot: _Slot, kind: str, case_json: str) -> dict:
-        if slot.process is None or not slot.process.is_alive():
-            slot.close()
-            slot.start(self.cache_limits)
+    def _call(self, slot: PipeChild, kind: str, case_json: str) -> dict:
         try:
-            if not slot.ready:  # imports, not the request: outside the time limit
-                slot.connection.recv()
-                slot.ready = True
-            slot.connection.send((kind, case_json))
-            if not slot.connection.poll(self.time_limit_s):
-                slot.close()
-                raise TimeLimitExceeded(self.time_limit_s)
-            outcome, payload = slot.connection.recv()
-        except (EOFError, OSError):
-            code = slot.process.exitcode if slot.process is not None else None
-            slot.close()
-            raise AnalysisFailed(f"the analysis process ended (exit code {code})") from None
+            outcome, payload = slot.ask((kind, case_json), self.time_limit_s)
+        except TimeoutError:
+            raise TimeLimitExceeded(self.time_limit_s) from None
+        except ChildEnded as exc:
+            raise AnalysisFailed(f"the analysis process ended (exit code {exc.args[0]})") from None
         if outcome == "case_error":
             raise CaseError(payload)
         if outcome == "error":
@@ -126,17 +89,23 @@ class AnalysisPool:
             self.slots.get_nowait().close()
 
 
-def _serve(connection: Connection, parent_pid: int, cache_limits: CacheLimits) -> None:
+def _serve(
+    connection: Connection,
+    parent_pid: int,
+    cache_limits: CacheLimits,
+    compile_options: CompileOptions,
+) -> None:
     """The analysis process: answer (kind, case JSON) with ('ok', result document),
     ('case_error', 'field: reason') or ('error', why), until the pipe closes."""
     name_process("bha-analysis")
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the service stops us
     exit_when_orphaned(parent_pid)
     from model.analysis import check_buckling, run_modes, run_simulation
-    from model.build import limit_caches
+    from model.build import compile_models, limit_caches
     from model.schema import parse_case
 
     limit_caches(cache_limits)
+    compile_models(compile_options)
 
     connection.send(("ready", None))
     while True:

@@ -16,6 +16,7 @@ from sqlalchemy.engine import make_url
 from sqlalchemy.exc import ArgumentError
 
 from model.cache import CacheLimits
+from model.compile_options import CompileOptions
 from service.tokens import ApiToken, TokenError, parse_entries
 
 _LIMITS = CacheLimits()  # the model's defaults
@@ -26,7 +27,6 @@ STORE_URLS = "a SQLite (sqlite:///path) or PostgreSQL (postgresql://user@host/da
 CommaList = Annotated[tuple[str, ...], NoDecode]
 TokenList = Annotated[tuple[ApiToken, ...], NoDecode]
 
-OTHER_VARIABLES = ("BHA_DASK_SCHEDULER",)  # read by sweeps/executors.py, not a setting here
 _SECRET = ("api_tokens",)  # never echoed in an error
 
 
@@ -123,6 +123,18 @@ class Settings(BaseSettings):
     report_processes: int = Field(
         1, ge=1, description="processes rendering job reports, apart from the analyses (count)"
     )
+    report_time_limit_s: float = Field(
+        120.0,
+        gt=0,
+        description="wall time one report render may take, s; its process is then ended "
+        "and the request answered 504",
+    )
+    max_cached_reports: int = Field(
+        32, ge=0, description="rendered job reports the API process keeps (count)"
+    )
+    max_cached_report_bytes: int = Field(
+        64 * 1024 * 1024, ge=0, description="rendered job reports the API process keeps, bytes"
+    )
     max_connections: int = Field(
         256,
         ge=1,
@@ -134,6 +146,12 @@ class Settings(BaseSettings):
     )
     max_header_bytes: int = Field(
         16 * 1024, ge=1024, description="request line and headers limit in bha serve, bytes"
+    )
+    shutdown_timeout_s: int = Field(
+        30,
+        ge=1,
+        description="requests bha serve still runs this long after it is told to stop are "
+        "cancelled, s (a client that never sends its whole body cannot hold a stop)",
     )
     job_niceness: int = Field(
         10,
@@ -209,6 +227,11 @@ class Settings(BaseSettings):
     cache_dir: str = Field(
         "", description="compiled-model cache directory (default: the user's cache directory)"
     )
+    dask_scheduler: str = Field(
+        "",
+        description="Dask scheduler address (e.g. tcp://10.0.0.5:8786) whose workers run the "
+        "simulations of optimize and sweep jobs; empty: a process pool of all cores per job",
+    )
 
     def cache_limits(self) -> CacheLimits:
         """The bounds of the model caches of analysis and job processes (model/build.py)."""
@@ -218,6 +241,11 @@ class Settings(BaseSettings):
             integrators=self.max_integrators_per_model,
             integrator_bytes=self.max_integrator_bytes_per_model,
         )
+
+    def compile_options(self) -> CompileOptions:
+        """How analysis and job processes compile their models (model/compiled.py)."""
+        directory = self.cache_dir.strip()
+        return CompileOptions(self.compile, Path(directory) if directory else None)
 
     def tokens(self) -> tuple[ApiToken, ...]:
         """The tokens of BHA_API_TOKENS and BHA_API_TOKENS_FILE (none: anonymous mode)."""
@@ -309,7 +337,7 @@ def _tokens(
 
 def check_names(names: Iterable[str]) -> None:
     """SettingsError for a `BHA_*` name that is no setting, with the closest one that is."""
-    known = [f"BHA_{field.upper()}" for field in Settings.model_fields] + list(OTHER_VARIABLES)
+    known = [f"BHA_{field.upper()}" for field in Settings.model_fields]
     for name in sorted(names):
         if name.upper().startswith("BHA_") and name.upper() not in known:
             close = difflib.get_close_matches(name.upper(), known, n=1)
@@ -317,11 +345,12 @@ def check_names(names: Iterable[str]) -> None:
             raise SettingsError(f"{name}: not a setting of this service{hint}")
 
 
-def load_settings() -> Settings:
-    """Settings from the environment; SettingsError names the first bad or unknown variable."""
+def load_settings(**overrides: object) -> Settings:
+    """Settings from the environment, ``overrides`` (command-line options) taking
+    precedence; SettingsError names the first bad or unknown variable."""
     check_names(os.environ)
     try:
-        return Settings()
+        return Settings(**overrides)
     except ValidationError as exc:
         error = exc.errors()[0]
         field = str(error["loc"][0])

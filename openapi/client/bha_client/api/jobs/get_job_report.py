@@ -97,6 +97,11 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
         return response_503
 
+    if response.status_code == 504:
+        response_504 = ErrorBody.from_dict(response.json())
+
+        return response_504
+
     if client.raise_on_unexpected_status:
         raise errors.UnexpectedStatus(response.status_code, response.content)
     else:
@@ -122,7 +127,8 @@ def sync_detailed(
     """Get Job Report
 
      The design report of a finished simulation, optimization or sweep (figures and
-    tables), rendered in a report process (BHA_REPORT_PROCESSES).
+    tables), rendered in a report process (BHA_REPORT_PROCESSES) within
+    BHA_REPORT_TIME_LIMIT_S, once per job, format and units (then from a cache).
 
     Args:
         job_id (str): Job id (32 hex digits).
@@ -163,7 +169,8 @@ def sync(
     """Get Job Report
 
      The design report of a finished simulation, optimization or sweep (figures and
-    tables), rendered in a report process (BHA_REPORT_PROCESSES).
+    tables), rendered in a report process (BHA_REPORT_PROCESSES) within
+    BHA_REPORT_TIME_LIMIT_S, once per job, format and units (then from a cache).
 
     Args:
         job_id (str): Job id (32 hex digits).
@@ -199,7 +206,8 @@ async def asyncio_detailed(
     """Get Job Report
 
      The design report of a finished simulation, optimization or sweep (figures and
-    tables), rendered in a report process (BHA_REPORT_PROCESSES).
+    tables), rendered in a report process (BHA_REPORT_PROCESSES) within
+    BHA_REPORT_TIME_LIMIT_S, once per job, format and units (then from a cache).
 
     Args:
         job_id (str): Job id (32 hex digits).
@@ -238,7 +246,8 @@ async def asyncio(
     """Get Job Report
 
      The design report of a finished simulation, optimization or sweep (figures and
-    tables), rendered in a report process (BHA_REPORT_PROCESSES).
+    tables), rendered in a report process (BHA_REPORT_PROCESSES) within
+    BHA_REPORT_TIME_LIMIT_S, once per job, format and units (then from a cache).
 
     Args:
         job_id (str): Job id (32 hex digits).
