@@ -652,7 +652,10 @@ def test_a_result_of_older_code_is_not_served(team, team_api, alice_sweep):
     assert fresh["cached_from"] is None and fresh["status"] in ("queued", "running")
     assert alice.delete(f"/v1/jobs/{fresh['id']}").status_code in (200, 202)
     _wait(alice, fresh["id"], FINISHED, timeout_s=20)
-    version = code_version()
+    engine = store.connect(f"sqlite:///{team.database}")
+    version = store.get_summary(engine, alice_sweep["id"]).version  # code and how it runs
+    engine.dispose()
+    assert version.startswith(code_version())
     _set_version(team.database, alice_sweep["request_sha256"], version, "src-0000000000000000")
     try:
         again = alice.post("/v1/sweeps", json=ALICE_SWEEP).json()
