@@ -442,7 +442,8 @@ def test_peers_beyond_loopback_are_refused(make_client):
 
 def test_blank_tokens_or_a_misspelt_variable_stop_uvicorn(tmp_path):
     """`BHA_API_TOKENS=","` once turned auth off, a misspelt `BHA_API_TOKEN` was ignored:
-    plain uvicorn now stops at start with the variable named, and the token not shown."""
+    plain uvicorn now stops at start with one line naming the variable (exit 2), and
+    the token not shown."""
     runs = {}
     for env, words in (
         ({"BHA_API_TOKENS": ","}, "BHA_API_TOKENS: no token, only blank entries"),
@@ -465,8 +466,8 @@ def test_blank_tokens_or_a_misspelt_variable_stop_uvicorn(tmp_path):
         runs[words] = (process, port)
     for words, (process, port) in runs.items():
         output, _ = process.communicate(timeout=60)
-        assert process.returncode != 0 and words in output, output[-2000:]
-        assert "s3cret" not in output
+        assert process.returncode == 2 and output.startswith(f"bha: {words}"), output[-2000:]
+        assert output.count("\n") == 1 and "s3cret" not in output  # one line, no token
         with pytest.raises(OSError):
             socket.create_connection(("127.0.0.1", port), timeout=1).close()
 

@@ -1,0 +1,1 @@
+"""The service's routes, one module per tag: health, analysis, jobs."""
