@@ -11,7 +11,6 @@ At most ``max_waiting`` requests wait for a process; one more gets PoolBusy at o
 
 from __future__ import annotations
 
-import asyncio
 import json
 import signal
 from dataclasses import dataclass, field
@@ -20,7 +19,7 @@ from multiprocessing.connection import Connection
 from model.cache import CacheLimits
 from model.compile_options import CompileOptions, options_from_environ
 from model.schema import Case, CaseError
-from service.processes import ChildEnded, PipeChild, name_process
+from service.processes import ChildEnded, ChildPool, PipeChild, name_process
 from sweeps.orphans import exit_when_orphaned
 
 
@@ -46,34 +45,30 @@ class AnalysisPool:
     cache_limits: CacheLimits = field(default_factory=CacheLimits)
     max_waiting: int = 16
     compile_options: CompileOptions = field(default_factory=options_from_environ)
-    slots: asyncio.Queue = field(init=False)
-    waiting: int = field(init=False, default=0)  # requests waiting for a slot (count)
+    children: ChildPool = field(init=False)
+    waiting: int = field(init=False, default=0)  # requests waiting for a process (count)
 
     def __post_init__(self) -> None:
-        self.slots = asyncio.Queue()
-        for _ in range(self.size):
-            limits, options = self.cache_limits, self.compile_options
-            self.slots.put_nowait(PipeChild(_serve, (limits, options), "bha-analysis"))
+        args = (self.cache_limits, self.compile_options)
+        self.children = ChildPool(
+            [PipeChild(_serve, args, "bha-analysis") for _ in range(self.size)]
+        )
 
     async def run(self, kind: str, case: Case) -> dict:
         """The result document of ``kind`` ('simulate', 'modes', or 'buckling': {} when
         the case does not buckle) for a validated case; CaseError when the model refuses it,
         PoolBusy when no process is free and ``max_waiting`` requests wait already."""
-        if self.slots.empty() and self.waiting >= self.max_waiting:
+        if self.children.free.empty() and self.waiting >= self.max_waiting:
             raise PoolBusy(self.waiting)
         self.waiting += 1
         try:
-            slot = await self.slots.get()
+            child = await self.children.take()
         finally:
             self.waiting -= 1
         try:
-            return await asyncio.to_thread(self._call, slot, kind, case.model_dump_json())
-        finally:
-            self.slots.put_nowait(slot)
-
-    def _call(self, slot: PipeChild, kind: str, case_json: str) -> dict:
-        try:
-            outcome, payload = slot.ask((kind, case_json), self.time_limit_s)
+            outcome, payload = await self.children.ask(
+                child, (kind, case.model_dump_json()), self.time_limit_s
+            )
         except TimeoutError:
             raise TimeLimitExceeded(self.time_limit_s) from None
         except ChildEnded as exc:
@@ -85,8 +80,7 @@ class AnalysisPool:
         return payload
 
     def stop(self) -> None:
-        while not self.slots.empty():
-            self.slots.get_nowait().close()
+        self.children.stop()
 
 
 def _serve(

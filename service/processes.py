@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import asyncio
 import contextlib
 import multiprocessing
 import os
 import signal
 import time
 from collections.abc import Callable
+from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass
 from multiprocessing.connection import Connection
 from pathlib import Path
@@ -95,6 +97,42 @@ class PipeChild:
         if self.process is not None and self.process.is_alive():
             stop(self.process)
         self.process, self.connection, self.ready = None, None, False
+
+
+class ChildPool:
+    """PipeChild processes asked one message at a time each, from the event loop: ``take``
+    waits for a free one; ``ask`` asks it in a thread and gives it back when that call
+    ends, not when the awaiting request does: a request cancelled mid-call leaves its
+    child busy until the reply, so no other message goes down the same pipe meanwhile
+    (it would read the first one's reply)."""
+
+    def __init__(self, children: list[PipeChild]) -> None:
+        self.free: asyncio.Queue[PipeChild] = asyncio.Queue()
+        for child in children:
+            self.free.put_nowait(child)
+        self._threads = ThreadPoolExecutor(len(children), thread_name_prefix="bha-ask")
+
+    async def take(self) -> PipeChild:
+        return await self.free.get()
+
+    async def ask(self, child: PipeChild, message: Any, time_limit_s: float | None) -> Any:
+        """``child.ask(message, time_limit_s)`` of a child from ``take``, in a thread."""
+        loop = asyncio.get_running_loop()
+        call = self._threads.submit(child.ask, message, time_limit_s)
+
+        def give_back(_call: Future) -> None:
+            if not loop.is_closed():
+                loop.call_soon_threadsafe(self.free.put_nowait, child)
+
+        call.add_done_callback(give_back)
+        return await asyncio.wrap_future(call)
+
+    def stop(self) -> None:
+        """Stop the free children (a busy one is stopped by its call's end or its
+        orphan watch) and the threads."""
+        self._threads.shutdown(wait=False, cancel_futures=True)
+        while not self.free.empty():
+            self.free.get_nowait().close()
 
 
 def stop(child: Any) -> None:

@@ -13,7 +13,6 @@ finished_at and code version too, so a changed result is never served an old rep
 
 from __future__ import annotations
 
-import asyncio
 import signal
 from dataclasses import dataclass, field
 from multiprocessing.connection import Connection
@@ -21,7 +20,7 @@ from typing import Literal
 
 from model.cache import LruCache
 from reports import ReportError
-from service.processes import ChildEnded, PipeChild, name_process
+from service.processes import ChildEnded, ChildPool, PipeChild, name_process
 from service.store import Job
 from sweeps.orphans import exit_when_orphaned
 
@@ -84,13 +83,11 @@ class ReportPool:
     max_cached_bytes: int = 64 * 1024 * 1024
     renders: int = field(init=False, default=0)  # reports sent to a process (count)
     cache: LruCache[bytes] = field(init=False)
-    slots: asyncio.Queue = field(init=False)
+    children: ChildPool = field(init=False)
 
     def __post_init__(self) -> None:
         self.cache = LruCache(self.max_cached, self.max_cached_bytes)
-        self.slots = asyncio.Queue()
-        for _ in range(self.size):
-            self.slots.put_nowait(PipeChild(_serve, (), "bha-report"))
+        self.children = ChildPool([PipeChild(_serve, (), "bha-report") for _ in range(self.size)])
 
     async def report(self, job: Job, format: Format, units: str) -> bytes:
         """The report of a finished ``job``: from the cache when this job's report in this
@@ -106,11 +103,11 @@ class ReportPool:
     async def render(self, result: dict, kind: str, format: Format, units: str = "si") -> bytes:
         """The report of ``result`` (a job of ``kind``), rendered in a report process;
         ReportTimeLimit past the time limit, ReportFailed when the process died."""
-        slot = await self.slots.get()
+        child = await self.children.take()
         self.renders += 1
         try:
-            outcome, payload = await asyncio.to_thread(
-                slot.ask, (result, kind, format, units), self.time_limit_s
+            outcome, payload = await self.children.ask(
+                child, (result, kind, format, units), self.time_limit_s
             )
         except TimeoutError:
             raise ReportTimeLimit(
@@ -121,8 +118,6 @@ class ReportPool:
             raise ReportFailed(
                 f"the report process ended without a report (exit code {exc.args[0]})"
             ) from None
-        finally:
-            self.slots.put_nowait(slot)
         if outcome == "report_error":
             raise ReportError(payload)
         if outcome == "error":
@@ -130,5 +125,4 @@ class ReportPool:
         return payload
 
     def stop(self) -> None:
-        while not self.slots.empty():
-            self.slots.get_nowait().close()
+        self.children.stop()
