@@ -73,7 +73,9 @@ def _prepare(case) -> _Prepared:
         "static_s": time.perf_counter() - reduced_at,
     }
     stations = station_state(model, p, equilibrium.q, reduced)
+    outputs_at = time.perf_counter()
     static = static_state(model, p, data, reduced, equilibrium, stations)
+    stats["static_outputs_s"] = time.perf_counter() - outputs_at  # the bit tilt: model.tilt
     return _Prepared(model, p, data, reduced, critical, equilibrium, stations[1], static, stats)
 
 

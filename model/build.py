@@ -32,9 +32,20 @@ class BuiltModel:
     def data(self, p: np.ndarray) -> tuple[np.ndarray, dict[str, np.ndarray]]:
         """Packed integrator data and the reduced model at parameters p."""
         reduced = self.reducer(p)
-        values = unpack(self.layout, p)
-        operation = {k: np.asarray(values[k]) for k in self.equations.data_names if k in values}
-        return self.equations.pack(reduced, operation), reduced
+        return self.equations.pack(reduced, _operation(self.layout, self.equations, p)), reduced
+
+    def ritz_model(self, p: np.ndarray, reduced: dict) -> tuple[Equations, np.ndarray, dict]:
+        """The model at p with the whole lateral Ritz space for its lateral basis (no modal
+        truncation; `Reducer.ritz_reduced`, from this model's `reduced` at p): its equations
+        (the same written-out forces, built once per structure on first use), packed data
+        and reduced arrays."""
+        ritz = self.reducer.ritz_reduced(p, reduced)
+        if "equations" not in self.ritz:
+            shapes = {k: v.shape for k, v in ritz.items()}
+            order = self.resolution.nonlinear_order
+            self.ritz["equations"] = build_equations(self.layout, shapes, order)
+        eq = self.ritz["equations"]
+        return eq, eq.pack(ritz, _operation(self.layout, eq, p)), ritz
 
     def symbolic_data(self, p, guesses: dict[str, np.ndarray]):
         """Integrator data and reduced model as CasADi expressions of parameters p (MX).
@@ -49,6 +60,7 @@ class BuiltModel:
 
     integrators: LruCache[ca.Function] = field(compare=False, repr=False)  # by grid, tolerances
     residual: dict = field(default_factory=dict, compare=False, repr=False)
+    ritz: dict = field(default_factory=dict, compare=False, repr=False)  # `ritz_model`'s
 
     def compiled_residual(self) -> ca.Function | None:
         """The compiled residual once it is ready (model.compiled); None until then."""
@@ -86,6 +98,12 @@ class BuiltModel:
 
         key = (duration_s, samples, rtol, atol, max_steps, function is not None)
         return self.integrators.get_or_put(key, make, integrator_bytes), function is not None
+
+
+def _operation(layout: Layout, eq: Equations, p: np.ndarray) -> dict[str, np.ndarray]:
+    """The operating values among the packed data of `eq` at parameters p."""
+    values = unpack(layout, p)
+    return {k: np.asarray(values[k]) for k in eq.data_names if k in values}
 
 
 def integrator_bytes(integrator: ca.Function) -> int:

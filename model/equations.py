@@ -58,7 +58,7 @@ class Equations:
     linear: ca.Function  # (q, data) -> (stiffness, mass) of the model linearized at q
     static_force: ca.Function  # (q, data) -> generalized forces at rest, unexcited
     static_jacobian: ca.Function  # (q, data) -> d static_force / dq
-    supports: ca.Function  # (q, data) -> support side forces (N), bit tilt (rad)
+    supports: ca.Function  # (q, data) -> support side forces (N), span axial forces (N)
 
     @property
     def coordinate_count(self) -> int:
@@ -86,9 +86,8 @@ TRANSPOSED = {
     "lateral_station_shapes_t": "lateral_station_shapes",
 }
 
-# Reduced data used only by the static outputs (side forces at the supports, bit tilt).
+# Reduced data used only by the static outputs (side forces at the supports).
 STATIC_NAMES = (
-    "lateral_bit_slope",
     "support_stiffness",
     "support_slope_below",
     "support_slope_above",
@@ -283,14 +282,15 @@ def _station_wall_forces(d: dict, station, clearance):
 
 
 def _support_reactions(d: dict, data, span_sum, clearance, q, na: int, nl: int):
-    """(q, data) -> side force (N) at the bit and every stabilizer, and the bit tilt (rad).
+    """(q, data) -> side force (N) at the bit and every stabilizer, and each span's axial
+    force from the coupling N_j (N, `_span_forces`).
 
     The reaction of support i on the string is the static equilibrium residual in the
     direction of its support function eta_i (virtual work; model.lateral):
     R_i = int (EI v'' eta'' + (N0 + N_j) v' eta') + T_b/2 int (eta' w'' - w' eta'')
     - int q_gravity eta - sum_stations F_wall,v eta (the wall's force on the string, toward
     the axis: `wall` below is its opposite). The side force the string exerts on
-    the wall there is -R_i, positive toward the high side (+v); the tilt is v_s(0).
+    the wall there is -R_i, positive toward the high side (+v).
     """
     a, lat = q[:na], ca.horzcat(q[na : na + nl], q[na + nl :])
     span_force, _, _ = _span_forces(d, span_sum, a, lat)
@@ -306,7 +306,10 @@ def _support_reactions(d: dict, data, span_sum, clearance, q, na: int, nl: int):
         - d["support_gravity"]
         + ca.mtimes(d["support_station_shapes"], wall[:, 0])
     )
-    tilt = ca.dot(d["lateral_bit_slope"], b)
     return ca.Function(
-        "supports", [q, data], [-reaction, tilt], ["q", "data"], ["side_force_n", "bit_tilt_rad"]
+        "supports",
+        [q, data],
+        [-reaction, span_force],
+        ["q", "data"],
+        ["side_force_n", "span_axial_force_n"],
     )

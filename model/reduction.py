@@ -100,6 +100,55 @@ def correction_modes(k, m, modes, loads):
     return basis
 
 
+LATERAL_SHARED = ("support_station_shapes", "slope_weights", "span_compliance", "support_heights_m")
+AXIAL_NAMES = (
+    "axial_mass",
+    "axial_mass_inverse",
+    "axial_stiffness",
+    "axial_damping",
+    "axial_bit",
+    "axial_vard",
+    "axial_span_stretch",
+    "axial_basis",
+)
+
+
+def lateral_projection(r: dict, phi, kl, inverse=ca.inv, solve=ca.solve) -> dict:
+    """The lateral part of the reduced model: the Ritz matrices `r` (`Reducer.ritz`'s outputs,
+    MX or DM) projected on the lateral basis phi (Ritz x modes), kl the Ritz stiffness
+    (bending + geometric). With phi the identity it is the model in the whole Ritz space
+    (numeric: `inverse` and `solve` of numpy, CasADi's of a DM take 0.1 s)."""
+    torque = r["lateral_torque"]
+    mass_l = ca.mtimes([phi.T, r["lateral_mass"], phi])
+    return {
+        "lateral_mass": mass_l,
+        "lateral_mass_inverse": inverse(mass_l),
+        "lateral_stiffness": ca.mtimes([phi.T, kl, phi]),
+        "lateral_damping": ca.mtimes([phi.T, r["lateral_damping"], phi]),
+        "lateral_torque": ca.mtimes([phi.T, torque - torque.T, phi]),
+        "lateral_eccentric_load": ca.mtimes(phi.T, r["lateral_eccentric_load"]),
+        "lateral_seed": solve(mass_l, ca.mtimes(phi.T, r["lateral_initial_shape"])),
+        "lateral_slopes": ca.mtimes(phi.T, r["lateral_slopes"]),
+        "lateral_station_shapes": ca.mtimes(phi.T, r["lateral_station_shapes"]),
+        "lateral_gravity_load": ca.mtimes(phi.T, r["lateral_gravity_load"]),
+        **{
+            k: ca.mtimes(phi.T, r[f"lateral_{k}"])
+            for k in (
+                "support_stiffness",
+                "support_slope_below",
+                "support_slope_above",
+                "support_torque",
+            )
+        },
+        "support_gravity": r["lateral_support_gravity"],
+        "support_station_shapes": r["support_station_shapes"],
+        "slope_weights": r["slope_weights"],
+        "span_compliance": r["span_compliance"],
+        "lateral_basis": phi,
+        "support_heights_m": r["support_heights_m"],
+    }
+
+
 @dataclass(frozen=True)
 class Reducer:
     """Built functions turning parameters into the reduced (modal) model."""
@@ -125,6 +174,28 @@ class Reducer:
         """Reduced model at p, as numpy arrays."""
         out = self.reduce(p=p, **self.guesses(p))
         return {k: v.full() for k, v in out.items()}
+
+    def ritz_reduced(self, p: np.ndarray, reduced: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+        """The reduced model at p with the whole lateral Ritz space as its lateral basis (no
+        modal truncation) and the axial basis of `reduced` (this reducer's at p), as numpy
+        arrays: the same matrices as the modal model's, projected on the identity."""
+        r = self.ritz(p=p)
+        names = [n for n in r if n.startswith("lateral_")] + list(LATERAL_SHARED)
+        r = {k: r[k] for k in names}  # the axial bar's matrices stay sparse, unconverted
+        kl = r["lateral_bending"] + r["lateral_geometric"]
+        lateral = lateral_projection(r, ca.DM.eye(kl.shape[0]), kl, _inverse, _solve)
+        return {
+            **{k: reduced[k] for k in AXIAL_NAMES},
+            **{k: v.full() for k, v in lateral.items()},
+        }
+
+
+def _inverse(matrix: ca.DM) -> ca.DM:
+    return ca.DM(np.linalg.inv(matrix.full()))
+
+
+def _solve(matrix: ca.DM, rhs: ca.DM) -> ca.DM:
+    return ca.DM(np.linalg.solve(matrix.full(), rhs.full()))
 
 
 def _sparse(matrix: ca.DM) -> scipy.sparse.csc_matrix:
@@ -173,14 +244,12 @@ def _ritz_function(layout: Layout, res: Resolution):
         column = ca.SX.zeros(layout.span_count + 1)
         column[span], column[span + 1] = bottom[0], top[0]
         station_support.append(column)
-    _, bit_slope, _, _ = lateral.local_shapes_at(geometry, 0, 0, 0.0, res.bubbles)
     outputs = {
         **{f"lateral_{k}": v for k, v in lat.items()},
         **{f"axial_{k}": v for k, v in ax.items()},
         "lateral_slopes": ca.horzcat(*slopes),
         "lateral_station_shapes": ca.horzcat(ca.SX(lat["mass"].shape[0], 0), *station_vals),
         "support_station_shapes": ca.horzcat(ca.SX(layout.span_count + 1, 0), *station_support),
-        "lateral_bit_slope": lateral.scatter(layout, 0, res.bubbles, bit_slope),
         "slope_weights": ca.vertcat(*weights),
         "span_compliance": ca.vertcat(
             *axial.span_compliance(layout, lengths, p_sym["shock_sub_stiffness_n_m"])
@@ -214,13 +283,7 @@ def build_reducer(layout: Layout, res: Resolution) -> Reducer:
         vard = axial.unit_load(layout, axial_dof_at(layout, layout.vard_tool, 0.5))
         loads.insert(0, vard)
     basis_a = correction_modes(ka, ma, phi_a, loads)
-    torque = r["lateral_torque"]
-    seed_coeff = ca.solve(
-        ca.mtimes([phi_l.T, r["lateral_mass"], phi_l]),
-        ca.mtimes(phi_l.T, r["lateral_initial_shape"]),
-    )
     mass_a = ca.mtimes([basis_a.T, ma, basis_a])
-    mass_l = ca.mtimes([phi_l.T, r["lateral_mass"], phi_l])
     out = {
         "axial_mass": mass_a,
         "axial_mass_inverse": ca.inv(mass_a),
@@ -233,33 +296,8 @@ def build_reducer(layout: Layout, res: Resolution) -> Reducer:
         "axial_span_stretch": ca.horzcat(
             *[(basis_a[ends[j + 1], :] - basis_a[ends[j], :]).T for j in range(layout.span_count)]
         ),
-        "lateral_mass": mass_l,
-        "lateral_mass_inverse": ca.inv(mass_l),
-        "lateral_stiffness": ca.mtimes([phi_l.T, kl, phi_l]),
-        "lateral_damping": ca.mtimes([phi_l.T, r["lateral_damping"], phi_l]),
-        "lateral_torque": ca.mtimes([phi_l.T, torque - torque.T, phi_l]),
-        "lateral_eccentric_load": ca.mtimes(phi_l.T, r["lateral_eccentric_load"]),
-        "lateral_seed": seed_coeff,
-        "lateral_slopes": ca.mtimes(phi_l.T, r["lateral_slopes"]),
-        "lateral_station_shapes": ca.mtimes(phi_l.T, r["lateral_station_shapes"]),
-        "lateral_gravity_load": ca.mtimes(phi_l.T, r["lateral_gravity_load"]),
-        "lateral_bit_slope": ca.mtimes(phi_l.T, r["lateral_bit_slope"]),
-        **{
-            k: ca.mtimes(phi_l.T, r[f"lateral_{k}"])
-            for k in (
-                "support_stiffness",
-                "support_slope_below",
-                "support_slope_above",
-                "support_torque",
-            )
-        },
-        "support_gravity": r["lateral_support_gravity"],
-        "support_station_shapes": r["support_station_shapes"],
-        "slope_weights": r["slope_weights"],
-        "span_compliance": r["span_compliance"],
-        "lateral_basis": phi_l,
+        **lateral_projection(r, phi_l, kl),
         "axial_basis": basis_a,
-        "support_heights_m": r["support_heights_m"],
     }
     reduce = ca.Function(
         "reduce",

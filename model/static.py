@@ -5,7 +5,9 @@ The equilibrium of the reduced model under the lateral gravity load, the nonline
 written-out generalized forces at rest and unexcited (`Equations.static_force`), solved by
 Newton's method with CasADi's exact Jacobian and a backtracking line search on |f|. In a
 vertical well the load is zero and so is the state, exactly. The transient starts from it,
-and the natural frequencies are those of the model linearized about it.
+and the natural frequencies are those of the model linearized about it. The bit tilt of
+the `static` block is the first span's slope in local equilibrium (model.tilt) with the
+static state re-solved in the whole lateral Ritz space (`ritz_equilibrium`).
 """
 
 from __future__ import annotations
@@ -17,9 +19,11 @@ import scipy.linalg
 
 from model.build import BuiltModel
 from model.contact import hertz_force, radial_displacement
+from model.equations import Equations
 from model.layout import G, boundaries, support_heights
 from model.parameters import station_contact, unpack
 from model.schema import CaseError
+from model.tilt import bit_tilt
 from results.simulation import SpanStatic, StaticState, SupportForce
 
 MAX_ITERATIONS = 60
@@ -43,7 +47,16 @@ def solve_static(
     model: BuiltModel, data: np.ndarray, inclination_deg: float, start: np.ndarray | None = None
 ) -> Equilibrium:
     """The static equilibrium q of the reduced model for packed data, from q = 0 or from
-    `start` (a nearby state); StaticStateError if Newton's method does not converge.
+    `start` (a nearby state); StaticStateError if Newton's method does not converge
+    (`solve_equilibrium`)."""
+    return solve_equilibrium(model.equations, data, inclination_deg, start)
+
+
+def solve_equilibrium(
+    eq: Equations, data: np.ndarray, inclination_deg: float, start: np.ndarray | None = None
+) -> Equilibrium:
+    """The static equilibrium q of equations `eq` for their packed data, from q = 0 or from
+    `start`; StaticStateError if Newton's method does not converge.
 
     Damped Newton with Deuflhard's natural monotonicity test: a step length is accepted
     when the simplified Newton step at the trial point (the same Jacobian) is shorter than
@@ -51,7 +64,6 @@ def solve_static(
     axial coordinates' residual jumps when a span sags before they follow it, and a wall
     entered too deep is backed out of.
     """
-    eq = model.equations
     q = np.zeros(eq.coordinate_count)
     force = _residual(eq, q, data)
     scale = float(np.linalg.norm(force))  # at q = 0 the residual is the gravity load
@@ -136,7 +148,7 @@ def static_state(
             SupportForce(height_m=float(h), side_force_n=float(f))
             for h, f in zip(heights[: lay.span_count + 1], side_forces, strict=True)
         ],
-        bit_tilt_rad=float(supports["bit_tilt_rad"]),
+        bit_tilt_rad=recovered_bit_tilt(model, p, reduced, equilibrium) if alpha > 0 else 0.0,
         spans=spans,
         resting_wall_force_n=float(sum(s.resting_wall_force_n for s in spans)),
         hook_load_n=float(weight * np.cos(np.radians(alpha)) - values["weight_on_bit_n"][0]),
@@ -161,9 +173,52 @@ def station_heights(model: BuiltModel, p: np.ndarray) -> np.ndarray:
 
 def station_state(model: BuiltModel, p: np.ndarray, q: np.ndarray, reduced: dict) -> tuple:
     """Displacement v (m, toward the high side) and Hertz force (N) at every station."""
-    eq = model.equations
+    v, w, force = _stations(model.equations, model.layout, p, q, reduced)
+    return v, force
+
+
+def _stations(eq: Equations, layout, p: np.ndarray, q: np.ndarray, reduced: dict) -> tuple:
+    """Displacements v, w (m) and Hertz force (N) at every station of equations `eq`."""
     na, nl = eq.axial_count, eq.lateral_count
     shapes = reduced["lateral_station_shapes"]
     v, w = shapes.T @ q[na : na + nl], shapes.T @ q[na + nl :]
-    hertz, clearance = station_contact(model.layout, p)
-    return v, hertz_force(radial_displacement(v, w), clearance, hertz)
+    hertz, clearance = station_contact(layout, p)
+    return v, w, hertz_force(radial_displacement(v, w), clearance, hertz)
+
+
+def ritz_equilibrium(model: BuiltModel, p: np.ndarray, reduced: dict, equilibrium: Equilibrium):
+    """The static state re-solved in the whole lateral Ritz space (`BuiltModel.ritz_model`:
+    the same forces, no modal truncation), from the modal one: its equations, packed data,
+    reduced arrays and Equilibrium. The lateral modes truncate the static response to the
+    resting wall force (the bit side force of the shared case at 30 degrees 1.2 % off the
+    FE's at 16 modes, 0.04 % in the whole Ritz space); the modal state stays the one the
+    transient starts from and the frequencies are taken about."""
+    eq, data, ritz = model.ritz_model(p, reduced)
+    modal = model.equations
+    na, nl = modal.axial_count, modal.lateral_count
+    q, basis = equilibrium.q, reduced["lateral_basis"]
+    start = np.concatenate([q[:na], basis @ q[na : na + nl], basis @ q[na + nl :]])
+    alpha = float(unpack(model.layout, p)["inclination_deg"][0])
+    return eq, data, ritz, solve_equilibrium(eq, data, alpha, start)
+
+
+def recovered_bit_tilt(
+    model: BuiltModel, p: np.ndarray, reduced: dict, equilibrium: Equilibrium
+) -> float:
+    """The bit tilt (rad) of the static state: the slope at the bit of span 0 in local
+    equilibrium (model.tilt) with the bit side force, the span's axial force and wall
+    forces of the static state in the whole Ritz space (`ritz_equilibrium`); the slope
+    follows the side force twice over, which the modal truncation would put 3 % off."""
+    eq, data, ritz, state = ritz_equilibrium(model, p, reduced, equilibrium)
+    supports = eq.supports(q=state.q, data=data)
+    v, w, force = _stations(eq, model.layout, p, state.q, ritz)
+    first = eq.station_span == 0
+    wall = -force * v / radial_displacement(v, w)  # the wall's force on the string, high side
+    return bit_tilt(
+        model.layout,
+        unpack(model.layout, p),
+        float(supports["side_force_n"][0]),
+        float(supports["span_axial_force_n"][0]),
+        station_heights(model, p)[first],
+        wall[first],
+    )

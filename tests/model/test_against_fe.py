@@ -92,23 +92,11 @@ def test_static_state_in_an_inclined_hole_against_fe(name, degrees):
     assert ours.resting_wall_force_n > 0  # every case rests a span on the low side
 
 
-TILT_SHORT = pytest.mark.xfail(
-    strict=True,
-    reason="measured: the five-span 17-1/2 in BHA's bit tilt is 2.2 % off the FE's at the "
-    "default 16 lateral modes (-6.41e-4 against -6.56e-4 rad), 1.2 % at 32: the truncation "
-    "of the static state to the modes, which the gravity correction mode halved (3.8 % "
-    "without it)",
-)
-
-
-@pytest.mark.parametrize(
-    ("name", "degrees"),
-    [
-        pytest.param(*case, marks=TILT_SHORT) if case[0] == "vertical-17in-five-stab" else case
-        for case in INCLINED
-    ],
-)
+@pytest.mark.parametrize(("name", "degrees"), INCLINED)
 def test_bit_tilt_in_an_inclined_hole_within_2_percent_of_fe(name, degrees):
+    """At the default resolution: the slope of the first span in local equilibrium with the
+    bit side force of the static state in the whole Ritz space (model.tilt; read off the 16
+    modes the five-span BHA's was 2.2 % off, 1.2 % at 32)."""
     doc = _inclined(name, degrees)
     ours = run_modes(parse_case(doc)).static
     theirs = fe.static_state(doc, mesh_m=0.1)

@@ -8,7 +8,9 @@ import numpy as np
 import pytest
 
 from model.analysis import run_modes
-from model.layout import G, Section
+from model.layout import G, Section, build_layout
+from model.parameters import case_values, pack, unpack
+from model.tilt import bit_tilt
 from tests.model.synthetic import ID, OD, STEEL, inclined_spans, uniform_bar, uniform_span
 
 
@@ -65,7 +67,7 @@ def test_a_pinned_span_under_a_uniform_lateral_load():
         assert support.side_force_n == pytest.approx(-q * length / 2, rel=1e-6)
     assert static.spans[0].max_sag_m == pytest.approx(5 * q * length**4 / (384 * ei), rel=1e-6)
     assert static.resting_wall_force_n == 0.0
-    assert static.bit_tilt_rad == pytest.approx(-q * length**3 / (24 * ei), rel=1e-4)
+    assert static.bit_tilt_rad == pytest.approx(-q * length**3 / (24 * ei), rel=1e-6)
 
 
 @pytest.mark.parametrize("share", [0.3, 0.7])
@@ -81,7 +83,10 @@ def test_a_beam_column_amplifies_the_deflection_as_timoshenko(share):
     factor = 12 * (2 / math.cos(u) - 2 - u**2) / (5 * u**4)
     expected = 5 * q * length**4 / (384 * ei) * factor
     assert factor > 1.4  # the amplification is far from negligible
-    assert run_modes(case).static.spans[0].max_sag_m == pytest.approx(expected, rel=1e-4)
+    static = run_modes(case).static
+    assert static.spans[0].max_sag_m == pytest.approx(expected, rel=1e-4)
+    slope = q * length**3 / (24 * ei) * 3 * (math.tan(u) - u) / u**3  # the end slope, same
+    assert static.bit_tilt_rad == pytest.approx(-slope, rel=1e-6)
 
 
 def test_two_equal_continuous_spans_put_five_quarters_on_the_middle_support():
@@ -90,6 +95,56 @@ def test_two_equal_continuous_spans_put_five_quarters_on_the_middle_support():
     length = 10.0
     case = inclined_spans(length, 2)
     q, _ = _span_load_and_stiffness(case)
-    forces = [s.side_force_n for s in run_modes(case).static.supports]
+    static = run_modes(case).static
+    forces = [s.side_force_n for s in static.supports]
     expected = [-3 / 8 * q * length, -5 / 4 * q * length, -3 / 8 * q * length]
     np.testing.assert_allclose(forces, expected, rtol=5e-4)
+    # the end slope of a span continuous over the middle support: q L^3 / (48 EI)
+    ei = _span_load_and_stiffness(case)[1]
+    assert static.bit_tilt_rad == pytest.approx(-q * length**3 / (48 * ei), rel=1e-6)
+
+
+def _first_span(length: float, weight_on_bit_n: float = 0.0):
+    """Layout, parameter values, load q (N/m) and EI of a uniform span in a horizontal hole."""
+    case = inclined_spans(length, 1, weight_on_bit_n=weight_on_bit_n)
+    layout = build_layout(case)
+    values = unpack(layout, pack(layout, case_values(case, layout)))
+    return layout, values, *_span_load_and_stiffness(case)
+
+
+NONE = np.zeros(0)
+
+
+def test_the_bit_tilt_from_the_first_spans_equilibrium_is_the_pinned_spans():
+    """model.tilt on its own: a pinned-pinned span under a uniform load q carries q L / 2 at
+    each end and turns q L^3 / (24 EI) there; a point force P at midspan adds P / 2 and
+    P L^2 / (16 EI); the same span clamped at the far end (a propped cantilever) carries
+    3 q L / 8 at the pin and turns q L^3 / (48 EI) (Timoshenko & Gere)."""
+    length = 10.0
+    layout, values, q, ei = _first_span(length)
+    tilt = bit_tilt(layout, values, -q * length / 2, 0.0, NONE, NONE)
+    assert tilt == pytest.approx(-q * length**3 / (24 * ei), rel=1e-8)
+    push = 3.0 * q * length  # the wall's force on the string, toward the high side
+    side = -q * length / 2 + push / 2
+    tilt = bit_tilt(layout, values, side, 0.0, np.array([length / 2]), np.array([push]))
+    assert tilt == pytest.approx((-q * length / 6 + push / 4) * length**2 / (4 * ei), rel=1e-8)
+    tilt = bit_tilt(layout, values, -3 / 8 * q * length, 0.0, NONE, NONE)
+    assert tilt == pytest.approx(-q * length**3 / (48 * ei), rel=1e-8)
+
+
+@pytest.mark.parametrize("share", [0.3, 0.7])
+def test_the_bit_tilt_of_a_beam_column_is_timoshenkos(share):
+    """The pinned-pinned span under a uniform load q and an axial compression P turns
+    q L^3 / (24 EI) 3 (tan u - u) / u^3 at its ends, u = (L / 2) sqrt(P / EI) (Timoshenko &
+    Gere); the same P as N0 = -WOB or as the coupling's axial force of the span."""
+    length = 10.0
+    ei = _first_span(length)[3]
+    compression = share * math.pi**2 * ei / length**2
+    u = length / 2 * math.sqrt(compression / ei)
+    layout, values, q, _ = _first_span(length, weight_on_bit_n=compression)
+    expected = -q * length**3 / (24 * ei) * 3 * (math.tan(u) - u) / u**3
+    tilt = bit_tilt(layout, values, -q * length / 2, 0.0, NONE, NONE)
+    assert tilt == pytest.approx(expected, rel=1e-7)  # Hermite elements of 0.05 m
+    layout, values, q, _ = _first_span(length)
+    tilt = bit_tilt(layout, values, -q * length / 2, -compression, NONE, NONE)
+    assert tilt == pytest.approx(expected, rel=1e-7)
