@@ -1,6 +1,7 @@
 """Benchmark of `bha simulate`: interpreted against compiled model, side by side (10 s simulated).
 
-In this process: the symbolic build, the one-time compile, the static solve and the best
+In this process: the symbolic build, the one-time compile, the static solve, the static
+block after it (the bit tilt's state in the whole Ritz space and span 0's solve) and the best
 of `--repeat` warm simulations per case and model, for the shared case vertical and at
 30 degrees (with and without the initial displacement). Then the whole `bha simulate`
 process of the shared case: interpreted (BHA_COMPILE=off), on a warm compiled cache, and
@@ -49,7 +50,8 @@ def _row(label: str, case, mode: str, repeat: int) -> str:
     kind = "compiled" if s["compiled"] else "interpreted"
     return (
         f"| {label} | {kind} | {s['generalized_coordinates']} | {built:.2f} | "
-        f"{compile_s:.2f} | {s['static_s']:.3f} | {s['integrate_s']:.3f} | {s['steps']} | "
+        f"{compile_s:.2f} | {s['static_s']:.3f} | {s['static_outputs_s']:.3f} | "
+        f"{s['integrate_s']:.3f} | {s['steps']} | "
         f"{total:.3f} | {result.contact_severity_n:.1f} | {result.vibration_severity_n:.1f} |"
     )
 
@@ -90,10 +92,10 @@ def main() -> None:
             ),
         )
         print(
-            "| case | model | coordinates | build s | compile s | static s | integrate s | "
-            "steps | simulate s (warm) | contact severity N | vibration severity N |"
+            "| case | model | coordinates | build s | compile s | static s | static block s | "
+            "integrate s | steps | simulate s (warm) | contact severity N | vibration severity N |"
         )
-        print("|---|---|---|---|---|---|---|---|---|---|---|")
+        print("|---|---|---|---|---|---|---|---|---|---|---|---|")
         for label, c in cases:
             for mode in ("off", "wait"):
                 print(_row(label, c, mode, args.repeat), flush=True)

@@ -2,7 +2,7 @@
 
 The tilt v_s(0) is a derivative of the static shape, read at the end of the first span,
 where the bit's own section sits: a jump of EI inside a span (the bit's 0.45 m of 17-1/2 in
-against the collars' 9-1/2 in: 15 times the EI) is a jump of v'' that the per-span
+against the collars' 9-1/2 in: 12 times the EI) is a jump of v'' that the per-span
 polynomials of the Ritz space cannot make, so the slope read off the shape converges
 slowly in the Ritz space itself (the five-span 17-1/2 in BHA at 30 degrees: 1.3 % off the
 FE's with its whole Ritz space, 2.2 % with 16 modes). The side force at the bit, a
