@@ -25,7 +25,8 @@ import httpx
 import numpy as np
 
 from model.examples import CASES_DIR
-from tests.service.conftest import Server, optimize_request
+from optimizer.examples import optimize_request
+from service.local import Server
 
 SHARED_CASE = CASES_DIR / "vertical-12in-vard.json"
 FULL_REQUEST = CASES_DIR.parent / "requests" / "optimize-vertical-12in-vard.json"

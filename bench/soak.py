@@ -38,8 +38,9 @@ from pathlib import Path
 import httpx
 import numpy as np
 
-from tests.optimizer.requests import short_case
-from tests.service.conftest import Server, optimize_request
+from model.examples import short_case
+from optimizer.examples import optimize_request
+from service.local import Server
 
 WELL_BEHAVED = ("alice", "bob", "carol")
 ABUSIVE = "mallory"

@@ -13,7 +13,6 @@ import os
 import pwd
 import shutil
 import signal
-import socket
 import subprocess
 import tempfile
 import time
@@ -21,6 +20,8 @@ import uuid
 from pathlib import Path
 
 import psycopg
+
+from service.local import free_port
 
 
 def _bindir() -> Path:
@@ -38,12 +39,6 @@ def _version(initdb: str) -> int:
     return int(Path(initdb).parts[-3])
 
 
-def _free_port() -> int:
-    with socket.socket() as sock:
-        sock.bind(("127.0.0.1", 0))
-        return sock.getsockname()[1]
-
-
 class PostgresServer:
     """A PostgreSQL cluster started on loopback; ``database_url()`` makes a fresh database,
     ``halt()`` and ``start()`` take the server away and bring it back (an outage)."""
@@ -51,7 +46,7 @@ class PostgresServer:
     def __init__(self) -> None:
         bindir = _bindir()
         self.root = Path(tempfile.mkdtemp(prefix="bha-postgres-"))
-        self.port = _free_port()
+        self.port = free_port()
         user = "postgres" if os.geteuid() == 0 else None  # initdb and postgres refuse root
         if user is not None:
             account = pwd.getpwnam(user)

@@ -9,9 +9,9 @@ import pytest
 from model.analysis import run_simulation
 from model.build import built_model, case_parameters, limit_caches, model_bytes
 from model.cache import CacheLimits
+from model.examples import short_case
 from model.schema import parse_case
 from model.simulate import integrate
-from tests.optimizer.requests import short_case
 
 
 @pytest.fixture

@@ -8,6 +8,7 @@ import pytest
 
 from model.analysis import run_modes
 from model.build import built_model, case_parameters
+from model.examples import short_case
 from model.margins import margin_pairs
 from model.outputs import resonance
 from model.schema import Resonance
@@ -16,7 +17,7 @@ from optimizer.problem import build_problem
 from optimizer.request import OptimizeRequest
 from optimizer.solve import design_model_case, margins_at
 from results.simulation import NaturalFrequencies
-from tests.optimizer.requests import request, short_case
+from tests.optimizer.requests import request
 
 
 def test_margins_by_hand():

@@ -13,13 +13,13 @@ import pytest
 
 from model.analysis import run_simulation
 from model.build import built_model, case_parameters
+from model.examples import short_case
 from optimizer.design import design_case, design_variables
 from optimizer.problem import build_problem
 from optimizer.request import OptimizeRequest
 from optimizer.search import to_y
 from optimizer.surrogate import expressions, fit, parameter_count
 from tests.optimizer.requests import request as design_request
-from tests.optimizer.requests import short_case
 
 VARIABLES = {
     "shock_sub_stiffness_n_m": {"min": 5e5, "max": 5e7},

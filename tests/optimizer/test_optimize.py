@@ -8,11 +8,12 @@ import time
 import numpy as np
 import pytest
 
+from model.examples import short_case
 from optimizer.request import OptimizeRequest
 from optimizer.search import IMPROVEMENT, SAME
 from optimizer.solve import optimize
 from sweeps.executors import Serial
-from tests.optimizer.requests import request, short_case
+from tests.optimizer.requests import request
 from tests.service.test_cli import bha
 
 

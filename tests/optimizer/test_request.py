@@ -4,9 +4,10 @@ from __future__ import annotations
 
 import pytest
 
+from model.examples import short_case
 from model.schema import CaseError, load_document
 from optimizer.request import OptimizeRequest
-from tests.optimizer.requests import request, short_case
+from tests.optimizer.requests import request
 
 EXAMPLE = "examples/requests/optimize-vertical-12in-vard.json"
 

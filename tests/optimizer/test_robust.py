@@ -8,6 +8,7 @@ import pytest
 from pydantic import ValidationError
 
 from model.build import built_model, case_parameters
+from model.examples import short_case
 from model.schema import Case
 from optimizer.design import design_variables, design_vector
 from optimizer.evaluate import simulate_design
@@ -16,7 +17,7 @@ from optimizer.request import OptimizeRequest
 from optimizer.robust import sample_cases, sample_problem, uncertainty_sample
 from optimizer.solve import design_model_case, optimize
 from sweeps.executors import LocalPool
-from tests.optimizer.requests import request, short_case
+from tests.optimizer.requests import request
 
 STABILIZER = {"stabilizer_positions_m": [{"stabilizer": 1, "min": 16.5, "max": 19.0}]}
 UNCERTAINTY = {

@@ -15,6 +15,7 @@ import re
 import pytest
 from pypdf import PdfReader
 
+from model.examples import short_case
 from reports import ReportError, render_html, render_pdf
 from reports.sweep import read_sweep
 from reports.sweep.maps import map_figure
@@ -25,7 +26,6 @@ from results.statistics import vibration_statistics
 from sweeps.executors import Serial
 from sweeps.request import SweepRequest
 from sweeps.run import run_sweep
-from tests.optimizer.requests import short_case
 from tests.reports.test_html import EXTERNAL_TAGS, Report
 
 GRID = {"rotary_speed_rpm": [22.0, 34.0, 100.0], "weight_on_bit_n": [50e3, 150e3]}

@@ -50,15 +50,16 @@ from pathlib import Path
 import httpx
 import pytest
 
+from model.examples import short_case
+from optimizer.examples import optimize_request
 from service import spool, store
+from service.local import ROOT, Server, free_port
 from service.processes import group_members
 from service.version import code_version
 from service.worker import run_job
 from sweeps.executors import Serial
 from sweeps.request import SweepRequest
 from sweeps.run import run_sweep
-from tests.optimizer.requests import short_case
-from tests.service.conftest import ROOT, Server, _free_port, optimize_request
 from tests.service.test_job_processes import _gone_within, _job_group, _pool_workers, _worker_of
 from tests.service.test_store_outage import _impatient, _lock
 
@@ -137,7 +138,7 @@ class BhaServe(Server):
     calls of Server."""
 
     def __init__(self, database: Path, log: Path, **env: str) -> None:
-        self.port = _free_port()
+        self.port = free_port()
         self.base = f"http://127.0.0.1:{self.port}"
         self.log = log.open("ab")
         self.process = subprocess.Popen(
@@ -452,7 +453,7 @@ def test_blank_tokens_or_a_misspelt_variable_stop_uvicorn(tmp_path):
             "BHA_API_TOKEN: not a setting of this service; did you mean BHA_API_TOKENS?",
         ),
     ):
-        port = _free_port()
+        port = free_port()
         command = [sys.executable, "-m", "uvicorn", "service.app:app", "--port", str(port)]
         environment = {**os.environ, "BHA_DATABASE_URL": f"sqlite:///{tmp_path}/bha.db", **env}
         process = subprocess.Popen(

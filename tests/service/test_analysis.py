@@ -7,9 +7,9 @@ import asyncio
 import pytest
 
 from model.analysis import run_simulation
+from model.examples import short_case
 from model.schema import parse_case
 from service.analysis import AnalysisPool
-from tests.optimizer.requests import short_case
 
 
 def test_pool_results_equal_the_in_process_model_and_reuse_the_built_model():

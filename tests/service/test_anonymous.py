@@ -11,9 +11,10 @@ import urllib.request
 
 import pytest
 
+from model.examples import short_case
+from optimizer.examples import optimize_request
 from service.auth import loopback_name
-from tests.optimizer.requests import short_case
-from tests.service.conftest import Server, optimize_request
+from service.local import Server
 
 SIMPLE_TYPES = ("text/plain", "text/plain; charset=utf-8", "application/x-www-form-urlencoded")
 

@@ -7,9 +7,9 @@ import json
 
 import pytest
 
+from model.examples import short_case
+from optimizer.examples import optimize_request
 from tests.model.test_quantities import FIELD_CASE, by_hand
-from tests.optimizer.requests import short_case
-from tests.service.conftest import optimize_request
 
 JSON = {"Content-Type": "application/json"}
 

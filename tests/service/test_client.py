@@ -13,8 +13,8 @@ from pathlib import Path
 
 import pytest
 
-from tests.optimizer.requests import short_case
-from tests.service.conftest import ROOT
+from model.examples import short_case
+from service.local import ROOT
 
 SCRIPT = ROOT / "openapi" / "examples" / "simulate_and_optimize.py"
 EXAMPLE_REQUEST = ROOT / "examples" / "requests" / "optimize-vertical-12in-vard.json"

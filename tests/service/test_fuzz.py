@@ -30,15 +30,15 @@ from schemathesis.specs.openapi.checks import (
     status_code_conformance,
 )
 
+from model.examples import short_case
+from optimizer.examples import optimize_request
 from service import store
 from service.app import create_app
 from service.settings import Settings
 from sweeps.executors import Serial
 from sweeps.request import SweepRequest
 from sweeps.run import run_sweep
-from tests.optimizer.requests import short_case
 from tests.results.documents import legacy_document
-from tests.service.conftest import optimize_request
 
 MAX_EXAMPLES = 100  # fuzzing-phase requests per operation, besides the coverage phase's
 TOKEN = "fuzz-token"

@@ -11,12 +11,12 @@ from pathlib import Path
 
 import pytest
 
+from model.examples import short_case
 from service import documents, store
 from service.processes import group_members
 from service.settings import Settings
 from service.worker import WorkerPool
 from sweeps.request import SweepRequest
-from tests.optimizer.requests import short_case
 
 # 1000 points of a 1 s simulation: minutes of work, so the job is mid-run when it is ended
 LONG_SWEEP = {
@@ -174,7 +174,7 @@ def test_a_sweep_past_its_time_limit_ends_timed_out_with_its_finished_points(ser
 def test_a_job_that_does_not_return_by_its_deadline_is_stopped(server_factory):
     """Past the time limit and its grace, the worker ends the job's process group; the job
     is timed_out without a result (here the optimizer is still building its model)."""
-    from tests.service.conftest import optimize_request
+    from optimizer.examples import optimize_request
 
     server = server_factory(BHA_OPTIMIZE_TIME_LIMIT_S="1", BHA_DEADLINE_GRACE_S="0.5")
     status, _, job = server.call("POST", "/v1/optimize", optimize_request())

@@ -11,8 +11,8 @@ from concurrent.futures import ThreadPoolExecutor
 
 import pytest
 
-from tests.optimizer.requests import short_case
-from tests.service.conftest import optimize_request
+from model.examples import short_case
+from optimizer.examples import optimize_request
 
 JSON = {"content-type": "application/json"}
 

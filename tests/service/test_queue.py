@@ -7,6 +7,7 @@ import pytest
 from sqlalchemy import create_engine
 
 from model.compile_options import compiler
+from model.examples import short_case
 from service import store
 from service.settings import Settings
 from service.version import code_version, result_version
@@ -14,7 +15,6 @@ from service.worker import purge
 from sweeps.executors import Serial
 from sweeps.request import SweepRequest
 from sweeps.run import run_sweep
-from tests.optimizer.requests import short_case
 
 
 def _sweep(rpm: float) -> dict:

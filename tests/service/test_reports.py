@@ -10,9 +10,9 @@ import asyncio
 import dataclasses
 import multiprocessing
 
+from model.examples import short_case
 from service import store
 from service.reports import ReportPool
-from tests.optimizer.requests import short_case
 
 
 def _report_processes() -> list[int]:

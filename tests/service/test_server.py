@@ -11,8 +11,9 @@ import time
 
 import pytest
 
-from tests.optimizer.requests import short_case
-from tests.service.conftest import JOB_TIMEOUT_S, optimize_request
+from model.examples import short_case
+from optimizer.examples import optimize_request
+from service.local import JOB_TIMEOUT_S
 
 
 @pytest.fixture

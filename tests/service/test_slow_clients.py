@@ -24,7 +24,7 @@ import urllib.request
 from collections.abc import Iterator
 from pathlib import Path
 
-from tests.service.conftest import ROOT, _free_port
+from service.local import ROOT, free_port
 
 LIMIT = 4  # BHA_MAX_CONNECTIONS
 HALF_OPEN = b"GET /healthz HTTP/1.1\r\nHost: 127.0.0.1\r\n"  # no blank line: never ends
@@ -35,7 +35,7 @@ class Serve:
     ``directory``, with the ``BHA_*`` variables given."""
 
     def __init__(self, directory: Path, **env: str) -> None:
-        self.port = _free_port()
+        self.port = free_port()
         self.log = (directory / "serve.log").open("ab")
         env = {**os.environ, "BHA_DATABASE_URL": f"sqlite:///{directory}/jobs.db", **env}
         self.process = subprocess.Popen(

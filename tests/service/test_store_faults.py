@@ -28,10 +28,10 @@ from pathlib import Path
 
 import pytest
 
+from model.examples import short_case
 from service import store
 from service.settings import Settings
 from service.worker import run_job
-from tests.optimizer.requests import short_case
 
 
 def _sweep() -> dict:

@@ -5,12 +5,12 @@ from __future__ import annotations
 
 import pytest
 
+from model.examples import short_case
 from service import store
 from service.tokens import token_hash
 from sweeps.executors import Serial
 from sweeps.request import SweepRequest
 from sweeps.run import run_sweep
-from tests.optimizer.requests import short_case
 
 TOKENS = ("alice:alice-token", "bob:bob-token", "root:root-token:admin")
 ALICE, BOB, ROOT = ({"Authorization": f"Bearer {name}-token"} for name in ("alice", "bob", "root"))

@@ -5,12 +5,12 @@ from __future__ import annotations
 
 import pytest
 
+from model.examples import short_case
+from optimizer.examples import optimize_request
 from results.documents import read_result
 from service import store
 from tests.model.test_quantities import _same
-from tests.optimizer.requests import short_case
 from tests.results.documents import legacy_document
-from tests.service.conftest import optimize_request
 
 FOOT, INCH, LBF = 0.3048, 0.0254, 4.4482216152605
 

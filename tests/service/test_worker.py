@@ -10,10 +10,10 @@ import signal
 import threading
 import time
 
+from optimizer.examples import optimize_request
 from service import documents, store
 from service.settings import Settings
 from service.worker import WorkerPool, restart_delay_s, run_job
-from tests.service.conftest import optimize_request
 
 
 def test_a_killed_worker_is_restarted(tmp_path):
