@@ -26,12 +26,18 @@ def free_port() -> int:
 
 
 class Server:
-    """`python -m uvicorn service.app:app` on a free port, on the given database (a SQLite
-    file, or a store's URL), listening on ``host`` (loopback by default; it is always
-    called on 127.0.0.1). Outcomes waiting for the database spool beside the log."""
+    """`python -m uvicorn service.app:app` (with ``serve``: `bha serve`, uvicorn with the
+    service's connection limits and timeouts) on a free port, on the given database (a
+    SQLite file, or a store's URL), listening on ``host`` (loopback by default; it is
+    always called on 127.0.0.1). Outcomes waiting for the database spool beside the log."""
 
     def __init__(
-        self, database: Path | str, log: Path, host: str = "127.0.0.1", **env: str
+        self,
+        database: Path | str,
+        log: Path,
+        host: str = "127.0.0.1",
+        serve: bool = False,
+        **env: str,
     ) -> None:
         self.port = free_port()
         self.base = f"http://127.0.0.1:{self.port}"
@@ -43,9 +49,9 @@ class Server:
             **env,
         }
         self.log = log.open("ab")
-        args = ["service.app:app", "--host", host, "--port", str(self.port)]
+        program = ["service.cli", "serve"] if serve else ["uvicorn", "service.app:app"]
         self.process = subprocess.Popen(
-            [sys.executable, "-m", "uvicorn", *args],
+            [sys.executable, "-m", *program, "--host", host, "--port", str(self.port)],
             cwd=ROOT,
             env=env,
             stdout=self.log,

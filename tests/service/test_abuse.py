@@ -133,34 +133,6 @@ def _big(result: dict, points: int) -> dict:
     }
 
 
-class BhaServe(Server):
-    """`bha serve` (uvicorn with the service's connection limits) on a free port; the
-    calls of Server."""
-
-    def __init__(self, database: Path, log: Path, **env: str) -> None:
-        self.port = free_port()
-        self.base = f"http://127.0.0.1:{self.port}"
-        self.log = log.open("ab")
-        self.process = subprocess.Popen(
-            [sys.executable, "-m", "service.cli", "serve", "--port", str(self.port)],
-            cwd=ROOT,
-            env={**os.environ, "BHA_DATABASE_URL": f"sqlite:///{database}", **env},
-            stdout=self.log,
-            stderr=subprocess.STDOUT,
-            start_new_session=True,
-        )
-        deadline = time.monotonic() + 60
-        while time.monotonic() < deadline:
-            if self.process.poll() is not None:
-                raise RuntimeError(f"server exited: {log.read_text()[-3000:]}")
-            try:
-                if self.call("GET", "/healthz")[0] == 200:
-                    return
-            except OSError:
-                time.sleep(0.2)
-        raise RuntimeError("server did not answer /healthz within 60 s")
-
-
 @pytest.fixture(scope="module")
 def team(tmp_path_factory):
     """A real uvicorn with named clients and one worker, its retention cut to seconds."""
@@ -199,9 +171,10 @@ def loopback(tmp_path_factory):
     """`bha serve` without tokens, no workers, one analysis and one report process, a
     waiting room of 2, 12 connections, 2 s keep-alive, 2 integrators per model."""
     tmp = tmp_path_factory.mktemp("loopback")
-    server = BhaServe(
+    server = Server(
         tmp / "bha.db",
         tmp / "server.log",
+        serve=True,
         BHA_WORKERS="0",
         BHA_ANALYSIS_PROCESSES="1",
         BHA_REPORT_PROCESSES="1",

@@ -17,41 +17,25 @@ import os
 import signal
 import socket
 import subprocess
-import sys
 import time
 import urllib.error
 import urllib.request
 from collections.abc import Iterator
 from pathlib import Path
 
-from service.local import ROOT, free_port
+from service.local import Server
 
 LIMIT = 4  # BHA_MAX_CONNECTIONS
 HALF_OPEN = b"GET /healthz HTTP/1.1\r\nHost: 127.0.0.1\r\n"  # no blank line: never ends
 
 
-class Serve:
+class Serve(Server):
     """`bha serve` on a free loopback port with no job workers, on a database in
     ``directory``, with the ``BHA_*`` variables given."""
 
     def __init__(self, directory: Path, **env: str) -> None:
-        self.port = free_port()
-        self.log = (directory / "serve.log").open("ab")
-        env = {**os.environ, "BHA_DATABASE_URL": f"sqlite:///{directory}/jobs.db", **env}
-        self.process = subprocess.Popen(
-            [sys.executable, "-m", "service.cli", "serve", "--port", str(self.port)]
-            + ["--workers", "0"],
-            cwd=ROOT,
-            env=env,
-            stdout=self.log,
-            stderr=subprocess.STDOUT,
-            start_new_session=True,
-        )
-        deadline = time.monotonic() + 60
-        while self.healthz() != 200:
-            assert self.process.poll() is None, (directory / "serve.log").read_text()[-3000:]
-            assert time.monotonic() < deadline, "bha serve did not answer within 60 s"
-            time.sleep(0.2)
+        env = {"BHA_WORKERS": "0", **env}
+        super().__init__(directory / "jobs.db", directory / "serve.log", serve=True, **env)
 
     def healthz(self) -> int | None:
         """The status of GET /healthz on a connection of its own; None: no connection."""
