@@ -348,8 +348,11 @@ def find_succeeded(
     return None if row is None else _job(row)
 
 
-def claim_next(engine: Engine) -> Job | None:
+def claim_next(engine: Engine, version: str | None = None) -> Job | None:
     """Move the next queued job to running (one atomic UPDATE); None when none is queued.
+    A claiming worker's code ``version`` replaces the submitting service's: the result is
+    that code's (services of two versions on one store never file one's result under the
+    other's version).
 
     Fair across owners: the next job is the oldest queued one of the owner whose last
     start of a queued kind is the oldest (an owner never started first), so owners take
@@ -382,7 +385,11 @@ def claim_next(engine: Engine) -> Job | None:
         jobs.update()
         .where(jobs.c.seq == following, jobs.c.status == "queued")
         .values(
-            status="running", attempts=jobs.c.attempts + 1, started_at=now(), heartbeat_at=now()
+            status="running",
+            attempts=jobs.c.attempts + 1,
+            started_at=now(),
+            heartbeat_at=now(),
+            **({} if version is None else {"version": version}),
         )
         .returning(*jobs.c)
     )

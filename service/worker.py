@@ -182,13 +182,13 @@ def purge(engine: Any, settings: Settings) -> int:
 def _next_job(engine: Any, settings: Settings, stopping: Any) -> bool:
     """Claim and run the next queued job (store.claim_next: owners in turn); False when
     the queue is empty."""
-    job = store.claim_next(engine)
+    version = result_version(settings)
+    job = store.claim_next(engine, version)
     if job is None:
         return False
     owner = settings.cache_owner(job.owner)
     cached = None
     if not job.fresh:
-        version = result_version(settings)
         cached = store.find_succeeded(engine, job.request_sha256, job.kind, owner, version)
     if cached is not None:  # an identical request succeeded since this one was queued
         store.finish_cached(engine, job, cached)

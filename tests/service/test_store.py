@@ -268,6 +268,15 @@ def test_the_cache_is_keyed_by_the_code_version(engine):
     assert store.find_succeeded(engine, "h", "optimize", store.ANONYMOUS) is None  # no version
 
 
+def test_a_result_is_filed_under_the_version_of_the_worker_that_computed_it(engine):
+    store.create(engine, {"n": 1}, "h", version="src-old")  # submitted to an old service
+    job = store.claim_next(engine, version="src-new")  # run by a worker of the new code
+    assert job.version == "src-new"
+    store.finish(engine, job, {"status": "optimal"})
+    assert store.find_succeeded(engine, "h", "optimize", store.ANONYMOUS, "src-old") is None
+    assert store.find_succeeded(engine, "h", "optimize", store.ANONYMOUS, "src-new").id == job.id
+
+
 def test_purge_deletes_expired_finished_jobs_a_bounded_batch_at_a_time(engine):
     old = [store.create(engine, {"n": n}, f"o{n}") for n in range(3)]
     for _ in old:
