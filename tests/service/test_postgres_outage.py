@@ -17,9 +17,10 @@ from sqlalchemy import event
 from model.examples import short_case
 from service import documents, store
 from service.settings import Settings
-from service.worker import WorkerPool, run_job
+from service.worker import run_job
 from sweeps.request import SweepRequest
 from tests.postgres import PostgresServer
+from tests.service.test_store_outage import recorded_by_a_worker
 
 SWEEP = {"case": short_case(0.5), "grid": {"rotary_speed_rpm": [45.0, 55.0, 65.0, 75.0]}}
 
@@ -84,14 +85,7 @@ def test_an_outcome_kept_while_the_server_was_away_is_served_once_it_is_back(
     finally:
         server.start()
 
-    workers = WorkerPool(settings)  # the worker's loop records it
-    workers.start()
-    try:
-        deadline = time.monotonic() + 20.0
-        while store.get(engine, job.id).status == "running" and time.monotonic() < deadline:
-            time.sleep(0.1)
-    finally:
-        workers.stop()
+    recorded_by_a_worker(engine, job, settings)
     response = client.get(f"/v1/jobs/{job.id}")
     assert response.status_code == 200
     done = response.json()

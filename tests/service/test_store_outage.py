@@ -56,6 +56,19 @@ def _lock(tmp_path) -> sqlite3.Connection:
     return locker
 
 
+def recorded_by_a_worker(engine, job: store.Job, settings: Settings) -> None:
+    """Run a worker pool on ``settings`` until ``job`` is no longer running (20 s at most):
+    its loop records the outcomes kept in the spool."""
+    workers = WorkerPool(settings)
+    workers.start()
+    try:
+        deadline = time.monotonic() + 20.0
+        while store.get(engine, job.id).status == "running" and time.monotonic() < deadline:
+            time.sleep(0.1)
+    finally:
+        workers.stop()
+
+
 def test_a_job_runs_on_through_a_locked_database(claimed, tmp_path):
     engine, job, settings = claimed
     errors = _impatient(engine)
@@ -82,14 +95,7 @@ def test_an_outcome_the_store_refused_is_recorded_by_a_worker_later(claimed, tmp
     locker.execute("COMMIT")
     locker.close()
 
-    workers = WorkerPool(settings)  # the worker's loop records it
-    workers.start()
-    try:
-        deadline = time.monotonic() + 20.0
-        while store.get(engine, job.id).status == "running" and time.monotonic() < deadline:
-            time.sleep(0.1)
-    finally:
-        workers.stop()
+    recorded_by_a_worker(engine, job, settings)
     done = store.get(engine, job.id)
     assert done.status == "succeeded" and len(done.result["points"]) == 4
     assert done.starts_done == done.starts_total == 4
