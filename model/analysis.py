@@ -17,6 +17,7 @@ from model.simulate import initial_state, integrate
 from model.stability import critical_weight_on_bit
 from model.static import (
     Equilibrium,
+    modal_state,
     solve_static,
     static_state,
     station_heights,
@@ -66,7 +67,8 @@ def _prepare(case) -> _Prepared:
     p, resting = place_windows(case, model, p)
     data, reduced = model.data(p)
     reduced_at = time.perf_counter()
-    equilibrium = solve_static(model, data, case.wellbore.inclination_deg, resting)
+    guess = None if resting is None else modal_state(model.equations, reduced, resting)
+    equilibrium = solve_static(model, data, case.wellbore.inclination_deg, guess)
     stats = {
         "build_s": built - start,
         "reduce_s": reduced_at - built,

@@ -19,7 +19,11 @@ from model.compile_options import CompileOptions, options_from_environ
 from model.equations import Equations, build_equations
 from model.layout import Layout, build_layout
 from model.parameters import case_values, pack, unpack
-from model.reduction import Reducer, Resolution, build_reducer
+from model.reduction import WINDOW_MODES, Reducer, Resolution, build_reducer
+from model.resting import spans_that_may_rest
+from model.schema import RESTING_LATERAL_MODES
+
+RESTING_BUBBLES = 15  # clamped bubbles per span where one may rest: a long contact's shape
 
 
 @dataclass(frozen=True)
@@ -36,19 +40,6 @@ class BuiltModel:
         reduced = self.reducer(p)
         return self.equations.pack(reduced, _operation(self.layout, self.equations, p)), reduced
 
-    def ritz_model(self, p: np.ndarray, reduced: dict) -> tuple[Equations, np.ndarray, dict]:
-        """The model at p with the whole lateral Ritz space for its lateral basis (no modal
-        truncation; `Reducer.ritz_reduced`, from this model's `reduced` at p): its equations
-        (the same written-out forces, built once per structure on first use), packed data
-        and reduced arrays."""
-        ritz = self.reducer.ritz_reduced(p, reduced)
-        if "equations" not in self.ritz:
-            shapes = {k: v.shape for k, v in ritz.items()}
-            order = self.resolution.nonlinear_order
-            self.ritz["equations"] = build_equations(self.layout, shapes, order)
-        eq = self.ritz["equations"]
-        return eq, eq.pack(ritz, _operation(self.layout, eq, p)), ritz
-
     def symbolic_data(self, p, guesses: dict[str, np.ndarray]):
         """Integrator data and reduced model as CasADi expressions of parameters p (MX).
 
@@ -63,7 +54,6 @@ class BuiltModel:
     integrators: LruCache[ca.Function] = field(compare=False, repr=False)  # by grid, tolerances
     compile_options: CompileOptions = field(compare=False, repr=False)
     residual: dict = field(default_factory=dict, compare=False, repr=False)
-    ritz: dict = field(default_factory=dict, compare=False, repr=False)  # `ritz_model`'s
 
     def compiled_residual(self) -> ca.Function | None:
         """The compiled residual once it is ready (model.compiled); None until then."""
@@ -127,17 +117,29 @@ def model_bytes(model: BuiltModel) -> int:
 
 
 def resolution_of(case, layout: Layout) -> Resolution:
-    """Mode counts of the case; a Ritz space at least twice the lateral mode count; in an
-    inclined hole a lateral correction mode for the static sag under gravity."""
+    """Mode counts of the case, over a Ritz space at least twice the lateral mode count. In
+    an inclined hole a lateral correction mode for the static sag under gravity, and for
+    every span that may rest on the wall (model.resting) the window correction modes
+    (model.reduction.window_loads) in the place of eigenmodes, down to
+    RESTING_LATERAL_MODES, over at least RESTING_BUBBLES per span (README, "Directional
+    wells")."""
     sim = case.simulation
     spans = layout.span_count
-    bubbles = max(8, math.ceil((2 * sim.lateral_modes - spans - 1) / spans))
+    resting = spans_that_may_rest(case, layout) if layout.window_stations else ()
+    lateral = max(
+        min(sim.lateral_modes, RESTING_LATERAL_MODES),
+        sim.lateral_modes - WINDOW_MODES * len(resting),
+    )
+    bubbles = max(
+        RESTING_BUBBLES if resting else 8, math.ceil((2 * sim.lateral_modes - spans - 1) / spans)
+    )
     return Resolution(
         axial_modes=sim.axial_modes,
-        lateral_modes=sim.lateral_modes,
+        lateral_modes=lateral,
         bubbles=bubbles,
         gauss_order=bubbles + 4,
         gravity_mode=case.wellbore.inclination_deg > 0,
+        window_mode_spans=resting,
     )
 
 

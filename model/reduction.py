@@ -6,7 +6,9 @@ CasADi by one Newton step from a numeric eigensolution, so the modes, and everyt
 reduced with them, have exact derivatives with respect to every parameter (implicit
 function theorem), stabilizer positions included. The axial basis adds static correction
 ("force") modes: the VARD force's, so a high forcing frequency needs no high modes
-(Yigit & Christoforou), and each span's shortening under its lateral deflection.
+(Yigit & Christoforou), and each span's shortening under its lateral deflection. In an
+inclined hole the lateral basis adds the sag under gravity and, for each span that may
+rest on the wall, the responses to loads over its contact window (`window_loads`).
 """
 
 from __future__ import annotations
@@ -34,6 +36,7 @@ class Resolution:
     gauss_order: int = 12  # Gauss points per segment for the Ritz matrices (bubbles + 4: exact)
     nonlinear_order: int = 6  # Gauss points per segment for the axial-lateral coupling terms
     gravity_mode: bool = False  # a lateral correction mode for the gravity of an inclined hole
+    window_mode_spans: tuple[int, ...] = ()  # spans with correction modes over their window
 
 
 def refined_eigenpairs(k, m, guess, count: int):
@@ -100,34 +103,20 @@ def correction_modes(k, m, modes, loads):
     return basis
 
 
-LATERAL_SHARED = ("support_station_shapes", "slope_weights", "span_compliance", "support_heights_m")
-AXIAL_NAMES = (
-    "axial_mass",
-    "axial_mass_inverse",
-    "axial_stiffness",
-    "axial_damping",
-    "axial_bit",
-    "axial_vard",
-    "axial_span_stretch",
-    "axial_basis",
-)
-
-
-def lateral_projection(r: dict, phi, kl, inverse=ca.inv, solve=ca.solve) -> dict:
-    """The lateral part of the reduced model: the Ritz matrices `r` (`Reducer.ritz`'s outputs,
-    MX or DM) projected on the lateral basis phi (Ritz x modes), kl the Ritz stiffness
-    (bending + geometric). With phi the identity it is the model in the whole Ritz space
-    (numeric: `inverse` and `solve` of numpy, CasADi's of a DM take 0.1 s)."""
+def lateral_projection(r: dict, phi, kl) -> dict:
+    """The lateral part of the reduced model: the Ritz matrices `r` (`Reducer.ritz`'s outputs)
+    projected on the lateral basis phi (Ritz x modes), kl the Ritz stiffness (bending +
+    geometric)."""
     torque = r["lateral_torque"]
     mass_l = ca.mtimes([phi.T, r["lateral_mass"], phi])
     return {
         "lateral_mass": mass_l,
-        "lateral_mass_inverse": inverse(mass_l),
+        "lateral_mass_inverse": ca.inv(mass_l),
         "lateral_stiffness": ca.mtimes([phi.T, kl, phi]),
         "lateral_damping": ca.mtimes([phi.T, r["lateral_damping"], phi]),
         "lateral_torque": ca.mtimes([phi.T, torque - torque.T, phi]),
         "lateral_eccentric_load": ca.mtimes(phi.T, r["lateral_eccentric_load"]),
-        "lateral_seed": solve(mass_l, ca.mtimes(phi.T, r["lateral_initial_shape"])),
+        "lateral_seed": ca.solve(mass_l, ca.mtimes(phi.T, r["lateral_initial_shape"])),
         "lateral_slopes": ca.mtimes(phi.T, r["lateral_slopes"]),
         "lateral_station_shapes": ca.mtimes(phi.T, r["lateral_station_shapes"]),
         "lateral_gravity_load": ca.mtimes(phi.T, r["lateral_gravity_load"]),
@@ -174,28 +163,6 @@ class Reducer:
         """Reduced model at p, as numpy arrays."""
         out = self.reduce(p=p, **self.guesses(p))
         return {k: v.full() for k, v in out.items()}
-
-    def ritz_reduced(self, p: np.ndarray, reduced: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
-        """The reduced model at p with the whole lateral Ritz space as its lateral basis (no
-        modal truncation) and the axial basis of `reduced` (this reducer's at p), as numpy
-        arrays: the same matrices as the modal model's, projected on the identity."""
-        r = self.ritz(p=p)
-        names = [n for n in r if n.startswith("lateral_")] + list(LATERAL_SHARED)
-        r = {k: r[k] for k in names}  # the axial bar's matrices stay sparse, unconverted
-        kl = r["lateral_bending"] + r["lateral_geometric"]
-        lateral = lateral_projection(r, ca.DM.eye(kl.shape[0]), kl, _inverse, _solve)
-        return {
-            **{k: reduced[k] for k in AXIAL_NAMES},
-            **{k: v.full() for k, v in lateral.items()},
-        }
-
-
-def _inverse(matrix: ca.DM) -> ca.DM:
-    return ca.DM(np.linalg.inv(matrix.full()))
-
-
-def _solve(matrix: ca.DM, rhs: ca.DM) -> ca.DM:
-    return ca.DM(np.linalg.solve(matrix.full(), rhs.full()))
 
 
 def _sparse(matrix: ca.DM) -> scipy.sparse.csc_matrix:
@@ -259,6 +226,26 @@ def _ritz_function(layout: Layout, res: Resolution):
     return ca.Function("ritz", [p_vec], list(outputs.values()), ["p"], list(outputs))
 
 
+WINDOW_MODES = 3  # lateral correction modes per span that may rest
+
+
+def window_loads(layout: Layout, spans: tuple[int, ...]) -> list[np.ndarray]:
+    """Station weights of the loads of the window correction modes: per span, Legendre
+    P_0, P_1, P_2 over its window stations (a force, a couple and their spread over the
+    stretch the wall holds; fewer leave the shared case's frequencies at 60 degrees 4.5 %
+    off the FE's, a fourth changes them by under 0.5 %)."""
+    count, regular = layout.window_stations, len(layout.stations)
+    x = 2 * (np.arange(count) + 0.5) / count - 1
+    legendre = np.polynomial.legendre.legvander(x, WINDOW_MODES - 1) / count
+    loads = []
+    for j in spans:
+        for k in range(WINDOW_MODES):
+            f = np.zeros(layout.station_count)
+            f[regular + j * count : regular + (j + 1) * count] = legendre[:, k]
+            loads.append(f)
+    return loads
+
+
 def build_reducer(layout: Layout, res: Resolution) -> Reducer:
     """Build the Ritz and reduction functions of a structure (once per structure)."""
     ritz = _ritz_function(layout, res)
@@ -272,6 +259,10 @@ def build_reducer(layout: Layout, res: Resolution) -> Reducer:
     phi_l, _ = refined_eigenpairs(kl, r["lateral_mass"], g_l, nl)
     if res.gravity_mode:  # the static sag under gravity, which the eigenmodes truncate
         phi_l = correction_modes(kl, r["lateral_mass"], phi_l, [r["lateral_weight_load"]])
+    if res.window_mode_spans:  # the static responses to the wall's loads where a span rests
+        shapes = r["lateral_station_shapes"]
+        loads = [ca.mtimes(shapes, ca.DM(f)) for f in window_loads(layout, res.window_mode_spans)]
+        phi_l = correction_modes(kl, r["lateral_mass"], phi_l, loads)
     ka, ma, cdamp = r["axial_stiffness"], r["axial_mass"], r["axial_damping"]
     phi_a, _ = refined_eigenpairs(ka, ma, g_a, na)
     ends = [0] + [axial_dof_at(layout, i, 0.5) for i in layout.stabilizers]

@@ -31,6 +31,8 @@ from model.quantities import Measure, quantity_json_schema
 
 MAX_HARMONIC = 50  # highest rotary harmonic order a resonance check takes
 WINDOW_STATIONS = 32  # default window stations per span in an inclined hole (model.windows)
+LATERAL_MODES = 16  # default lateral assumed modes per plane
+RESTING_LATERAL_MODES = 8  # fewest eigenmodes left where spans may rest (model.build)
 
 __all__ = [
     "Bit",
@@ -303,7 +305,15 @@ class Simulation(SchemaModel):
         default=8, ge=1, le=40, description="Number of axial assumed modes (count)."
     )
     lateral_modes: int = Field(
-        default=16, ge=1, le=40, description="Number of lateral assumed modes per plane (count)."
+        default=LATERAL_MODES,
+        ge=1,
+        le=40,
+        description=(
+            "Number of lateral assumed modes per plane (count): eigenmodes, and in an inclined "
+            "hole 3 correction modes over the contact window of each span that may rest on the "
+            f"wall, which take the place of eigenmodes down to {RESTING_LATERAL_MODES} (or "
+            "this number if smaller); an inclined hole adds its gravity sag mode."
+        ),
     )
     contact_stations_per_span: int = Field(
         default=24, ge=3, le=200, description="Wall-contact check stations per span (count)."

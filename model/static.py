@@ -7,7 +7,7 @@ Newton's method with CasADi's exact Jacobian and a backtracking line search on |
 vertical well the load is zero and so is the state, exactly. The transient starts from it,
 and the natural frequencies are those of the model linearized about it. The bit tilt of
 the `static` block is the first span's slope in local equilibrium (model.tilt) with the
-static state re-solved in the whole lateral Ritz space (`ritz_equilibrium`).
+static state's loads on it.
 """
 
 from __future__ import annotations
@@ -107,6 +107,21 @@ def _failure(inclination_deg: float, why: str, force: np.ndarray, scale: float):
     )
 
 
+def state_field(eq: Equations, reduced: dict, q: np.ndarray) -> np.ndarray:
+    """The state q as a field: its axial coordinates, then v and w in the lateral Ritz space."""
+    na, nl, basis = eq.axial_count, eq.lateral_count, reduced["lateral_basis"]
+    return np.concatenate([q[:na], basis @ q[na : na + nl], basis @ q[na + nl :]])
+
+
+def modal_state(eq: Equations, reduced: dict, field: np.ndarray) -> np.ndarray:
+    """The modal coordinates nearest (least squares) to a `state_field` on this basis."""
+    na, basis = eq.axial_count, reduced["lateral_basis"]
+    n = basis.shape[0]
+    v, w = field[na : na + n], field[na + n :]
+    lateral = np.linalg.lstsq(basis, np.column_stack([v, w]), rcond=None)[0]
+    return np.concatenate([field[:na], lateral[:, 0], lateral[:, 1]])
+
+
 def static_state(
     model: BuiltModel,
     p: np.ndarray,
@@ -148,7 +163,7 @@ def static_state(
             SupportForce(height_m=float(h), side_force_n=float(f))
             for h, f in zip(heights[: lay.span_count + 1], side_forces, strict=True)
         ],
-        bit_tilt_rad=recovered_bit_tilt(model, p, reduced, equilibrium) if alpha > 0 else 0.0,
+        bit_tilt_rad=recovered_bit_tilt(model, p, data, reduced, q) if alpha > 0 else 0.0,
         spans=spans,
         resting_wall_force_n=float(sum(s.resting_wall_force_n for s in spans)),
         hook_load_n=float(weight * np.cos(np.radians(alpha)) - values["weight_on_bit_n"][0]),
@@ -186,32 +201,15 @@ def _stations(eq: Equations, layout, p: np.ndarray, q: np.ndarray, reduced: dict
     return v, w, hertz_force(radial_displacement(v, w), clearance, hertz)
 
 
-def ritz_equilibrium(model: BuiltModel, p: np.ndarray, reduced: dict, equilibrium: Equilibrium):
-    """The static state re-solved in the whole lateral Ritz space (`BuiltModel.ritz_model`:
-    the same forces, no modal truncation), from the modal one: its equations, packed data,
-    reduced arrays and Equilibrium. The lateral modes truncate the static response to the
-    resting wall force (the bit side force of the shared case at 30 degrees 1.2 % off the
-    FE's at 16 modes, 0.04 % in the whole Ritz space); the modal state stays the one the
-    transient starts from and the frequencies are taken about."""
-    eq, data, ritz = model.ritz_model(p, reduced)
-    modal = model.equations
-    na, nl = modal.axial_count, modal.lateral_count
-    q, basis = equilibrium.q, reduced["lateral_basis"]
-    start = np.concatenate([q[:na], basis @ q[na : na + nl], basis @ q[na + nl :]])
-    alpha = float(unpack(model.layout, p)["inclination_deg"][0])
-    return eq, data, ritz, solve_equilibrium(eq, data, alpha, start)
-
-
 def recovered_bit_tilt(
-    model: BuiltModel, p: np.ndarray, reduced: dict, equilibrium: Equilibrium
+    model: BuiltModel, p: np.ndarray, data: np.ndarray, reduced: dict, q: np.ndarray
 ) -> float:
-    """The bit tilt (rad) of the static state: the slope at the bit of span 0 in local
-    equilibrium (model.tilt) with the bit side force, the span's axial force and wall
-    forces of the static state in the whole Ritz space (`ritz_equilibrium`); the slope
-    follows the side force twice over, which the modal truncation would put 3 % off."""
-    eq, data, ritz, state = ritz_equilibrium(model, p, reduced, equilibrium)
-    supports = eq.supports(q=state.q, data=data)
-    v, w, force = _stations(eq, model.layout, p, state.q, ritz)
+    """The bit tilt (rad) of the static state q: the slope at the bit of span 0 in local
+    equilibrium (model.tilt) with the state's bit side force, span axial force and wall
+    forces on the span."""
+    eq = model.equations
+    supports = eq.supports(q=q, data=data)
+    v, w, force = _stations(eq, model.layout, p, q, reduced)
     first = eq.station_span == 0
     wall = -force * v / radial_displacement(v, w)  # the wall's force on the string, high side
     return bit_tilt(

@@ -20,13 +20,14 @@ import numpy as np
 from model.build import BuiltModel, built_model, case_parameters
 from model.layout import component_at, support_heights
 from model.parameters import section_hertz_stiffness, unpack
-from model.static import solve_static, station_heights, station_state
+from model.static import solve_static, state_field, station_heights, station_state
 
 
 def place_windows(case, model: BuiltModel, p: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:
     """p with every resting span's window placed about its static contact (a copy; p as it
     is when the layout has no window stations), and the static state of the regular
-    stations alone (the start of the static solve with the windows; None without them)."""
+    stations alone as a field (`static.state_field`: the start of the static solve with the
+    windows, whose window modes move with them; None without them)."""
     lay = model.layout
     if lay.window_stations == 0:
         return p, None
@@ -63,7 +64,7 @@ def place_windows(case, model: BuiltModel, p: np.ndarray) -> tuple[np.ndarray, n
             (lay.hole_diameter_m - lay.sections[c].outer_diameter_m) / 2 for c in components
         ]
         xi[j * count : (j + 1) * count] = (at - supports[j]) / (supports[j + 1] - supports[j])
-    return out, equilibrium.q
+    return out, state_field(model.equations, reduced, equilibrium.q)
 
 
 def _window(span_stations, resting, bottom: float, top: float) -> tuple[float, float]:

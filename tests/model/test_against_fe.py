@@ -103,17 +103,14 @@ def test_bit_tilt_in_an_inclined_hole_within_2_percent_of_fe(name, degrees):
     assert ours.bit_tilt_rad == pytest.approx(theirs["bit_tilt_rad"], rel=0.02)
 
 
-# A contact 2.4 and 4.6 m long (the shared case at 60 degrees) needs more lateral modes
-# than the default 16 to bend as the wall holds it (README, "Directional wells").
-LONG_CONTACT = {("vertical-12in-vard", 60.0): {"lateral_modes": 32}}
-
-
 @pytest.mark.parametrize(("name", "degrees"), INCLINED)
 def test_frequencies_about_the_resting_state_within_1_percent_of_fe(name, degrees):
     """Torque off: the lowest four of each plane within 1 % of the FE model's (every node a
     station), at the default resolution: the regular stations and, where a span rests, its
-    window stations (model.windows)."""
-    doc = _inclined(name, degrees, **LONG_CONTACT.get((name, degrees), {}))
+    window stations (model.windows), and the window correction modes of every span that may
+    rest (model.resting: without them the shared case at 60 degrees, on the wall over 2.4
+    and 4.6 m, was 4.6 % off)."""
+    doc = _inclined(name, degrees)
     doc["operation"]["torque_on_bit_n_m"] = 0.0
     ours = np.array(run_modes(parse_case(doc)).natural_frequencies_hz.lateral)
     for plane in ("v", "w"):

@@ -8,7 +8,6 @@ import json
 import numpy as np
 import pytest
 
-from model import static
 from model.analysis import run_modes, run_simulation
 from model.build import built_model, case_parameters
 from model.examples import CASES_DIR
@@ -139,43 +138,3 @@ def test_a_static_state_that_cannot_be_found_is_a_case_error_at_the_field(monkey
     message = str(error.value)
     assert message.startswith("wellbore.inclination_deg: no static state found at 30 degrees")
     assert "no convergence in 1 iterations" in message and "\n" not in message
-
-
-def test_the_model_in_the_whole_ritz_space_projected_on_the_modes_is_the_modal_model():
-    """BuiltModel.ritz_model (the bit tilt's static state, model.static.ritz_equilibrium):
-    the same written-out forces with the whole lateral Ritz space for its basis. At any state
-    the modes can hold (here the static state, each coordinate moved by up to 10 %), its
-    axial forces are the modal model's and its lateral ones projected on the modes are too,
-    and so are the support side forces and span axial forces; its own static state is in
-    equilibrium there and carries the same lateral weight."""
-    case = _case(30.0)
-    model = built_model(case)
-    p, start = place_windows(case, model, case_parameters(case, model))
-    data, reduced = model.data(p)
-    eq = model.equations
-    q = solve_static(model, data, 30.0, start).q
-    q = q * (1 + 0.1 * np.random.default_rng(0).uniform(-1, 1, q.size))
-    ritz_eq, ritz_data, _ = model.ritz_model(p, reduced)
-    na, nl, basis = eq.axial_count, eq.lateral_count, reduced["lateral_basis"]
-    n = basis.shape[0]
-    expanded = np.concatenate([q[:na], basis @ q[na : na + nl], basis @ q[na + nl :]])
-    modal = eq.static_force(q=q, data=data)["f"].full().ravel()
-    whole = ritz_eq.static_force(q=expanded, data=ritz_data)["f"].full().ravel()
-    projected = np.concatenate(
-        [whole[:na], basis.T @ whole[na : na + n], basis.T @ whole[na + n :]]
-    )
-    scale = np.abs(modal).max()
-    np.testing.assert_allclose(projected, modal, rtol=1e-9, atol=1e-9 * scale)
-    ours, theirs = eq.supports(q=q, data=data), ritz_eq.supports(q=expanded, data=ritz_data)
-    for name in ("side_force_n", "span_axial_force_n"):
-        np.testing.assert_allclose(theirs[name].full(), ours[name].full(), rtol=1e-9)
-    ritz_eq, ritz_data, ritz, state = static.ritz_equilibrium(
-        model, p, reduced, solve_static(model, data, 30.0, start)
-    )
-    assert 0 < state.iterations < 10
-    refined = run_modes(case).static
-    carried = -ritz_eq.supports(q=state.q, data=ritz_data)["side_force_n"].full().sum()
-    _, _, force = static._stations(ritz_eq, model.layout, p, state.q, ritz)
-    modal_carried = -sum(s.side_force_n for s in refined.supports)
-    modal_carried += refined.resting_wall_force_n
-    assert carried + force.sum() == pytest.approx(modal_carried, rel=1e-9)
