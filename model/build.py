@@ -20,7 +20,6 @@ from model.equations import Equations, build_equations
 from model.layout import Layout, build_layout
 from model.parameters import case_values, pack, unpack
 from model.reduction import WINDOW_MODES, Reducer, Resolution, build_reducer
-from model.resting import spans_that_may_rest
 from model.schema import RESTING_LATERAL_MODES
 
 RESTING_BUBBLES = 15  # clamped bubbles per span where one may rest: a long contact's shape
@@ -125,7 +124,7 @@ def resolution_of(case, layout: Layout) -> Resolution:
     wells")."""
     sim = case.simulation
     spans = layout.span_count
-    resting = spans_that_may_rest(case, layout) if layout.window_stations else ()
+    resting = layout.window_spans
     lateral = max(
         min(sim.lateral_modes, RESTING_LATERAL_MODES),
         sim.lateral_modes - WINDOW_MODES * len(resting),
@@ -139,7 +138,6 @@ def resolution_of(case, layout: Layout) -> Resolution:
         bubbles=bubbles,
         gauss_order=bubbles + 4,
         gravity_mode=case.wellbore.inclination_deg > 0,
-        window_mode_spans=resting,
     )
 
 

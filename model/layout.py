@@ -8,10 +8,13 @@ serves every stabilizer placement of the same structure. Every point of the layo
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
 import numpy as np
+
+from model.resting import spans_that_may_rest
 
 G = 9.81  # m/s2
 STEEL_POISSON = 0.3
@@ -114,7 +117,8 @@ class Layout:
     vard_tool: int | None
     spans: tuple[tuple[Segment, ...], ...]
     stations: tuple[Station, ...]
-    window_stations: int  # per span, placed about its static wall contact (model.windows)
+    window_stations: int  # per window, placed about its span's static wall contact
+    window_spans: tuple[int, ...]  # the spans with a window: those that may rest (model.resting)
     axial_elements: tuple[AxialElement, ...]
     axial_dofs: int
     shock_sub_dofs: tuple[int, int] | None  # (lower, upper) dof of the series spring
@@ -125,14 +129,14 @@ class Layout:
 
     @property
     def station_count(self) -> int:
-        """The regular stations, then every span's window stations."""
-        return len(self.stations) + self.span_count * self.window_stations
+        """The regular stations, then every window's stations."""
+        return len(self.stations) + len(self.window_spans) * self.window_stations
 
     @property
     def station_span(self) -> np.ndarray:
         """The span of every station (regular, then window)."""
         regular = np.array([st.span for st in self.stations], dtype=int)
-        windows = np.repeat(np.arange(self.span_count), self.window_stations)
+        windows = np.repeat(np.array(self.window_spans, dtype=int), self.window_stations)
         return np.concatenate([regular, windows])
 
 
@@ -268,7 +272,7 @@ def build_layout(case) -> Layout:
     bounds = np.concatenate([[0.0], np.cumsum(lengths)])
     top = float(bounds[stabilizers[-1]] + lengths[stabilizers[-1]] / 2)
     elements, ndof, shock_dofs = _axial_elements(lengths, top, shock_sub)
-    return Layout(
+    layout = Layout(
         sections=sections,
         hole_diameter_m=hole,
         stabilizers=stabilizers,
@@ -277,7 +281,11 @@ def build_layout(case) -> Layout:
         spans=spans,
         stations=stations,
         window_stations=case.contact_window_stations,
+        window_spans=(),
         axial_elements=elements,
         axial_dofs=ndof,
         shock_sub_dofs=shock_dofs,
     )
+    if layout.window_stations == 0:
+        return layout
+    return dataclasses.replace(layout, window_spans=spans_that_may_rest(case, layout))

@@ -32,7 +32,7 @@ def parameter_sizes(layout: Layout) -> dict[str, int]:
         "vard_frequency_hz": 1,
         "hertz_stiffness_n_m1_5": layout.station_count,
         "station_clearance_m": layout.station_count,
-        "window_xi": layout.span_count * layout.window_stations,
+        "window_xi": len(layout.window_spans) * layout.window_stations,
         "initial_lateral_displacement_m": 1,
         "inclination_deg": 1,
     }
@@ -95,14 +95,14 @@ def station_values(case, layout: Layout) -> dict[str, np.ndarray]:
         section_hertz_stiffness(case.wellbore, layout, st.component) for st in layout.stations
     ]
     clearance = [st.clearance_m for st in layout.stations]
-    count = layout.window_stations
-    for j in range(layout.span_count):
+    count, windows = layout.window_stations, len(layout.window_spans)
+    for j in layout.window_spans:
         mine = [st.clearance_m for st in layout.stations if st.span == j]
         clearance += [mine[0] if mine else 0.0] * count
     return {
-        "hertz_stiffness_n_m1_5": np.concatenate([regular, np.zeros(layout.span_count * count)]),
+        "hertz_stiffness_n_m1_5": np.concatenate([regular, np.zeros(windows * count)]),
         "station_clearance_m": np.array(clearance),
-        "window_xi": np.tile((np.arange(count) + 0.5) / max(count, 1), layout.span_count),
+        "window_xi": np.tile((np.arange(count) + 0.5) / max(count, 1), windows),
     }
 
 

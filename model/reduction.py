@@ -36,7 +36,6 @@ class Resolution:
     gauss_order: int = 12  # Gauss points per segment for the Ritz matrices (bubbles + 4: exact)
     nonlinear_order: int = 6  # Gauss points per segment for the axial-lateral coupling terms
     gravity_mode: bool = False  # a lateral correction mode for the gravity of an inclined hole
-    window_mode_spans: tuple[int, ...] = ()  # spans with correction modes over their window
 
 
 def refined_eigenpairs(k, m, guess, count: int):
@@ -199,10 +198,10 @@ def _ritz_function(layout: Layout, res: Resolution):
         (
             j,
             lateral.span_shapes_at(
-                geometry, j, windows[j * layout.window_stations + i], res.bubbles
+                geometry, j, windows[w * layout.window_stations + i], res.bubbles
             ),
         )
-        for j in range(layout.span_count)
+        for w, j in enumerate(layout.window_spans)
         for i in range(layout.window_stations)
     ]
     for span, (v, _, _, xi) in stations:
@@ -229,8 +228,8 @@ def _ritz_function(layout: Layout, res: Resolution):
 WINDOW_MODES = 3  # lateral correction modes per span that may rest
 
 
-def window_loads(layout: Layout, spans: tuple[int, ...]) -> list[np.ndarray]:
-    """Station weights of the loads of the window correction modes: per span, Legendre
+def window_loads(layout: Layout) -> list[np.ndarray]:
+    """Station weights of the loads of the window correction modes: per window, Legendre
     P_0, P_1, P_2 over its window stations (a force, a couple and their spread over the
     stretch the wall holds; fewer leave the shared case's frequencies at 60 degrees 4.5 %
     off the FE's, a fourth changes them by under 0.5 %)."""
@@ -238,10 +237,10 @@ def window_loads(layout: Layout, spans: tuple[int, ...]) -> list[np.ndarray]:
     x = 2 * (np.arange(count) + 0.5) / count - 1
     legendre = np.polynomial.legendre.legvander(x, WINDOW_MODES - 1) / count
     loads = []
-    for j in spans:
+    for w in range(len(layout.window_spans)):
         for k in range(WINDOW_MODES):
             f = np.zeros(layout.station_count)
-            f[regular + j * count : regular + (j + 1) * count] = legendre[:, k]
+            f[regular + w * count : regular + (w + 1) * count] = legendre[:, k]
             loads.append(f)
     return loads
 
@@ -259,9 +258,9 @@ def build_reducer(layout: Layout, res: Resolution) -> Reducer:
     phi_l, _ = refined_eigenpairs(kl, r["lateral_mass"], g_l, nl)
     if res.gravity_mode:  # the static sag under gravity, which the eigenmodes truncate
         phi_l = correction_modes(kl, r["lateral_mass"], phi_l, [r["lateral_weight_load"]])
-    if res.window_mode_spans:  # the static responses to the wall's loads where a span rests
+    if layout.window_spans:  # the static responses to the wall's loads where a span rests
         shapes = r["lateral_station_shapes"]
-        loads = [ca.mtimes(shapes, ca.DM(f)) for f in window_loads(layout, res.window_mode_spans)]
+        loads = [ca.mtimes(shapes, ca.DM(f)) for f in window_loads(layout)]
         phi_l = correction_modes(kl, r["lateral_mass"], phi_l, loads)
     ka, ma, cdamp = r["axial_stiffness"], r["axial_mass"], r["axial_damping"]
     phi_a, _ = refined_eigenpairs(ka, ma, g_a, na)

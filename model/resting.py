@@ -6,17 +6,20 @@ amplifies the sag no more than the pinned span's Euler load would. So a span who
 pinned-pinned beam-column sag, with its softest section, heaviest weight and the largest
 compression it carries (at its bottom), stays inside its clearance cannot rest on the
 low side. The bound is about 2.3-4 times the sag of the resting spans of the three
-example BHAs; the spans it flags get the lateral correction modes of their contact
-window (model.reduction), sized when the structure is built, before any static solve.
+example BHAs. The spans it flags are given a contact window when the structure is built,
+before any static solve: its stations (model.windows) and its lateral correction modes
+(model.reduction).
 """
 
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 
-from model.layout import Layout
+if TYPE_CHECKING:  # model.layout asks this module which spans get a window
+    from model.layout import Layout
 
 
 def spans_that_may_rest(case, layout: Layout) -> tuple[int, ...]:

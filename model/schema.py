@@ -323,11 +323,12 @@ class Simulation(SchemaModel):
         ge=0,
         le=200,
         description=(
-            "Extra wall-contact stations per span, spread over the stretch where it rests on "
-            "the wall in the static state (with one regular spacing either side); the regular "
-            "stations in that window are off (count). Default (null): 0 in a vertical well, "
-            f"{WINDOW_STATIONS} in an inclined hole, where a span lying on the wall over a "
-            "metre needs stations about 0.1 m apart to be held as the wall holds it."
+            "Extra wall-contact stations of each span that may rest on the wall (its "
+            "pinned-pinned sag under the lateral weight reaches its clearance), spread over "
+            "the stretch where it rests in the static state (with one regular spacing either "
+            "side); the regular stations in that window are off (count). Default (null): 0 in "
+            f"a vertical well, {WINDOW_STATIONS} in an inclined hole, where a span lying on the "
+            "wall over a metre needs stations about 0.1 m apart to be held as the wall holds it."
         ),
     )
     relative_tolerance: float = Field(

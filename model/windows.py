@@ -5,12 +5,13 @@ deflection is seen. A span resting on the low side is held by the wall over a st
 (0.6-1 m on the shared case at 30 degrees) that 24 stations per span (1.2 m apart on its
 long spans) see as one point: a pin where the wall clamps, which puts the frequencies
 about the resting state up to 11 % off and the vibration severity 30 % low. Each span
-has `Layout.window_stations` more stations whose span fractions are parameters: after a
-static solve with the regular stations alone, they are spread evenly over the stretch
-between the regular stations either side of the resting ones, and the regular stations
-there are switched off (k_H = 0), so every point of the span is seen once. A span that
-does not rest keeps its window off. The static state, the transient and the frequencies
-then all use the same stations.
+that may rest (model.resting) has a window of `Layout.window_stations` more stations
+whose span fractions are parameters, and 3 lateral correction modes (model.reduction)
+that move with them: after a static solve with the regular stations alone, they are
+spread evenly over the stretch between the regular stations either side of the resting
+ones, and the regular stations there are switched off (k_H = 0), so every point of the
+span is seen once. A span that does not rest keeps its window off. The static state, the
+transient and the frequencies then all use the same stations.
 """
 
 from __future__ import annotations
@@ -25,11 +26,11 @@ from model.static import solve_static, state_field, station_heights, station_sta
 
 def place_windows(case, model: BuiltModel, p: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:
     """p with every resting span's window placed about its static contact (a copy; p as it
-    is when the layout has no window stations), and the static state of the regular
+    is when the layout has no window), and the static state of the regular
     stations alone as a field (`static.state_field`: the start of the static solve with the
     windows, whose window modes move with them; None without them)."""
     lay = model.layout
-    if lay.window_stations == 0:
+    if not lay.window_spans:
         return p, None
     data, reduced = model.data(p)
     equilibrium = solve_static(model, data, case.wellbore.inclination_deg)
@@ -44,7 +45,7 @@ def place_windows(case, model: BuiltModel, p: np.ndarray) -> tuple[np.ndarray, n
     supports = np.array(support_heights(lay, lengths), dtype=float)
     count, regular = lay.window_stations, len(lay.stations)
     span_of = lay.station_span[:regular]
-    for j in range(lay.span_count):
+    for w, j in enumerate(lay.window_spans):
         mine = np.flatnonzero(span_of == j)
         resting = mine[force[mine] > 0]
         if resting.size == 0:
@@ -53,7 +54,7 @@ def place_windows(case, model: BuiltModel, p: np.ndarray) -> tuple[np.ndarray, n
         hertz[mine[(heights[mine] >= low) & (heights[mine] <= high)]] = 0.0
         at = low + (high - low) * (np.arange(count) + 0.5) / count
         components = [component_at(lengths, s) for s in at]
-        window = slice(regular + j * count, regular + (j + 1) * count)
+        window = slice(regular + w * count, regular + (w + 1) * count)
         hertz[window] = [
             0.0
             if lay.sections[c].kind in ("bit", "stabilizer")
@@ -63,7 +64,7 @@ def place_windows(case, model: BuiltModel, p: np.ndarray) -> tuple[np.ndarray, n
         clearance[window] = [
             (lay.hole_diameter_m - lay.sections[c].outer_diameter_m) / 2 for c in components
         ]
-        xi[j * count : (j + 1) * count] = (at - supports[j]) / (supports[j + 1] - supports[j])
+        xi[w * count : (w + 1) * count] = (at - supports[j]) / (supports[j + 1] - supports[j])
     return out, state_field(model.equations, reduced, equilibrium.q)
 
 
@@ -75,8 +76,10 @@ def _window(span_stations, resting, bottom: float, top: float) -> tuple[float, f
     return (below.max() if below.size else bottom, above.min() if above.size else top)
 
 
-def placed_case_parameters(case) -> np.ndarray:
-    """The parameters of a case with its windows placed by the case's own model (the same
-    parameter layout as any model of the structure at another mode count)."""
-    model = built_model(case)
+def placed_case_parameters(case, model: BuiltModel | None = None) -> np.ndarray:
+    """The parameters of a case for `model`, its windows placed by that model (default: the
+    case's own; the same parameter layout as any model of the structure at another mode
+    count). Another model of the same components takes the case in its own layout: a
+    window where that model has one (model.resting's spans follow the operating values)."""
+    model = built_model(case) if model is None else model
     return place_windows(case, model, case_parameters(case, model))[0]

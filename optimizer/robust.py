@@ -74,7 +74,7 @@ def sample_problem(
     base = request.case.model_dump()
     problems = []
     for inputs, dx in zip(sample.inputs, sample.offsets, strict=True):
-        p0 = placed_case_parameters(Case.model_validate(point_case(base, inputs)))
+        p0 = placed_case_parameters(Case.model_validate(point_case(base, inputs)), model)
         for v, d in zip(variables, dx, strict=True):
             p0 = p0 + d * v.direction
         problems.append(build_problem(model, request, p0, variables))

@@ -72,7 +72,11 @@ def test_every_resting_stretch_lies_inside_its_window(degrees):
     regular = len(model.layout.stations)
     static = run_modes(case).static
     for j, span in enumerate(static.spans):
-        window = np.arange(regular + j * count, regular + (j + 1) * count)
+        if j not in model.layout.window_spans:  # model.resting: it cannot rest
+            assert span.resting_wall_force_n == 0
+            continue
+        w = model.layout.window_spans.index(j)
+        window = np.arange(regular + w * count, regular + (w + 1) * count)
         if span.resting_wall_force_n == 0:
             assert not hertz[window].any()
             continue

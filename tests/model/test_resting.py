@@ -69,7 +69,7 @@ def test_spans_that_may_rest_get_window_modes_in_the_place_of_eigenmodes():
     (16); at the 8 lateral modes of the optimizer's design model, 8 eigenmodes stay."""
     case = parse_case(_document("vertical-12in-vard", 30.0))
     model = built_model(case)
-    assert model.resolution.window_mode_spans == (2, 3)
+    assert model.layout.window_spans == (2, 3)
     assert model.resolution.lateral_modes == 16 - 2 * WINDOW_MODES
     assert model.equations.lateral_count == 17
     doc = _document("vertical-12in-vard", 30.0)

@@ -23,16 +23,19 @@ class Simulation:
             Default: 1e-06.
         axial_modes (int | Unset): Number of axial assumed modes (count). Default: 8.
         contact_stations_per_span (int | Unset): Wall-contact check stations per span (count). Default: 24.
-        contact_window_stations (int | None | Unset): Extra wall-contact stations per span, spread over the stretch
-            where it rests on the wall in the static state (with one regular spacing either side); the regular stations in
-            that window are off (count). Default (null): 0 in a vertical well, 32 in an inclined hole, where a span lying on
-            the wall over a metre needs stations about 0.1 m apart to be held as the wall holds it.
+        contact_window_stations (int | None | Unset): Extra wall-contact stations of each span that may rest on the wall
+            (its pinned-pinned sag under the lateral weight reaches its clearance), spread over the stretch where it rests
+            in the static state (with one regular spacing either side); the regular stations in that window are off (count).
+            Default (null): 0 in a vertical well, 32 in an inclined hole, where a span lying on the wall over a metre needs
+            stations about 0.1 m apart to be held as the wall holds it.
         duration_s (float | Quantity | str | Unset): Simulated time, s (at most 3600). Default: 10.0.
         initial_lateral_displacement_m (float | None | Quantity | str | Unset): Initial displacement of each span's
             first lateral mode (v plane), m. Default (null): 0.001 in a vertical well, 0 in an inclined hole (there the sag
             already couples the axial force into the lateral motion, and a seed's ring-down on the resting spans would
             dominate the analysis window).
-        lateral_modes (int | Unset): Number of lateral assumed modes per plane (count). Default: 16.
+        lateral_modes (int | Unset): Number of lateral assumed modes per plane (count): eigenmodes, and in an inclined
+            hole 3 correction modes over the contact window of each span that may rest on the wall, which take the place of
+            eigenmodes down to 8 (or this number if smaller); an inclined hole adds its gravity sag mode. Default: 16.
         max_steps_per_sample (int | Unset): IDAS steps allowed between two output samples, else it fails (count).
             Default: 200000.
         output_sample_rate_hz (float | Quantity | str | Unset): Rate at which the response is sampled for output, Hz (at
