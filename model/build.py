@@ -20,7 +20,6 @@ from model.equations import Equations, build_equations
 from model.layout import Layout, build_layout
 from model.parameters import case_values, pack, unpack
 from model.reduction import WINDOW_MODES, Reducer, Resolution, build_reducer
-from model.schema import RESTING_LATERAL_MODES
 
 RESTING_BUBBLES = 15  # clamped bubbles per span where one may rest: a long contact's shape
 
@@ -119,16 +118,12 @@ def resolution_of(case, layout: Layout) -> Resolution:
     """Mode counts of the case, over a Ritz space at least twice the lateral mode count. In
     an inclined hole a lateral correction mode for the static sag under gravity, and for
     every span that may rest on the wall (model.resting) the window correction modes
-    (model.reduction.window_loads) in the place of eigenmodes, down to
-    RESTING_LATERAL_MODES, over at least RESTING_BUBBLES per span (README, "Directional
-    wells")."""
+    (model.reduction.window_loads) in the place of eigenmodes, down to half the lateral
+    mode count, over at least RESTING_BUBBLES per span (README, "Directional wells")."""
     sim = case.simulation
     spans = layout.span_count
     resting = layout.window_spans
-    lateral = max(
-        min(sim.lateral_modes, RESTING_LATERAL_MODES),
-        sim.lateral_modes - WINDOW_MODES * len(resting),
-    )
+    lateral = max(math.ceil(sim.lateral_modes / 2), sim.lateral_modes - WINDOW_MODES * len(resting))
     bubbles = max(
         RESTING_BUBBLES if resting else 8, math.ceil((2 * sim.lateral_modes - spans - 1) / spans)
     )

@@ -32,7 +32,6 @@ from model.quantities import Measure, quantity_json_schema
 MAX_HARMONIC = 50  # highest rotary harmonic order a resonance check takes
 WINDOW_STATIONS = 32  # default window stations per span in an inclined hole (model.windows)
 LATERAL_MODES = 16  # default lateral assumed modes per plane
-RESTING_LATERAL_MODES = 8  # fewest eigenmodes left where spans may rest (model.build)
 
 __all__ = [
     "Bit",
@@ -311,8 +310,8 @@ class Simulation(SchemaModel):
         description=(
             "Number of lateral assumed modes per plane (count): eigenmodes, and in an inclined "
             "hole 3 correction modes over the contact window of each span that may rest on the "
-            f"wall, which take the place of eigenmodes down to {RESTING_LATERAL_MODES} (or "
-            "this number if smaller); an inclined hole adds its gravity sag mode."
+            "wall, which take the place of eigenmodes down to half this number; an inclined "
+            "hole adds its gravity sag mode."
         ),
     )
     contact_stations_per_span: int = Field(

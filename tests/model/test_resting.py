@@ -66,7 +66,7 @@ def test_a_uniform_pinned_span_is_flagged_at_its_closed_form_sag():
 def test_spans_that_may_rest_get_window_modes_in_the_place_of_eigenmodes():
     """The shared case at 30 degrees flags spans 2 and 3: 16 - 2 x 3 = 10 eigenmodes, 6
     window modes and the gravity mode, 17 lateral coordinates per plane as at 0 degrees
-    (16); at the 8 lateral modes of the optimizer's design model, 8 eigenmodes stay."""
+    (16); at the 8 lateral modes of the optimizer's design model, half of them stay."""
     case = parse_case(_document("vertical-12in-vard", 30.0))
     model = built_model(case)
     assert model.layout.window_spans == (2, 3)
@@ -75,5 +75,5 @@ def test_spans_that_may_rest_get_window_modes_in_the_place_of_eigenmodes():
     doc = _document("vertical-12in-vard", 30.0)
     doc["simulation"] = {"lateral_modes": 8}
     coarse = built_model(parse_case(doc))
-    assert coarse.resolution.lateral_modes == 8
-    assert coarse.equations.lateral_count == 8 + 2 * WINDOW_MODES + 1
+    assert coarse.resolution.lateral_modes == 4
+    assert coarse.equations.lateral_count == 4 + 2 * WINDOW_MODES + 1
