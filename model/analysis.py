@@ -64,8 +64,9 @@ def _prepare(case) -> _Prepared:
     built = time.perf_counter()
     p = case_parameters(case, model)
     critical = check_buckling(case, model, p)
-    p, resting = place_windows(case, model, p)
-    data, reduced = model.data(p)
+    guesses = model.reducer.guesses(p)  # the same for p with its windows placed
+    p, resting = place_windows(case, model, p, guesses)
+    data, reduced = model.data(p, guesses)
     reduced_at = time.perf_counter()
     guess = None if resting is None else modal_state(model.equations, reduced, resting)
     equilibrium = solve_static(model, data, case.wellbore.inclination_deg, guess)

@@ -33,9 +33,10 @@ class BuiltModel:
     reducer: Reducer
     equations: Equations
 
-    def data(self, p: np.ndarray) -> tuple[np.ndarray, dict[str, np.ndarray]]:
-        """Packed integrator data and the reduced model at parameters p."""
-        reduced = self.reducer(p)
+    def data(self, p: np.ndarray, guesses: dict | None = None) -> tuple[np.ndarray, dict]:
+        """Packed integrator data and the reduced model at parameters p (`guesses`: the
+        Ritz eigensolutions at p, `reducer.guesses`, when known)."""
+        reduced = self.reducer(p, guesses)
         return self.equations.pack(reduced, _operation(self.layout, self.equations, p)), reduced
 
     def symbolic_data(self, p, guesses: dict[str, np.ndarray]):

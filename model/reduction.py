@@ -158,9 +158,9 @@ class Reducer:
             "axial_guess": guess_vector(lam_a, phi_a),
         }
 
-    def __call__(self, p: np.ndarray) -> dict[str, np.ndarray]:
-        """Reduced model at p, as numpy arrays."""
-        out = self.reduce(p=p, **self.guesses(p))
+    def __call__(self, p: np.ndarray, guesses: dict | None = None) -> dict[str, np.ndarray]:
+        """Reduced model at p, as numpy arrays (`guesses`: `guesses(p)` when known)."""
+        out = self.reduce(p=p, **(self.guesses(p) if guesses is None else guesses))
         return {k: v.full() for k, v in out.items()}
 
 

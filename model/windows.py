@@ -24,15 +24,18 @@ from model.parameters import section_hertz_stiffness, unpack
 from model.static import solve_static, state_field, station_heights, station_state
 
 
-def place_windows(case, model: BuiltModel, p: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:
+def place_windows(
+    case, model: BuiltModel, p: np.ndarray, guesses: dict | None = None
+) -> tuple[np.ndarray, np.ndarray | None]:
     """p with every resting span's window placed about its static contact (a copy; p as it
-    is when the layout has no window), and the static state of the regular
-    stations alone as a field (`static.state_field`: the start of the static solve with the
-    windows, whose window modes move with them; None without them)."""
+    is when the layout has no window), and the static state of the regular stations alone
+    as a field (`static.state_field`: the start of the static solve with the windows, whose
+    window modes move with them; None without them). `guesses`: the reducer's at p, which
+    the placement leaves as they are (the stations change no Ritz stiffness or mass)."""
     lay = model.layout
     if not lay.window_spans:
         return p, None
-    data, reduced = model.data(p)
+    data, reduced = model.data(p, guesses)
     equilibrium = solve_static(model, data, case.wellbore.inclination_deg)
     _, force = station_state(model, p, equilibrium.q, reduced)
     heights = station_heights(model, p)
