@@ -35,7 +35,7 @@ class Simulation:
             dominate the analysis window).
         lateral_modes (int | Unset): Number of lateral assumed modes per plane (count): eigenmodes, and in an inclined
             hole 3 correction modes over the contact window of each span that may rest on the wall, which take the place of
-            eigenmodes down to 8 (or this number if smaller); an inclined hole adds its gravity sag mode. Default: 16.
+            eigenmodes down to half this number; an inclined hole adds its gravity sag mode. Default: 16.
         max_steps_per_sample (int | Unset): IDAS steps allowed between two output samples, else it fails (count).
             Default: 200000.
         output_sample_rate_hz (float | Quantity | str | Unset): Rate at which the response is sampled for output, Hz (at
