@@ -5,8 +5,8 @@ same span pinned at both ends (the supports' moments hog), and its axial compres
 amplifies the sag no more than the pinned span's Euler load would. So a span whose
 pinned-pinned beam-column sag, with its softest section, heaviest weight and the largest
 compression it carries (at its bottom), stays inside its clearance cannot rest on the
-low side. The bound is about 2.3-4 times the sag of the resting spans of the three
-example BHAs. The spans it flags are given a contact window when the structure is built,
+low side. On the three example BHAs at 2-90 degrees a resting span's bound is at least
+2.3 times its clearance. The spans it flags are given a contact window when the structure is built,
 before any static solve: its stations (model.windows) and its lateral correction modes
 (model.reduction).
 """

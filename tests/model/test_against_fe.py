@@ -95,8 +95,8 @@ def test_static_state_in_an_inclined_hole_against_fe(name, degrees):
 @pytest.mark.parametrize(("name", "degrees"), INCLINED)
 def test_bit_tilt_in_an_inclined_hole_within_2_percent_of_fe(name, degrees):
     """At the default resolution: the slope of the first span in local equilibrium with the
-    bit side force of the static state in the whole Ritz space (model.tilt; read off the 16
-    modes the five-span BHA's was 2.2 % off, 1.2 % at 32)."""
+    bit side force and loads of the static state (model.tilt; within 0.2-1.3 % with the
+    window modes; read off the 16-mode shape the five-span BHA's was 2.2 % off)."""
     doc = _inclined(name, degrees)
     ours = run_modes(parse_case(doc)).static
     theirs = fe.static_state(doc, mesh_m=0.1)
