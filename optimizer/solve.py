@@ -31,7 +31,7 @@ from optimizer import feasibility, robust
 from optimizer.design import design_case, design_document, design_variables
 from optimizer.feasibility import FEASIBLE, physical
 from optimizer.problem import build_problem
-from optimizer.search import Sample, Search, to_severity
+from optimizer.search import DUPLICATE, Sample, Search, to_severity
 from results.optimization import EvaluationRecord, OptimizationResult
 from results.simulation import ResonanceMargin
 from results.statistics import statistics
@@ -139,9 +139,9 @@ def optimize(
         base = (screened.points[0], "baseline", None)
         if not np.allclose(physical(variables, base[0]), x_base, rtol=1e-12):  # outside the box
             base = (*base, x_base)
-        if not feasible:
-            closest = (z, "closest to feasible", None)
-            search.simulate([base, closest] if np.any(z != base[0]) else [base])
+        if not feasible:  # the closest design in the box is simulated unless it is the baseline
+            same = len(base) == 3 and np.max(np.abs(z - base[0])) <= DUPLICATE
+            search.simulate([base] if same else [base, (z, "closest to feasible", None)])
             report("confirming", search)
             return _result(request, search, nominal, model, "infeasible", t0, None)
         report("initial designs", search)

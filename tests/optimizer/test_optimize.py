@@ -46,6 +46,26 @@ def test_an_infeasible_request_is_said_in_its_own_terms_and_quickly():
     assert result.work.simulations <= 2
 
 
+def test_the_closest_design_is_simulated_when_ipopt_lands_on_the_clipped_baseline(monkeypatch):
+    """The baseline (25 Hz) lies outside the box and is simulated there; when IPOPT's most
+    feasible design is, to the last bit, the baseline clipped into the box (as it is on
+    some machines' BLAS), that in-box design is still simulated and diagnosed."""
+    from optimizer import feasibility
+
+    screened = []
+    screen = feasibility.screen
+    monkeypatch.setattr(
+        feasibility, "screen", lambda *a: screened.append(screen(*a)) or screened[0]
+    )
+    monkeypatch.setattr(feasibility, "most_feasible", lambda *a: screened[0].points[0].copy())
+    result = optimize(OptimizeRequest.model_validate(vard_band_request(15, 2)), executor=Serial())
+    assert result.status == "infeasible" and "axial 1" in result.message
+    assert [e.in_box for e in result.evaluations] == [False, True]
+    assert result.design.vard_frequency_hz == pytest.approx(1.48)
+    assert result.infeasibility.moved_by == ["vard_frequency_hz"]
+    assert result.optimized.success
+
+
 def test_a_margin_no_variable_moves_is_said_so():
     """The axial mode's margin to the VARD frequency is not moved by the shock sub when the
     VARD frequency cannot move: the diagnosis names no variable."""
