@@ -13,8 +13,8 @@ from optimizer.request import OptimizeRequest
 from optimizer.search import IMPROVEMENT, SAME
 from optimizer.solve import optimize
 from sweeps.executors import Serial
+from tests.cli import bha, bha_process
 from tests.optimizer.requests import request
-from tests.service.test_cli import bha
 
 
 def vard_band_request(max_iterations: int, starts: int) -> dict:
@@ -86,7 +86,7 @@ def test_a_margin_no_variable_moves_is_said_so():
 def test_cli_optimize_prints_json_and_progress(tmp_path):
     path = tmp_path / "req.json"
     path.write_text(json.dumps(vard_band_request(5, 1)))
-    run = bha("optimize", str(path))
+    run = bha_process("optimize", str(path))
     assert run.returncode == 0, run.stderr
     out = json.loads(run.stdout)
     assert out["status"] == "infeasible" and "closest design" in out["message"]

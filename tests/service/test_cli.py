@@ -3,20 +3,13 @@
 from __future__ import annotations
 
 import json
-import subprocess
-import sys
 
 import pytest
 
 from model.examples import CASES_DIR
+from tests.cli import bha, bha_process
 
 REFERENCE = CASES_DIR / "vertical-12in-vard.json"
-
-
-def bha(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run(
-        [sys.executable, "-m", "service.cli", *args], capture_output=True, text=True, timeout=600
-    )
 
 
 def _bad_case(tmp_path, edit) -> str:
@@ -28,7 +21,7 @@ def _bad_case(tmp_path, edit) -> str:
 
 
 def test_modes_prints_frequencies_and_shapes():
-    run = bha("modes", str(REFERENCE))
+    run = bha_process("modes", str(REFERENCE))  # the entry point, once per command
     assert run.returncode == 0, run.stderr
     doc = json.loads(run.stdout)
     assert doc["success"] and doc["status"] == "ok"
@@ -43,7 +36,7 @@ def test_modes_prints_frequencies_and_shapes():
 def test_simulate_writes_result_and_series(tmp_path):
     short = _bad_case(tmp_path, lambda d: d["simulation"].update(duration_s=1.0))
     out, series = tmp_path / "result.json", tmp_path / "series.json"
-    run = bha("simulate", short, "-o", str(out), "--series", str(series))
+    run = bha_process("simulate", short, "-o", str(out), "--series", str(series))
     assert run.returncode == 0, run.stderr
     result, hist = json.loads(out.read_text()), json.loads(series.read_text())
     assert set(result) >= {
@@ -60,7 +53,7 @@ def test_simulate_writes_result_and_series(tmp_path):
 
     # the result alone is enough for its report, HTML or PDF
     html, pdf = tmp_path / "report.html", tmp_path / "report.pdf"
-    assert bha("report", str(out), "-o", str(html)).returncode == 0
+    assert bha_process("report", str(out), "-o", str(html)).returncode == 0
     assert html.read_text().startswith("<!DOCTYPE html>") and "<svg" in html.read_text()
     assert bha("report", str(out), "-o", str(pdf)).returncode == 0
     assert pdf.read_bytes().startswith(b"%PDF")

@@ -6,8 +6,6 @@ from __future__ import annotations
 
 import json
 import re
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
@@ -16,6 +14,7 @@ from model.analysis import run_simulation
 from model.examples import example_case, example_names
 from model.schema import CaseError
 from service.witsml import WitsmlError, export_tubular, import_tubular, read_tubular
+from tests.cli import bha, bha_process
 
 WITSML = Path(__file__).resolve().parents[2] / "examples" / "witsml"
 SHIPPED = {  # tubular -> its well document
@@ -177,20 +176,14 @@ def test_read_tubular_keeps_the_document_order_and_units():
     assert tubular.parts[-1].outer_diameter_m == pytest.approx(8.5 * INCH)
 
 
-def bha(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run(
-        [sys.executable, "-m", "service.cli", *args], capture_output=True, text=True, timeout=300
-    )
-
-
 def test_bha_import_and_export(tmp_path):
     case_path, xml_path = tmp_path / "case.json", tmp_path / "tubular.xml"
     tubular = WITSML / "bha-12in-shock-agitator.xml"
     well = WITSML / SHIPPED[tubular.name]
-    run = bha("import", str(tubular), "--well", str(well), "-o", str(case_path))
+    run = bha_process("import", str(tubular), "--well", str(well), "-o", str(case_path))
     assert run.returncode == 0, run.stderr
     assert "bha import: string[3]" in run.stderr and "VARD tool" in run.stderr
-    assert bha("export", str(case_path), "-o", str(xml_path)).returncode == 0
+    assert bha_process("export", str(case_path), "-o", str(xml_path)).returncode == 0
     again = bha("import", str(xml_path))
     assert again.returncode == 0, again.stderr
     assert json.loads(again.stdout) == json.loads(case_path.read_text())

@@ -14,7 +14,7 @@ from sweeps.executors import LocalPool, Serial
 from sweeps.points import draw, point_case, points
 from sweeps.request import Samples, SweepRequest
 from sweeps.run import run_sweep
-from tests.service.test_cli import bha
+from tests.cli import bha, bha_process
 
 
 def _request(**sections) -> SweepRequest:
@@ -133,7 +133,7 @@ def test_a_point_that_buckles_is_reported_not_fatal():
 def test_cli_sweep_prints_json_and_refuses_bad_requests(tmp_path):
     path = tmp_path / "sweep.json"
     path.write_text(json.dumps({"case": short_case(0.5), "grid": {"rotary_speed_rpm": [50.0]}}))
-    run = bha("sweep", str(path))
+    run = bha_process("sweep", str(path))  # the entry point
     assert run.returncode == 0, run.stderr
     assert json.loads(run.stdout)["points"][0]["inputs"] == {"rotary_speed_rpm": 50.0}
     assert "points" in run.stderr  # the progress bar
