@@ -40,7 +40,6 @@ from sweeps.request import SweepRequest
 from sweeps.run import run_sweep
 from tests.results.documents import legacy_document
 
-MAX_EXAMPLES = 100  # fuzzing-phase requests per operation, besides the coverage phase's
 TOKEN = "fuzz-token"
 LIMITS = {
     "workers": 0,  # jobs stay queued: no optimization ever runs
@@ -125,8 +124,7 @@ def client(tmp_path_factory) -> Iterator[asgi.ASGIClient]:
 
 
 @SCHEMA.parametrize()
-@settings(
-    max_examples=MAX_EXAMPLES,
+@settings(  # fuzzing-phase requests per operation: the Hypothesis profile's (tests/conftest.py)
     derandomize=True,
     deadline=None,
     database=None,
