@@ -41,12 +41,15 @@ class Settings(BaseSettings):
         env_prefix="BHA_", frozen=True, extra="ignore", hide_input_in_errors=True
     )
 
-    database_url: str = Field(DEFAULT_DATABASE_URL, description="SQLAlchemy URL of the job store")
-    workers: int = Field(1, ge=0, description="job worker processes (0: jobs stay queued)")
+    database_url: str = Field(
+        DEFAULT_DATABASE_URL, description="SQLAlchemy URL of the job store (SQLite or PostgreSQL)"
+    )
+    workers: int = Field(1, ge=0, description="job worker processes (count; 0: jobs stay queued)")
     analysis_processes: int = Field(
         default_factory=lambda: os.cpu_count() or 1,
         ge=1,
-        description="processes running simulate and modes requests side by side (count)",
+        description="processes running simulate and modes requests side by side (count; "
+        "default: one per core)",
     )
     simulate_time_limit_s: float = Field(
         30.0, gt=0, description="wall time one simulate or modes request may take, s"
@@ -182,7 +185,9 @@ class Settings(BaseSettings):
         "request whose Host names another is refused (421); empty: any with tokens, "
         "loopback names without",
     )
-    cors_origins: CommaList = Field((), description="CORS origins, comma-separated")
+    cors_origins: CommaList = Field(
+        (), description="CORS origins allowed, comma-separated (empty: closed to every origin)"
+    )
     poll_interval_s: float = Field(0.5, gt=0, description="worker queue and cancel poll, s")
     heartbeat_timeout_s: float = Field(
         30.0, gt=0, description="a running job whose worker is silent this long is re-queued, s"
@@ -225,7 +230,9 @@ class Settings(BaseSettings):
         "background while the first requests run interpreted, wait for it, or off",
     )
     cache_dir: str = Field(
-        "", description="compiled-model cache directory (default: the user's cache directory)"
+        "",
+        description="compiled-model cache directory (default: `$XDG_CACHE_HOME/bha-design`, "
+        "else `~/.cache/bha-design`)",
     )
     dask_scheduler: str = Field(
         "",
