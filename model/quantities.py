@@ -14,16 +14,28 @@ from __future__ import annotations
 
 import math
 import re
-from functools import lru_cache
-from typing import Annotated, Any
+from functools import cache, lru_cache
+from typing import TYPE_CHECKING, Annotated, Any
 
-import pint
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, ValidationError, ValidationInfo
 from pydantic_core import InitErrorDetails, PydanticCustomError
 
-REGISTRY = pint.UnitRegistry()
-REGISTRY.define("ppg = pound / gallon")  # mud weight, pounds per US gallon
-REGISTRY.define("klbf = 1000 * force_pound")
+if TYPE_CHECKING:
+    import pint
+
+
+@cache
+def registry() -> pint.UnitRegistry:
+    """The one pint registry, with the oilfield units, made at its first use: importing pint
+    and reading its definitions would add a second to the start of every process, most of
+    which never meet a unit (an SI case, a worker, a pool process)."""
+    import pint
+
+    units = pint.UnitRegistry()
+    units.define("ppg = pound / gallon")  # mud weight, pounds per US gallon
+    units.define("klbf = 1000 * force_pound")
+    return units
+
 
 # Field-name suffix -> SI unit, longest suffix first (the first match wins).
 SUFFIX_UNITS = (
@@ -47,24 +59,26 @@ CYCLIC = {"Hz": 1.0, "rpm": 60.0}  # SI number per cycle per second
 _QUANTITY_TEXT = re.compile(r"\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*?)\s*")
 MAX_TEXT = 64
 
-_DIMENSION_NAMES = {
-    REGISTRY.parse_units(unit).dimensionality: name
-    for unit, name in (
-        ("m", "a length"),
-        ("N", "a force"),
-        ("N*m", "a torque"),
-        ("Pa", "a pressure"),
-        ("kg/m**3", "a density"),
-        ("N/m", "a stiffness (force per length)"),
-        ("N/m**1.5", "a Hertz stiffness (force per length^1.5)"),
-        ("N*s/m", "a damping (force per speed)"),
-        ("N*s/m**2", "a damping per length"),
-        ("Hz", "a frequency"),
-        ("s", "a time"),
-        ("kg", "a mass"),
-        ("degree", "an angle or a plain number"),
-    )
-}
+_DIMENSIONS = (  # (an SI unit, the name of its dimension in a message)
+    ("m", "a length"),
+    ("N", "a force"),
+    ("N*m", "a torque"),
+    ("Pa", "a pressure"),
+    ("kg/m**3", "a density"),
+    ("N/m", "a stiffness (force per length)"),
+    ("N/m**1.5", "a Hertz stiffness (force per length^1.5)"),
+    ("N*s/m", "a damping (force per speed)"),
+    ("N*s/m**2", "a damping per length"),
+    ("Hz", "a frequency"),
+    ("s", "a time"),
+    ("kg", "a mass"),
+    ("degree", "an angle or a plain number"),
+)
+
+
+@cache
+def _dimension_names() -> dict:
+    return {registry().parse_units(unit).dimensionality: name for unit, name in _DIMENSIONS}
 
 
 class Quantity(BaseModel):
@@ -95,13 +109,16 @@ def _error(kind: str, message: str) -> PydanticCustomError:
 
 def _dimension(quantity: pint.Quantity) -> str:
     dimensionality = quantity.dimensionality
-    return _DIMENSION_NAMES.get(dimensionality, str(dimensionality))
+    return _dimension_names().get(dimensionality, str(dimensionality))
 
 
 @lru_cache(maxsize=256)
 def _unit(text: str) -> pint.Unit:
+    units = registry()
+    import pint  # imported by registry()
+
     try:
-        return REGISTRY.parse_units(text.replace("·", "*"))
+        return units.parse_units(text.replace("·", "*"))
     except (pint.errors.UndefinedUnitError, pint.errors.DefinitionSyntaxError, ValueError) as exc:
         raise _error("unknown_unit", f"unknown unit {text!r}") from exc
     except Exception as exc:  # pint's parser on arbitrary text: any failure is a bad unit
@@ -127,8 +144,8 @@ def to_si(value: Quantity | str, unit: str) -> float:
         raise _error("finite_number", "must be a finite number")
     if not text:
         return number  # a bare number in a string: the field's own SI unit
-    given = REGISTRY.Quantity(number, _unit(text))
-    target = REGISTRY.Quantity(1.0, _unit(unit))
+    given = registry().Quantity(number, _unit(text))
+    target = registry().Quantity(1.0, _unit(unit))
     if given.dimensionality != target.dimensionality:
         raise _error(
             "wrong_dimension",
@@ -290,7 +307,7 @@ def _scaled(value: Any, factor: float) -> Any:
 
 
 def _factor(source: str, target: str) -> float:
-    return float(REGISTRY.Quantity(1.0, _unit(source)).to(_unit(target)).magnitude)
+    return float(registry().Quantity(1.0, _unit(source)).to(_unit(target)).magnitude)
 
 
 def to_field_units(document: Any, key: str = "", unit: str | None = None) -> Any:

@@ -13,7 +13,7 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict
 
-from model.quantities import REGISTRY, from_field_units, to_field_units
+from model.quantities import from_field_units, registry, to_field_units
 from results.base import described as _
 
 Units = Literal["si", "field"]
@@ -39,7 +39,7 @@ class FieldUnitsResult(BaseModel):
 
 def factor(si: str, field: str) -> float:
     """The factor from a value in unit `si` to unit `field` (pint's names, e.g. N, klbf)."""
-    return float(REGISTRY.Quantity(1.0, si).to(field).magnitude)
+    return float(registry().Quantity(1.0, si).to(field).magnitude)
 
 
 def in_units(document: dict, units: Units) -> dict:

@@ -51,7 +51,7 @@ from xsdata.formats.dataclass.serializers import XmlSerializer
 from xsdata.formats.dataclass.serializers.config import SerializerConfig
 from xsdata.models.datatype import XmlDateTime
 
-from model.quantities import REGISTRY, to_si
+from model.quantities import registry, to_si
 from model.schema import STEEL_DENSITY_KG_M3, STEEL_YOUNGS_MODULUS_PA, Case, parse_case
 
 WITSML_20 = "http://www.energistics.org/energyml/data/witsmlv2"
@@ -151,7 +151,7 @@ def _si(value: float | None, uom: Any, unit: str) -> float | None:
     text = uom.value if hasattr(uom, "value") else str(uom or "")
     text = re.sub(r"([A-Za-z])(\d)\b", r"\1**\2", text.replace("lbm", "lb").replace(".", "*"))
     try:
-        return float(REGISTRY.Quantity(float(value), text).to(unit).magnitude)
+        return float(registry().Quantity(float(value), text).to(unit).magnitude)
     except Exception as exc:  # an unknown or mismatched uom: a user error, said in one line
         raise WitsmlError(f"cannot read {value} {text!r} as {unit}") from exc
 
