@@ -13,10 +13,7 @@ that says so.
 
 from __future__ import annotations
 
-from reports.document import MALFORMED, render_document
-from reports.pdf import html_to_pdf
 from reports.source import ReportError, source_of
-from reports.sweep import read_sweep, render_sweep
 from results.base import Document
 from results.documents import ResultError, read_result
 from results.simulation import ModesResult
@@ -37,6 +34,9 @@ def _typed(result, job_kind: str | None):
 def render_html(result, job_kind: str | None = None, units: str | None = None) -> str:
     """The report of a result as one HTML document (text); its tables in `units` (si, or
     field: the field unit first, SI after it), by default the document's own units."""
+    from reports.document import render_document  # matplotlib: imported when a report is drawn
+    from reports.sweep import read_sweep, render_sweep
+
     units = units or (result.get("units") if isinstance(result, dict) else None) or "si"
     typed = _typed(result, job_kind)
     if isinstance(typed, SweepResult):
@@ -50,6 +50,8 @@ def render_html(result, job_kind: str | None = None, units: str | None = None) -
 
 
 def _rendered(render, source) -> str:
+    from reports.document import MALFORMED
+
     try:
         return render(source)
     except MALFORMED as exc:  # a part of the document the report cannot draw
@@ -58,4 +60,6 @@ def _rendered(render, source) -> str:
 
 def render_pdf(result, job_kind: str | None = None, units: str | None = None) -> bytes:
     """The report of a result as PDF bytes (A4, a page per section)."""
+    from reports.pdf import html_to_pdf  # WeasyPrint: imported when a PDF is made
+
     return html_to_pdf(render_html(result, job_kind, units))

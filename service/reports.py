@@ -19,7 +19,7 @@ from multiprocessing.connection import Connection
 from typing import Literal
 
 from model.cache import LruCache
-from reports import ReportError
+from reports.source import ReportError
 from service.processes import ChildEnded, ChildPool, PipeChild, name_process
 from service.store import Job
 from sweeps.orphans import exit_when_orphaned

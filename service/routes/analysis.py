@@ -28,7 +28,6 @@ from service.schemas import (
 )
 from service.settings import Settings
 from service.version import result_version
-from service.witsml import WitsmlError, import_tubular
 
 router = APIRouter()
 
@@ -147,6 +146,8 @@ async def import_case(raw: BodyDep, request: Request) -> ImportedCase:
     """A case from a WITSML Tubular (2.0 or 1.4.1.1): the XML itself, which must then carry
     the wellbore and operation (as this service's export does), or JSON {tubular, well}
     with the well data a planning system's tubular lacks. DTDs and entities are refused."""
+    from service.witsml import WitsmlError, import_tubular  # energyml: 2 s, for this route
+
     xml, well = documents.read_tubular_import(raw, request.headers.get("content-type", ""))
     try:
         case, notes = await asyncio.to_thread(import_tubular, xml, well)
