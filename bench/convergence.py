@@ -12,9 +12,9 @@ import sys
 
 import numpy as np
 
+import reference as fe
 from model.analysis import run_simulation
 from model.examples import CASES_DIR, REFERENCE_CASE, example_case, with_simulation
-from tests import fe_reference as fe
 
 COUNTS = [(4, 4), (6, 6), (8, 8), (8, 12), (8, 16), (12, 16), (8, 24)]
 

@@ -1,4 +1,4 @@
-"""Tests of the independent finite element reference model (tests/fe_reference.py).
+"""Tests of the independent finite element reference model (the ``reference`` package).
 
 Checks it against the MODEL.md reference figures of the shared case, closed forms for
 uniform members, mesh convergence and the torque coupling of the lateral planes.
@@ -8,13 +8,16 @@ from __future__ import annotations
 
 import copy
 import json
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 from scipy.optimize import minimize_scalar
 
-from tests import fe_reference as fe
+import reference as fe
+from reference.contact import dense_tangent, sparse_tangent
 
 CASES = Path(__file__).resolve().parents[2] / "examples" / "cases"
 CASE_NAMES = ["vertical-12in-vard", "vertical-8in-three-stab", "vertical-17in-five-stab"]
@@ -475,18 +478,19 @@ def test_one_plane_static_state_equals_two_planes(shared, states):
 def test_contact_tangent_is_exact():
     """The Newton / frequency tangent equals the central difference of the Hertz force,
     radial 1.5 k delta^0.5 and tangential F/r, off any axis (v and w both non-zero)."""
-    st = {"node": np.array([0, 1, 2]), "c": np.array([0.05, 0.05, 0.06]), "k": np.full(3, 1e10)}
-    size = 6
-    u = np.zeros(2 * size)
-    u[[0, 2, 4]] = [0.04, -0.051, 0.01]  # v at the three nodes
-    u[[6, 8, 10]] = [0.031, 0.0004, -0.0599]  # w: two in contact, one clear
-    tangent = fe._contact(u, st, size, 2)["K"].toarray()
+    clear, kh = np.array([0.05, 0.05, 0.06]), np.full(3, 1e10)
+    y = np.zeros(6)
+    y[[0, 1, 2]] = [0.04, -0.051, 0.01]  # v at the three stations
+    y[[3, 4, 5]] = [0.031, 0.0004, -0.0599]  # w: two in contact, one clear
+    parts = fe.hertz_force(y, clear, kh)[1]
+    tangent = sparse_tangent(parts).toarray()
+    np.testing.assert_array_equal(dense_tangent(parts), tangent)  # the transient's, the same
     numeric = np.zeros_like(tangent)
     h = 1e-9
-    for j in range(2 * size):
-        du = np.zeros_like(u)
-        du[j] = h
-        plus, minus = fe._contact(u + du, st, size, 2)["f"], fe._contact(u - du, st, size, 2)["f"]
+    for j in range(len(y)):
+        dy = np.zeros_like(y)
+        dy[j] = h
+        plus, minus = fe.hertz_force(y + dy, clear, kh)[0], fe.hertz_force(y - dy, clear, kh)[0]
         numeric[:, j] = (plus - minus) / (2 * h)
     np.testing.assert_allclose(tangent, numeric, rtol=1e-5, atol=1e-6 * np.abs(tangent).max())
     assert np.abs(tangent).max() > 0
@@ -534,3 +538,20 @@ def test_inclination_scales_axial_weight(shared):
     for a in (30.0, 60.0):
         hook = fe.static_axial_force(inclined(shared, a), length)
         assert hook == pytest.approx(weight * np.cos(np.radians(a)) - wob, rel=1e-12)
+
+
+# ------------------------------------------------------------------------ independence
+
+
+def test_reference_imports_none_of_the_project():
+    """The FE model is independent: importing all of it loads no other package of ours."""
+    ours = ("model", "optimizer", "service", "results", "sweeps", "reports", "tests", "bench")
+    code = (
+        "import sys, reference, reference.transient\n"
+        f"print(sorted({{m.split('.')[0] for m in sys.modules}} & set({ours!r})))"
+    )
+    root = Path(__file__).resolve().parents[2]
+    out = subprocess.run(
+        [sys.executable, "-c", code], cwd=root, capture_output=True, text=True, check=True
+    )
+    assert out.stdout.strip() == "[]", out.stdout

@@ -13,10 +13,10 @@ import json
 
 import pytest
 
-from bench import fe_transient as fet
 from model.analysis import run_simulation
 from model.examples import CASES_DIR
 from model.schema import parse_case
+from reference import transient as fet
 
 SHARED = json.loads((CASES_DIR / "vertical-12in-vard.json").read_text())
 INCLINATION_DEG = 30.0
