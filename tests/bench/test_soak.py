@@ -9,13 +9,24 @@ models being built, the first jobs and reports), so here each process is only bo
 from __future__ import annotations
 
 import json
+import subprocess
+import sys
+from pathlib import Path
 
-from bench.soak import main
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def test_a_minute_of_soak_loses_nothing(tmp_path):
     path = tmp_path / "soak.json"
-    code = main(["--duration-s", "60", "--json", str(path)])
+    run = subprocess.run(
+        [sys.executable, "-m", "bench.soak", "--duration-s", "60", "--json", str(path)],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=900,
+    )
+    code = run.returncode
+    assert path.exists(), run.stderr[-4000:]
     summary = json.loads(path.read_text())
     jobs = summary["jobs"]
     assert jobs["accepted"] > 0 and jobs["lost"] == 0, jobs
