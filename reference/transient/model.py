@@ -37,6 +37,16 @@ def _initial_shape(case: dict, nodes, pins, wq, n_sh, dofs, n1, free) -> np.ndar
     return spla.spsolve(n1.tocsc(), g1[free])
 
 
+def _eccentric_load(lay: list[dict], mids, omega: float, wq, n_sh, dofs, size) -> np.ndarray:
+    """Consistent nodal amplitude (N, N m) of the rotating load q = rho_s A_s e Omega^2 (N/m)
+    on the components with ``mass_eccentricity_m`` e (m); Omega in rad/s."""
+    lay_e = [dict(c, ecc=float(c["raw"].get("mass_eccentricity_m", 0.0))) for c in lay]
+    q = element_props(lay_e, mids, "m_ax") * element_props(lay_e, mids, "ecc") * omega**2
+    f1 = np.zeros(size)
+    np.add.at(f1, dofs, np.einsum("eg,egi->ei", wq * q[:, None], n_sh))
+    return f1
+
+
 def build(
     case: dict, mesh_m: float = 0.1, torque: bool = False, stations_per_span: int | None = None
 ) -> dict:
@@ -68,10 +78,7 @@ def build(
     n1 = assemble(np.einsum("eg,egi,egj->eij", wq, n_sh, n_sh), dofs, size)[free][:, free]
 
     omega = 2 * np.pi * float(case["operation"]["rotary_speed_rpm"]) / 60
-    lay_e = [dict(c, ecc=float(c["raw"].get("mass_eccentricity_m", 0.0))) for c in lay]
-    q = element_props(lay_e, mids, "m_ax") * element_props(lay_e, mids, "ecc") * omega**2
-    f1 = np.zeros(size)
-    np.add.at(f1, dofs, np.einsum("eg,egi->ei", wq * q[:, None], n_sh))
+    f1 = _eccentric_load(lay, mids, omega, wq, n_sh, dofs, size)
     x0v = _initial_shape(case, nodes, pins, wq, n_sh, dofs, n1, free)
 
     c_mud = wellbore(case)["c"]

@@ -42,6 +42,20 @@ def _load(model: dict):
     return load
 
 
+def _initial_state(model: dict, xs, load, cond: CondensedContact, series: SpanSeries | None):
+    """The initial state x = static + x0 (m), at rest, and its acceleration a (m/s^2) from
+    M a = f(0) - K x - f_c(x); ``series`` (None: contact off) gets the initial contact."""
+    x = model["x0"] + xs
+    fc0 = np.zeros_like(x)
+    if series is not None:
+        b, n_st = model["B"], len(model["st_clear"])
+        f0, _, mag0 = hertz_force(cond.y(x), model["st_clear"], model["st_kh"], jac=False)
+        fc0 = np.concatenate([b.T @ f0[:n_st], b.T @ f0[n_st:]])
+        series.start(mag0)
+    a = spla.splu(model["M"].tocsc()).solve(load(0.0) - model["K"] @ x - fc0)
+    return x, a
+
+
 def simulate(
     model: dict,
     dt: float = 1e-3,
@@ -59,7 +73,7 @@ def simulate(
     """
     times, window_start = _times(model, dt, duration, window_start)
     k, m, c, nf = model["K"], model["M"], model["C"], model["nf"]
-    b, clear, kh = model["B"], model["st_clear"], model["st_kh"]
+    clear, kh = model["st_clear"], model["st_kh"]
     n_st = len(clear)
     load = _load(model)
     t0 = time.perf_counter()
@@ -68,15 +82,9 @@ def simulate(
     st0 = model_static_state(model, contact)
     xs = st0["x"]
     series = SpanSeries(model, len(times) - 1, xs, st0["F"] if contact else np.zeros(n_st))
-    cond = CondensedContact(lu, b, clear, kh, nf)
-    x = model["x0"] + xs
+    cond = CondensedContact(lu, model["B"], clear, kh, nf)
+    x, a = _initial_state(model, xs, load, cond, series if contact else None)
     v = np.zeros_like(x)
-    fc0 = np.zeros_like(x)
-    if contact:
-        f0, _, mag0 = hertz_force(cond.y(x), clear, kh, jac=False)
-        fc0 = np.concatenate([b.T @ f0[:n_st], b.T @ f0[n_st:]])
-        series.start(mag0)
-    a = spla.splu(m.tocsc()).solve(load(0.0) - k @ x - fc0)
 
     max_active, n_contact_steps = 0, 0
     prev = st0["active"] if contact else np.zeros(0, dtype=int)
