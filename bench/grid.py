@@ -27,13 +27,13 @@ from pathlib import Path
 import numpy as np
 from scipy.stats import spearmanr
 
+from documents.requests.optimize import OptimizeRequest
 from model.build import built_model, case_parameters
 from model.windows import placed_case_parameters
 from optimizer.design import design_case, design_variables, design_vector
 from optimizer.evaluate import simulate_design
 from optimizer.feasibility import slack
 from optimizer.problem import build_problem
-from optimizer.request import OptimizeRequest
 from optimizer.search import fit_severities
 from optimizer.solve import design_model_case, optimize
 from sweeps.executors import LocalPool

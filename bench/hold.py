@@ -17,13 +17,13 @@ import json
 
 import numpy as np
 
+from documents.requests.optimize import OptimizeRequest
 from model.build import built_model
 from model.windows import placed_case_parameters
 from optimizer.design import design_case, design_variables
 from optimizer.evaluate import simulate_design
 from optimizer.feasibility import FEASIBLE, standing
 from optimizer.problem import build_problem
-from optimizer.request import OptimizeRequest
 from optimizer.solve import design_model_case, optimize
 from sweeps.executors import LocalPool
 

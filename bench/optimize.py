@@ -10,8 +10,8 @@ import argparse
 import json
 from pathlib import Path
 
+from documents.requests.optimize import OptimizeRequest
 from model.examples import CASES_DIR
-from optimizer.request import OptimizeRequest
 from optimizer.solve import optimize
 
 REQUEST = CASES_DIR.parent / "requests" / "optimize-vertical-12in-vard.json"

@@ -23,11 +23,11 @@ import numpy as np
 from scipy.stats import qmc, spearmanr
 
 from bench.optimize import REQUEST
+from documents.requests.optimize import OptimizeRequest
 from model.build import built_model, case_parameters
 from optimizer.design import design_case, design_variables
 from optimizer.evaluate import simulate_design
 from optimizer.feasibility import physical
-from optimizer.request import OptimizeRequest
 from optimizer.search import to_y
 from optimizer.solve import design_model_case
 from optimizer.surrogate import fit

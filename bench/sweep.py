@@ -14,9 +14,9 @@ import argparse
 
 import numpy as np
 
+from documents.requests.sweep import SweepRequest
 from model.examples import example_case
 from sweeps.executors import DaskCluster, LocalPool, Serial
-from sweeps.request import SweepRequest
 from sweeps.run import run_sweep
 
 

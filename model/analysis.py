@@ -8,11 +8,12 @@ from dataclasses import dataclass
 import numpy as np
 from threadpoolctl import threadpool_limits
 
+from documents.results.simulation import ModeShapes, ModesResult, SimulationResult, StaticState
+from documents.schema import CaseError
 from model import outputs, series
 from model.build import BuiltModel, built_model, case_parameters
 from model.layout import boundaries
 from model.parameters import station_contact, unpack
-from model.schema import CaseError
 from model.simulate import initial_state, integrate
 from model.stability import critical_weight_on_bit
 from model.static import (
@@ -24,7 +25,6 @@ from model.static import (
     station_state,
 )
 from model.windows import place_windows
-from results.simulation import ModeShapes, ModesResult, SimulationResult, StaticState
 
 
 def check_buckling(case, model: BuiltModel | None = None, p=None) -> float:

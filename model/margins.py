@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from results.simulation import Excitation, ResonanceMargin
+from documents.results.simulation import Excitation, ResonanceMargin
 
 
 @dataclass(frozen=True)

@@ -6,15 +6,15 @@ import numpy as np
 import scipy.fft
 import scipy.linalg
 
-from model.contact import hertz_force, radial_displacement
-from model.equations import Equations
-from model.margins import margin_pairs
-from results.simulation import (
+from documents.results.simulation import (
     BitForce,
     NaturalFrequencies,
     ResonanceCheck,
     SpanContact,
 )
+from model.contact import hertz_force, radial_displacement
+from model.equations import Equations
+from model.margins import margin_pairs
 
 
 def _frequencies_hz(k: np.ndarray, m: np.ndarray) -> list[float]:

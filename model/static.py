@@ -17,14 +17,14 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 
+from documents.results.simulation import SpanStatic, StaticState, SupportForce
+from documents.schema import CaseError
 from model.build import BuiltModel
 from model.contact import hertz_force, radial_displacement
 from model.equations import Equations
 from model.layout import G, boundaries, support_heights
 from model.parameters import station_contact, unpack
-from model.schema import CaseError
 from model.tilt import bit_tilt
-from results.simulation import SpanStatic, StaticState, SupportForce
 
 MAX_ITERATIONS = 60
 MAX_HALVINGS = 40

@@ -11,10 +11,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from documents.results.optimization import Design
+from documents.schema import Case
 from model.build import BuiltModel
 from model.parameters import parameter_offsets
-from model.schema import Case
-from results.optimization import Design
 
 
 @dataclass(frozen=True)

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 from pydantic import ValidationError
 
+from documents.results.simulation import SimulationResult
+from documents.schema import Case, CaseError
 from model.analysis import run_simulation
-from model.schema import Case, CaseError
-from results.simulation import SimulationResult
 
 
 def simulate_design(case: dict) -> SimulationResult | str:

@@ -15,8 +15,8 @@ import casadi as ca
 import numpy as np
 from scipy.stats import qmc
 
+from documents.results.simulation import Excitation
 from optimizer.problem import DesignProblem, side_force_slack
-from results.simulation import Excitation
 
 SCREEN_POINTS = 128  # Sobol points screened for start points (a power of 2), besides corners
 FEASIBLE = 1e-6  # largest scaled constraint violation of a feasible design

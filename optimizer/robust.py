@@ -15,13 +15,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from documents.requests.sweep import Samples
+from documents.schema import Case
 from model.build import BuiltModel
-from model.schema import Case
 from model.windows import placed_case_parameters
 from optimizer.design import design_case
 from optimizer.problem import DesignProblem, build_problem, stacked_problem
 from sweeps.points import draw, point_case
-from sweeps.request import Samples
 
 STATISTICS: dict[str, Callable[[np.ndarray], float]] = {
     "mean": lambda s: float(np.mean(s)),

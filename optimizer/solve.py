@@ -24,17 +24,17 @@ from collections.abc import Callable
 
 import numpy as np
 
+from documents.results.optimization import EvaluationRecord, OptimizationResult
+from documents.results.simulation import ResonanceMargin
+from documents.results.statistics import statistics
+from documents.schema import Case
 from model.build import built_model, case_parameters
-from model.schema import Case
 from model.windows import placed_case_parameters
 from optimizer import feasibility, robust
 from optimizer.design import design_case, design_document, design_variables
 from optimizer.feasibility import FEASIBLE, physical
 from optimizer.problem import build_problem
 from optimizer.search import DUPLICATE, Sample, Search, to_severity
-from results.optimization import EvaluationRecord, OptimizationResult
-from results.simulation import ResonanceMargin
-from results.statistics import statistics
 from sweeps.executors import Executor, LocalPool
 
 DESIGN_AXIAL_MODES, DESIGN_LATERAL_MODES = 4, 8

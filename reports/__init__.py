@@ -13,14 +13,14 @@ that says so.
 
 from __future__ import annotations
 
+from documents.results.base import Document
+from documents.results.documents import ResultError, read_result
+from documents.results.simulation import ModesResult
+from documents.results.sweep import SweepResult
 from reports.document import MALFORMED, render_document
 from reports.pdf import html_to_pdf
 from reports.source import ReportError, source_of
 from reports.sweep import read_sweep, render_sweep
-from results.base import Document
-from results.documents import ResultError, read_result
-from results.simulation import ModesResult
-from results.sweep import SweepResult
 
 __all__ = ["ReportError", "render_html", "render_pdf"]
 

@@ -10,9 +10,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from documents.results.optimization import OptimizationResult
+from documents.results.simulation import ResonanceMargin, SimulationResult
 from reports.units import label
-from results.optimization import OptimizationResult
-from results.simulation import ResonanceMargin, SimulationResult
 
 HOLD_N = 500.0  # a bit side force smaller than this (N) holds the angle
 

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from documents.results.simulation import ResonanceMargin
 from reports.source import Run, Source, components, design_values
 from reports.units import axis_label, kind_name, label, number, percent, scale, shown
-from results.simulation import ResonanceMargin
 
 COMPONENT_FIELDS = ("length_m", "outer_diameter_m", "inner_diameter_m", "mass_eccentricity_m")
 KIND_FIELDS = {

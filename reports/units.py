@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from results.units import factor
+from documents.results.units import factor
 
 IN_M = 0.0254  # one inch, m
 

@@ -12,12 +12,12 @@ import argparse
 import json
 from pathlib import Path
 
+from documents.requests.optimize import OptimizeRequest
+from documents.requests.sweep import SweepRequest
 from model.analysis import run_simulation
 from model.examples import CASES_DIR, example_case
-from optimizer.request import OptimizeRequest
 from optimizer.solve import optimize
 from reports import render_html, render_pdf
-from sweeps.request import SweepRequest
 from sweeps.run import run_sweep
 
 OUT = Path(__file__).resolve().parent.parent / "examples" / "reports"

@@ -16,9 +16,9 @@ import signal
 from dataclasses import dataclass, field
 from multiprocessing.connection import Connection
 
+from documents.schema import Case, CaseError
 from model.cache import CacheLimits
 from model.compile_options import CompileOptions, options_from_environ
-from model.schema import Case, CaseError
 from service.processes import ChildEnded, ChildPool, PipeChild, name_process
 from sweeps.orphans import exit_when_orphaned
 
@@ -94,9 +94,9 @@ def _serve(
     name_process("bha-analysis")
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the service stops us
     exit_when_orphaned(parent_pid)
+    from documents.schema import parse_case
     from model.analysis import check_buckling, run_modes, run_simulation
     from model.build import compile_models, limit_caches
-    from model.schema import parse_case
 
     limit_caches(cache_limits)
     compile_models(compile_options)

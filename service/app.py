@@ -22,8 +22,9 @@ from fastapi.middleware.cors import CORSMiddleware
 from fastapi.openapi.utils import get_openapi
 from pydantic.json_schema import models_json_schema
 
-from model.schema import Case
-from optimizer.request import OptimizeRequest
+from documents.requests.optimize import OptimizeRequest
+from documents.requests.sweep import SweepRequest
+from documents.schema import Case
 from service import auth, errors, store
 from service.analysis import AnalysisPool
 from service.reports import ReportPool
@@ -31,7 +32,6 @@ from service.routes import analysis, health, jobs
 from service.schemas import TubularImport
 from service.settings import Settings, SettingsError, get_settings
 from service.worker import WorkerPool
-from sweeps.request import SweepRequest
 
 
 @asynccontextmanager

@@ -9,7 +9,7 @@ import os
 import sys
 from pathlib import Path
 
-from model.schema import CaseError, decode_json, load_case, load_document
+from documents.schema import CaseError, decode_json, load_case, load_document
 
 EXIT_INPUT = 2
 UNITS_FLAG = ("--units",)
@@ -93,7 +93,7 @@ def _count(text: str) -> int:
 
 
 def _write(document: dict, path: Path | None, units: str | None = "si") -> None:
-    from results.units import in_units
+    from documents.results.units import in_units
 
     document = in_units(document, units or "si")
     text = json.dumps(document, indent=2, allow_nan=False)
@@ -156,7 +156,7 @@ def _executor():
 def _optimize(args) -> int:
     from tqdm import tqdm
 
-    from optimizer.request import OptimizeRequest
+    from documents.requests.optimize import OptimizeRequest
     from optimizer.solve import optimize
 
     try:
@@ -185,7 +185,7 @@ def _optimize(args) -> int:
 def _sweep(args) -> int:
     from tqdm import tqdm
 
-    from sweeps.request import SweepRequest
+    from documents.requests.sweep import SweepRequest
     from sweeps.run import run_sweep
 
     try:
@@ -234,7 +234,7 @@ def _interchange(args) -> int:
 
 
 def _report(args) -> int:
-    from model.quantities import from_field_units
+    from documents.quantities import from_field_units
     from reports import ReportError, render_html, render_pdf
 
     suffix = args.output.suffix.lower()

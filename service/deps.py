@@ -9,7 +9,7 @@ from typing import Annotated
 from fastapi import Depends, Path, Query, Request
 from sqlalchemy import Engine
 
-from results.units import UNITS_DESCRIPTION, Units
+from documents.results.units import UNITS_DESCRIPTION, Units
 from service import auth, documents
 from service.analysis import AnalysisPool
 from service.reports import ReportPool

@@ -13,14 +13,14 @@ from typing import Any
 
 from fastapi import Request
 
-from model import schema
-from model.schema import Case, CaseError, parse_case
-from optimizer.request import OptimizeRequest
+from documents import schema
+from documents.requests.optimize import OptimizeRequest
+from documents.requests.sweep import SweepRequest
+from documents.schema import Case, CaseError, parse_case
 from service.errors import ApiError, Loc
 from service.schemas import TubularImport
 from service.settings import Settings
 from sweeps.points import points
-from sweeps.request import SweepRequest
 
 
 def _too_large(limit: int) -> ApiError:

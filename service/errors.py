@@ -20,7 +20,7 @@ from pydantic import BaseModel, Field, ValidationError
 from sqlalchemy.exc import OperationalError
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
-from model.schema import CaseError, validation_issues
+from documents.schema import CaseError, validation_issues
 
 Loc = list[str | int]
 log = logging.getLogger("bha.service")

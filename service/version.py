@@ -7,13 +7,13 @@ import hashlib
 from functools import cache
 from pathlib import Path
 
+import documents
 import model
 import optimizer
-import results
 import sweeps
 from service.settings import Settings
 
-PACKAGES = (model, optimizer, sweeps, results)  # the code that computes a job's result
+PACKAGES = (model, optimizer, sweeps, documents)  # the code that computes a job's result
 
 
 @cache

@@ -378,8 +378,8 @@ def _execute(
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     os.nice(settings.job_niceness)  # inherited by the simulation pool it starts
     exit_when_orphaned(worker_pid)
+    from documents.schema import CaseError
     from model.build import compile_models, limit_caches
-    from model.schema import CaseError
     from sweeps.executors import executor_for
 
     limit_caches(settings.cache_limits())  # the pool it starts takes these two along
@@ -394,14 +394,14 @@ def _execute(
 
     try:
         if kind == "sweep":
-            from sweeps.request import SweepRequest
+            from documents.requests.sweep import SweepRequest
             from sweeps.run import run_sweep
 
             request = SweepRequest.model_validate_json(request_json)
             swept = run_sweep(request, executor, progress, deadline)
             partial_result, result = swept.work.not_run > 0, swept.to_dict()
         else:
-            from optimizer.request import OptimizeRequest
+            from documents.requests.optimize import OptimizeRequest
             from optimizer.solve import optimize
 
             request = OptimizeRequest.model_validate_json(request_json)

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 from threadpoolctl import threadpool_limits
 
+from documents.schema import CaseError, parse_case
 from model.analysis import run_simulation
-from model.schema import CaseError, parse_case
 from sweeps.points import point_case
 
 

@@ -9,7 +9,7 @@ import math
 
 import numpy as np
 
-from sweeps.request import Samples, SweepRequest
+from documents.requests.sweep import Samples, SweepRequest
 
 # where each swept or sampled input lives in the case document
 OPERATION = ("rotary_speed_rpm", "weight_on_bit_n")

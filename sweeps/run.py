@@ -6,12 +6,12 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 
-from results.statistics import statistics, vibration_statistics
-from results.sweep import SweepResult
+from documents.requests.sweep import SweepRequest
+from documents.results.statistics import statistics, vibration_statistics
+from documents.results.sweep import SweepResult
 from sweeps.evaluate import evaluate
 from sweeps.executors import Executor, LocalPool
 from sweeps.points import grid_axes, points
-from sweeps.request import SweepRequest
 
 
 def run_sweep(

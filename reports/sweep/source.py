@@ -15,8 +15,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from results.statistics import statistics
-from results.sweep import SweepResult
+from documents.results.statistics import statistics
+from documents.results.sweep import SweepResult
 
 SAFE_SEVERITY_N = 1.0  # a point's shown severity (N) below this: contact- or vibration-free
 FAMILIES = ("axial", "lateral")

@@ -7,9 +7,9 @@ import json
 import numpy as np
 import pytest
 
+from documents.schema import parse_case
 from model.analysis import run_modes, run_simulation
 from model.examples import CASES_DIR, example_case, example_names, with_simulation
-from model.schema import parse_case
 from tests import fe_reference as fe
 
 CASES = [name for name in example_names() if name.startswith("vertical-")]  # FE: vertical

@@ -6,11 +6,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from documents.schema import parse_case
 from model.analysis import run_simulation
 from model.build import built_model, case_parameters, limit_caches, model_bytes
 from model.cache import CacheLimits
 from model.examples import short_case
-from model.schema import parse_case
 from model.simulate import integrate
 
 

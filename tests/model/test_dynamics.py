@@ -8,10 +8,10 @@ import numpy as np
 import pytest
 import scipy.linalg
 
+from documents.schema import parse_case
 from model.build import built_model, case_parameters
 from model.examples import CASES_DIR, example_case
 from model.parameters import pack, station_contact, unpack
-from model.schema import parse_case
 from model.simulate import initial_state, integrate
 from model.windows import place_windows
 

@@ -8,12 +8,12 @@ import json
 import numpy as np
 import pytest
 
+from documents.schema import parse_case
 from model.analysis import run_modes, run_simulation
 from model.build import built_model, case_parameters
 from model.examples import CASES_DIR
 from model.layout import G
 from model.parameters import station_contact
-from model.schema import parse_case
 from model.static import solve_static, station_heights, station_state
 from model.windows import place_windows
 
@@ -133,8 +133,8 @@ def test_gravity_along_and_across_the_hole():
 
 def test_a_static_state_that_cannot_be_found_is_a_case_error_at_the_field(monkeypatch):
     """Said at `wellbore.inclination_deg` (the CLI's exit 2, the service's 422), with why."""
+    from documents.schema import CaseError
     from model import static
-    from model.schema import CaseError
 
     monkeypatch.setattr(static, "MAX_ITERATIONS", 1)
     with pytest.raises(CaseError) as error:

@@ -14,9 +14,9 @@ import json
 import pytest
 
 from bench import fe_transient as fet
+from documents.schema import parse_case
 from model.analysis import run_simulation
 from model.examples import CASES_DIR
-from model.schema import parse_case
 
 SHARED = json.loads((CASES_DIR / "vertical-12in-vard.json").read_text())
 INCLINATION_DEG = 30.0

@@ -6,17 +6,17 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from documents.requests.optimize import OptimizeRequest
+from documents.results.simulation import NaturalFrequencies
+from documents.schema import Resonance
 from model.analysis import run_modes
 from model.build import built_model, case_parameters
 from model.examples import short_case
 from model.margins import margin_pairs
 from model.outputs import resonance
-from model.schema import Resonance
 from optimizer.design import design_variables
 from optimizer.problem import build_problem
-from optimizer.request import OptimizeRequest
 from optimizer.solve import design_model_case, margins_at
-from results.simulation import NaturalFrequencies
 from tests.optimizer.requests import request
 
 

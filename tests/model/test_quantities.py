@@ -12,12 +12,12 @@ import numpy as np
 import pytest
 from pydantic import ValidationError
 
+from documents.quantities import BOUND_KEYS, from_field_units, si_unit, to_field_units
+from documents.requests.optimize import OptimizeRequest
+from documents.requests.sweep import SweepRequest
+from documents.schema import Case, CaseError, parse_case
 from model.analysis import run_modes, run_simulation
 from model.examples import CASES_DIR
-from model.quantities import BOUND_KEYS, from_field_units, si_unit, to_field_units
-from model.schema import Case, CaseError, parse_case
-from optimizer.request import OptimizeRequest
-from sweeps.request import SweepRequest
 
 FIELD_CASE = CASES_DIR / "field-units-8in-rotary.json"
 LBF = 0.45359237 * 9.80665  # N: the avoirdupois pound (kg) under standard gravity

@@ -7,12 +7,12 @@ import json
 import numpy as np
 import pytest
 
+from documents.schema import parse_case
 from model.build import built_model
 from model.examples import CASES_DIR
 from model.layout import build_layout
 from model.reduction import WINDOW_MODES
 from model.resting import spans_that_may_rest
-from model.schema import parse_case
 from tests import fe_reference as fe
 
 BHAS = ("vertical-12in-vard", "vertical-17in-five-stab", "vertical-8in-three-stab")

@@ -11,7 +11,7 @@ from typing import Any
 import pytest
 from pydantic import TypeAdapter, ValidationError
 
-from model.schema import (
+from documents.schema import (
     Bit,
     Case,
     CaseError,

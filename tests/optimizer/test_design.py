@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from documents.requests.optimize import OptimizeRequest
 from model.build import built_model, case_parameters
 from model.examples import short_case
 from optimizer.design import design_case, design_variables, parameters_at
-from optimizer.request import OptimizeRequest
 from tests.optimizer.requests import request
 
 

@@ -11,12 +11,12 @@ import casadi as ca
 import numpy as np
 import pytest
 
+from documents.requests.optimize import OptimizeRequest
 from model.analysis import run_simulation
 from model.build import built_model, case_parameters
 from model.examples import short_case
 from optimizer.design import design_case, design_variables
 from optimizer.problem import build_problem
-from optimizer.request import OptimizeRequest
 from optimizer.search import to_y
 from optimizer.surrogate import expressions, fit, parameter_count
 from tests.optimizer.requests import request as design_request

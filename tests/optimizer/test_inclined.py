@@ -8,13 +8,13 @@ import casadi as ca
 import numpy as np
 import pytest
 
+from documents.requests.optimize import OptimizeRequest
 from model.analysis import run_modes, run_simulation
 from model.build import built_model
 from model.examples import short_case
 from model.windows import placed_case_parameters
 from optimizer.design import design_variables
 from optimizer.problem import build_problem
-from optimizer.request import OptimizeRequest
 from optimizer.solve import design_model_case, optimize
 from tests.optimizer.requests import request
 from tests.optimizer.test_gradients import _central

@@ -8,8 +8,8 @@ import time
 import numpy as np
 import pytest
 
+from documents.requests.optimize import OptimizeRequest
 from model.examples import short_case
-from optimizer.request import OptimizeRequest
 from optimizer.search import IMPROVEMENT, SAME
 from optimizer.solve import optimize
 from sweeps.executors import Serial

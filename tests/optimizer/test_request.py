@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import pytest
 
+from documents.requests.optimize import OptimizeRequest
+from documents.schema import CaseError, load_document
 from model.examples import short_case
-from model.schema import CaseError, load_document
-from optimizer.request import OptimizeRequest
 from tests.optimizer.requests import request
 
 EXAMPLE = "examples/requests/optimize-vertical-12in-vard.json"
@@ -21,7 +21,7 @@ def test_example_request_loads():
 def _error(doc: dict) -> str:
     with pytest.raises(Exception) as info:
         OptimizeRequest.model_validate(doc)
-    from model.schema import format_validation_error
+    from documents.schema import format_validation_error
 
     return format_validation_error(info.value)
 

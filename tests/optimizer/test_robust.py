@@ -7,13 +7,13 @@ import numpy as np
 import pytest
 from pydantic import ValidationError
 
+from documents.requests.optimize import OptimizeRequest
+from documents.schema import Case
 from model.build import built_model, case_parameters
 from model.examples import short_case
-from model.schema import Case
 from optimizer.design import design_variables, design_vector
 from optimizer.evaluate import simulate_design
 from optimizer.problem import build_problem
-from optimizer.request import OptimizeRequest
 from optimizer.robust import sample_cases, sample_problem, uncertainty_sample
 from optimizer.solve import design_model_case, optimize
 from sweeps.executors import LocalPool

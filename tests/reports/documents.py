@@ -10,11 +10,11 @@ from __future__ import annotations
 
 import json
 
+from documents.results.documents import read_result
+from documents.schema import parse_case
 from model.analysis import run_simulation
 from model.examples import example_case
-from model.schema import parse_case
 from reports.source import Source, source_of
-from results.documents import read_result
 
 SHORT = {"duration_s": 1.0, "axial_modes": 6, "lateral_modes": 6}
 MOVE_M = 3.0  # the optimized design moves stabilizer 1 up by this much

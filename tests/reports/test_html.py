@@ -9,11 +9,11 @@ from html.parser import HTMLParser
 
 import pytest
 
+from documents.results.units import in_units
 from reports import ReportError, render_html
 from reports.document import figure
 from reports.figures import SPECS
 from reports.summary import summary
-from results.units import in_units
 from tests.reports.documents import optimization_doc, source
 
 # Per figure: its title (start of) and the axis labels, each with its unit.

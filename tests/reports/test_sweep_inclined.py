@@ -8,14 +8,14 @@ import copy
 
 import pytest
 
+from documents.results.documents import read_result
+from documents.results.statistics import statistics, vibration_statistics
 from model.examples import short_case
 from reports import ReportError, render_html
 from reports.sweep import read_sweep
 from reports.sweep.maps import map_figure
 from reports.sweep.tables import points_table
 from reports.units import number
-from results.documents import read_result
-from results.statistics import statistics, vibration_statistics
 from tests.reports.test_html import Report
 from tests.reports.test_sweep_report import _before_vibration, _sweep, _texts
 

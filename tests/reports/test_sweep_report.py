@@ -15,16 +15,16 @@ import re
 import pytest
 from pypdf import PdfReader
 
+from documents.requests.sweep import SweepRequest
+from documents.results.documents import read_result
+from documents.results.statistics import vibration_statistics
 from model.examples import short_case
 from reports import ReportError, render_html, render_pdf
 from reports.sweep import read_sweep
 from reports.sweep.maps import map_figure
 from reports.sweep.tables import points_table
 from reports.units import number
-from results.documents import read_result
-from results.statistics import vibration_statistics
 from sweeps.executors import Serial
-from sweeps.request import SweepRequest
 from sweeps.run import run_sweep
 from tests.reports.test_html import EXTERNAL_TAGS, Report
 

@@ -9,13 +9,13 @@ from __future__ import annotations
 
 import pytest
 
+from documents.results.documents import ResultError, read_result
+from documents.results.optimization import OptimizationResult
+from documents.results.simulation import SimulationResult
+from documents.results.sweep import SweepResult
+from documents.schema import parse_case
 from model.analysis import run_simulation
-from model.schema import parse_case
 from reports import render_html
-from results.documents import ResultError, read_result
-from results.optimization import OptimizationResult
-from results.simulation import SimulationResult
-from results.sweep import SweepResult
 from tests.results.documents import legacy_document
 
 

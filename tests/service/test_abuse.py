@@ -50,6 +50,7 @@ from pathlib import Path
 import httpx
 import pytest
 
+from documents.requests.sweep import SweepRequest
 from model.examples import short_case
 from optimizer.examples import optimize_request
 from service import spool, store
@@ -58,7 +59,6 @@ from service.processes import group_members
 from service.version import code_version
 from service.worker import run_job
 from sweeps.executors import Serial
-from sweeps.request import SweepRequest
 from sweeps.run import run_sweep
 from tests.service.test_job_processes import _gone_within, _job_group, _pool_workers, _worker_of
 from tests.service.test_store_outage import _impatient, _lock

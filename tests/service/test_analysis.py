@@ -6,9 +6,9 @@ import asyncio
 
 import pytest
 
+from documents.schema import parse_case
 from model.analysis import run_simulation
 from model.examples import short_case
-from model.schema import parse_case
 from service.analysis import AnalysisPool
 
 

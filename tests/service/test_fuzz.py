@@ -30,13 +30,13 @@ from schemathesis.specs.openapi.checks import (
     status_code_conformance,
 )
 
+from documents.requests.sweep import SweepRequest
 from model.examples import short_case
 from optimizer.examples import optimize_request
 from service import store
 from service.app import create_app
 from service.settings import Settings
 from sweeps.executors import Serial
-from sweeps.request import SweepRequest
 from sweeps.run import run_sweep
 from tests.results.documents import legacy_document
 

@@ -11,12 +11,12 @@ from pathlib import Path
 
 import pytest
 
+from documents.requests.sweep import SweepRequest
 from model.examples import short_case
 from service import documents, store
 from service.processes import group_members
 from service.settings import Settings
 from service.worker import WorkerPool
-from sweeps.request import SweepRequest
 
 # 1000 points of a 1 s simulation: minutes of work, so the job is mid-run when it is ended
 LONG_SWEEP = {

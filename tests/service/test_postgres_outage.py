@@ -14,11 +14,11 @@ import time
 import pytest
 from sqlalchemy import event
 
+from documents.requests.sweep import SweepRequest
 from model.examples import short_case
 from service import documents, store
 from service.settings import Settings
 from service.worker import run_job
-from sweeps.request import SweepRequest
 from tests.postgres import PostgresServer
 from tests.service.test_store_outage import recorded_by_a_worker
 

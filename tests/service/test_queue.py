@@ -6,6 +6,7 @@ from __future__ import annotations
 import pytest
 from sqlalchemy import create_engine
 
+from documents.requests.sweep import SweepRequest
 from model.compile_options import compiler
 from model.examples import short_case
 from service import store
@@ -13,7 +14,6 @@ from service.settings import Settings
 from service.version import code_version, result_version
 from service.worker import purge
 from sweeps.executors import Serial
-from sweeps.request import SweepRequest
 from sweeps.run import run_sweep
 
 

@@ -14,11 +14,11 @@ import time
 import pytest
 from sqlalchemy import event
 
+from documents.requests.sweep import SweepRequest
 from model.examples import short_case
 from service import documents, spool, store
 from service.settings import Settings
 from service.worker import WorkerPool, run_job
-from sweeps.request import SweepRequest
 
 SWEEP = {"case": short_case(0.5), "grid": {"rotary_speed_rpm": [45.0, 55.0, 65.0, 75.0]}}
 

@@ -5,11 +5,11 @@ from __future__ import annotations
 
 import pytest
 
+from documents.requests.sweep import SweepRequest
 from model.examples import short_case
 from service import store
 from service.tokens import token_hash
 from sweeps.executors import Serial
-from sweeps.request import SweepRequest
 from sweeps.run import run_sweep
 
 TOKENS = ("alice:alice-token", "bob:bob-token", "root:root-token:admin")

@@ -5,9 +5,9 @@ from __future__ import annotations
 
 import pytest
 
+from documents.results.documents import read_result
 from model.examples import short_case
 from optimizer.examples import optimize_request
-from results.documents import read_result
 from service import store
 from tests.model.test_quantities import _same
 from tests.results.documents import legacy_document

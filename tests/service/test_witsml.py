@@ -12,9 +12,9 @@ from pathlib import Path
 
 import pytest
 
+from documents.schema import CaseError
 from model.analysis import run_simulation
 from model.examples import example_case, example_names
-from model.schema import CaseError
 from service.witsml import WitsmlError, export_tubular, import_tubular, read_tubular
 
 WITSML = Path(__file__).resolve().parents[2] / "examples" / "witsml"

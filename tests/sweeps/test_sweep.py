@@ -7,12 +7,12 @@ import json
 import numpy as np
 import pytest
 
+from documents.requests.sweep import Samples, SweepRequest
+from documents.schema import parse_case
 from model.analysis import run_simulation
 from model.examples import short_case
-from model.schema import parse_case
 from sweeps.executors import LocalPool, Serial
 from sweeps.points import draw, point_case, points
-from sweeps.request import Samples, SweepRequest
 from sweeps.run import run_sweep
 from tests.service.test_cli import bha
 

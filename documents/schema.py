@@ -27,7 +27,7 @@ from pydantic import (
 )
 from pydantic_core import InitErrorDetails, PydanticCustomError
 
-from model.quantities import Measure, quantity_json_schema
+from documents.quantities import Measure, quantity_json_schema
 
 MAX_HARMONIC = 50  # highest rotary harmonic order a resonance check takes
 WINDOW_STATIONS = 32  # default window stations per span in an inclined hole (model.windows)

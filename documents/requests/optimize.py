@@ -6,10 +6,10 @@ from typing import Annotated, Literal
 
 from pydantic import Field, ValidationError, model_validator
 
-from model.quantities import Bound, InUnits, Measure
-from model.schema import MAX_HARMONIC, Case, SchemaModel, field_error
-from results.units import UNITS_DESCRIPTION, Units
-from sweeps.request import Distribution, Distributions
+from documents.quantities import Bound, InUnits, Measure
+from documents.requests.sweep import Distribution, Distributions
+from documents.results.units import UNITS_DESCRIPTION, Units
+from documents.schema import MAX_HARMONIC, Case, SchemaModel, field_error
 
 
 class Bounds(SchemaModel):

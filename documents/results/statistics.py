@@ -6,8 +6,8 @@ from typing import Annotated
 
 import numpy as np
 
-from results.base import Document
-from results.base import described as _
+from documents.results.base import Document
+from documents.results.base import described as _
 
 
 class SeverityStatistics(Document):

@@ -7,9 +7,9 @@ from __future__ import annotations
 
 from typing import Annotated, Any, Literal
 
-from model.schema import Case
-from results.base import Document
-from results.base import described as _
+from documents.results.base import Document
+from documents.results.base import described as _
+from documents.schema import Case
 
 
 class NaturalFrequencies(Document):

@@ -13,8 +13,8 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict
 
-from model.quantities import REGISTRY, from_field_units, to_field_units
-from results.base import described as _
+from documents.quantities import REGISTRY, from_field_units, to_field_units
+from documents.results.base import described as _
 
 Units = Literal["si", "field"]
 UNITS_DESCRIPTION = (

@@ -5,11 +5,11 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from model.schema import Case
-from results.base import Document
-from results.base import described as _
-from results.simulation import Excitation, ResonanceMargin, SimulationResult
-from results.statistics import SeverityStatistics
+from documents.results.base import Document
+from documents.results.base import described as _
+from documents.results.simulation import Excitation, ResonanceMargin, SimulationResult
+from documents.results.statistics import SeverityStatistics
+from documents.schema import Case
 
 
 class StabilizerPosition(Document):

@@ -8,12 +8,12 @@ from typing import Annotated, Literal
 
 from pydantic import ValidationError, model_validator
 
-from model.schema import Case, field_error
-from results.base import Document
-from results.base import described as _
-from results.simulation import BitForce, ResonanceMargin
-from results.statistics import SeverityStatistics
-from sweeps.request import Samples
+from documents.requests.sweep import Samples
+from documents.results.base import Document
+from documents.results.base import described as _
+from documents.results.simulation import BitForce, ResonanceMargin
+from documents.results.statistics import SeverityStatistics
+from documents.schema import Case, field_error
 
 
 class PointContact(Document):

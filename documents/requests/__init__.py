@@ -1,0 +1,1 @@
+"""The request documents of the jobs: a sweep and an optimization."""
