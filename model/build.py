@@ -8,7 +8,9 @@ same function (the same numbers)."""
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
+from functools import partial
 
 import casadi as ca
 import numpy as np
@@ -194,8 +196,20 @@ def compile_models(options: CompileOptions) -> None:
 
 def process_settings() -> tuple[CacheLimits, CompileOptions]:
     """This process's cache limits and compile options, for a child to run alike
-    (`limit_caches`, `compile_models`: sweeps/executors.py)."""
+    (`limit_caches`, `compile_models`: `worker_initializer`)."""
     return _BUILT.limits, _BUILT.options()
+
+
+def start_worker(limits: CacheLimits, options: CompileOptions) -> None:
+    """Set up a worker process to build its models with ``limits`` and ``options``."""
+    limit_caches(limits)
+    compile_models(options)
+
+
+def worker_initializer() -> Callable[[], None]:
+    """The set-up of a pool's worker process (sweeps/executors.py's LocalPool), picklable:
+    it builds models as this process does now, with its cache limits and compile options."""
+    return partial(start_worker, *process_settings())
 
 
 def built_model(case) -> BuiltModel:

@@ -28,7 +28,7 @@ from documents.results.optimization import EvaluationRecord, OptimizationResult
 from documents.results.simulation import ResonanceMargin
 from documents.results.statistics import statistics
 from documents.schema import Case
-from model.build import built_model, case_parameters
+from model.build import built_model, case_parameters, worker_initializer
 from model.windows import placed_case_parameters
 from optimizer import feasibility, robust
 from optimizer.design import design_case, design_document, design_variables
@@ -122,7 +122,7 @@ def optimize(
         z = feasibility.most_feasible(problem, screened.points[closest], opts.max_iterations)
         if feasibility.slack(problem, physical(variables, z)) >= -FEASIBLE:
             feasible = [z]
-    executor = LocalPool() if executor is None else executor
+    executor = LocalPool(initializer=worker_initializer()) if executor is None else executor
     search = Search(
         problem,
         cases_of,

@@ -148,9 +148,10 @@ def main(argv: list[str] | None = None) -> int:
 def _executor():
     """Where the CLI's optimize and sweep simulations run: the Dask scheduler of
     BHA_DASK_SCHEDULER in its environment, else a pool of all cores (sweeps/executors.py)."""
+    from model.build import worker_initializer
     from sweeps.executors import executor_for
 
-    return executor_for(os.environ.get("BHA_DASK_SCHEDULER", ""))
+    return executor_for(os.environ.get("BHA_DASK_SCHEDULER", ""), worker_initializer())
 
 
 def _optimize(args) -> int:

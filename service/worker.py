@@ -379,12 +379,12 @@ def _execute(
     os.nice(settings.job_niceness)  # inherited by the simulation pool it starts
     exit_when_orphaned(worker_pid)
     from documents.schema import CaseError
-    from model.build import compile_models, limit_caches
+    from model.build import compile_models, limit_caches, worker_initializer
     from sweeps.executors import executor_for
 
     limit_caches(settings.cache_limits())  # the pool it starts takes these two along
     compile_models(settings.compile_options())
-    executor = executor_for(settings.dask_scheduler)
+    executor = executor_for(settings.dask_scheduler, worker_initializer())
 
     def progress(done: int, *_total: int) -> None:
         sender.send(("progress", (done, None)))

@@ -2,8 +2,9 @@
 (default: all cores), or a Dask distributed cluster (`executor_for` a scheduler address:
 the service's BHA_DASK_SCHEDULER setting, or the CLI's environment variable).
 
-A local pool's processes build their models with this process's cache limits and
-compile options (model/build.py); a Dask worker's come from its own environment.
+A local pool's processes run the set-up their caller hands it (the sweeps and the
+optimizer hand model.build's `worker_initializer()`: models built with this process's cache
+limits and compile options); a Dask worker's come from its own environment.
 
 A run may have a deadline (a `time.monotonic()` value): the tasks finished by then are
 yielded, the others cancelled, and the run returns at the deadline without waiting for
@@ -20,9 +21,6 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass, field
 from typing import Any, Protocol
 
-from model.build import compile_models, limit_caches, process_settings
-from model.cache import CacheLimits
-from model.compile_options import CompileOptions
 from sweeps.orphans import exit_when_orphaned
 
 Task = tuple[Any, ...]
@@ -71,20 +69,24 @@ class Serial(_Stateless):
             yield index, fn(*task)
 
 
-def _start_worker(parent_pid: int, limits: CacheLimits, options: CompileOptions) -> None:
-    """A local pool process: it ends with its parent, and builds models as the parent does."""
+def _start_worker(parent_pid: int, initializer: Callable[[], None] | None) -> None:
+    """A local pool process: it ends with its parent, and is set up as the caller says."""
     exit_when_orphaned(parent_pid)
-    limit_caches(limits)
-    compile_models(options)
+    if initializer is not None:
+        initializer()
 
 
 @dataclass
 class LocalPool:
     """A pool of ``workers`` spawned processes; each keeps its built models between points,
-    and between `run` calls inside a ``with`` block, and exits when this process ends."""
+    and between `run` calls inside a ``with`` block, and exits when this process ends.
+
+    ``initializer()`` (picklable) sets up each process before its first task, e.g.
+    model.build's `worker_initializer()`; None: a process reads its own environment."""
 
     workers: int = os.cpu_count() or 1
     name: str = "process pool"
+    initializer: Callable[[], None] | None = field(default=None, repr=False)
     _pool: ProcessPoolExecutor | None = field(default=None, repr=False, compare=False)
     _depth: int = field(default=0, repr=False, compare=False)  # nested `with` blocks
 
@@ -95,7 +97,7 @@ class LocalPool:
                 self.workers,
                 mp_context=context,
                 initializer=_start_worker,
-                initargs=(os.getpid(), *process_settings()),
+                initargs=(os.getpid(), self.initializer),
             )
         self._depth += 1
         return self
@@ -144,8 +146,10 @@ class DaskCluster(_Stateless):
                 client.cancel(list(futures))
 
 
-def executor_for(dask_scheduler: str = "") -> Executor:
+def executor_for(
+    dask_scheduler: str = "", initializer: Callable[[], None] | None = None
+) -> Executor:
     """Dask when ``dask_scheduler`` names a scheduler (e.g. tcp://10.0.0.5:8786), else a
-    pool of all cores."""
+    pool of all cores, each process set up by ``initializer`` (LocalPool)."""
     address = dask_scheduler.strip()
-    return DaskCluster(address) if address else LocalPool()
+    return DaskCluster(address) if address else LocalPool(initializer=initializer)

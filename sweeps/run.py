@@ -9,6 +9,7 @@ from collections.abc import Callable
 from documents.requests.sweep import SweepRequest
 from documents.results.statistics import statistics, vibration_statistics
 from documents.results.sweep import SweepResult
+from model.build import worker_initializer
 from sweeps.evaluate import evaluate
 from sweeps.executors import Executor, LocalPool
 from sweeps.points import grid_axes, points
@@ -32,7 +33,7 @@ def run_sweep(
     limit_s = request.options.time_limit_s
     if deadline is None and limit_s is not None:
         deadline = time.monotonic() + limit_s
-    executor = LocalPool() if executor is None else executor
+    executor = LocalPool(initializer=worker_initializer()) if executor is None else executor
     case = request.case.model_dump(mode="json")
     inputs = points(request)
     results: list[dict | None] = [None] * len(inputs)

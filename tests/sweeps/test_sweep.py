@@ -208,7 +208,8 @@ def test_a_pool_builds_models_as_the_process_that_started_it(tmp_path):
     try:
         build.limit_caches(ours[0])
         build.compile_models(ours[1])
-        (answer,) = LocalPool(workers=1).run(build.process_settings, [()])
+        pool = LocalPool(workers=1, initializer=build.worker_initializer())
+        (answer,) = pool.run(build.process_settings, [()])
     finally:
         build.limit_caches(before[0])
         build.compile_models(before[1])
