@@ -8,8 +8,8 @@ from dataclasses import dataclass
 import numpy as np
 from threadpoolctl import threadpool_limits
 
+from documents.loading import CaseError
 from documents.results.simulation import ModeShapes, ModesResult, SimulationResult, StaticState
-from documents.schema import CaseError
 from model import outputs, series
 from model.build import BuiltModel, built_model, case_parameters
 from model.layout import boundaries

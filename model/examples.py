@@ -5,7 +5,8 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from documents.schema import Case, load_case
+from documents.case import Case
+from documents.loading import load_case
 
 CASES_DIR = Path(__file__).resolve().parent.parent / "examples" / "cases"
 REFERENCE_CASE = "vertical-12in-vard"

@@ -17,8 +17,8 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 
+from documents.loading import CaseError
 from documents.results.simulation import SpanStatic, StaticState, SupportForce
-from documents.schema import CaseError
 from model.build import BuiltModel
 from model.contact import hertz_force, radial_displacement
 from model.equations import Equations

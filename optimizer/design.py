@@ -11,8 +11,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from documents.case import Case
 from documents.results.optimization import Design
-from documents.schema import Case
 from model.build import BuiltModel
 from model.parameters import parameter_offsets
 

@@ -4,8 +4,9 @@ from __future__ import annotations
 
 from pydantic import ValidationError
 
+from documents.case import Case
+from documents.loading import CaseError
 from documents.results.simulation import SimulationResult
-from documents.schema import Case, CaseError
 from model.analysis import run_simulation
 
 

@@ -15,8 +15,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from documents.case import Case
 from documents.requests.sweep import Samples
-from documents.schema import Case
 from model.build import BuiltModel
 from model.windows import placed_case_parameters
 from optimizer.design import design_case

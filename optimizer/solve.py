@@ -24,10 +24,10 @@ from collections.abc import Callable
 
 import numpy as np
 
+from documents.case import Case
 from documents.results.optimization import EvaluationRecord, OptimizationResult
 from documents.results.simulation import ResonanceMargin
 from documents.results.statistics import statistics
-from documents.schema import Case
 from model.build import built_model, case_parameters, worker_initializer
 from model.windows import placed_case_parameters
 from optimizer import feasibility, robust

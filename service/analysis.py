@@ -16,7 +16,8 @@ import signal
 from dataclasses import dataclass, field
 from multiprocessing.connection import Connection
 
-from documents.schema import Case, CaseError
+from documents.case import Case
+from documents.loading import CaseError
 from model.cache import CacheLimits
 from model.compile_options import CompileOptions, options_from_environ
 from service.processes import ChildEnded, ChildPool, PipeChild, name_process
@@ -94,7 +95,7 @@ def _serve(
     name_process("bha-analysis")
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the service stops us
     exit_when_orphaned(parent_pid)
-    from documents.schema import parse_case
+    from documents.loading import parse_case
     from model.analysis import check_buckling, run_modes, run_simulation
     from model.build import compile_models, limit_caches
 

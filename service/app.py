@@ -22,9 +22,9 @@ from fastapi.middleware.cors import CORSMiddleware
 from fastapi.openapi.utils import get_openapi
 from pydantic.json_schema import models_json_schema
 
+from documents.case import Case
 from documents.requests.optimize import OptimizeRequest
 from documents.requests.sweep import SweepRequest
-from documents.schema import Case
 from service import auth, errors, store
 from service.analysis import AnalysisPool
 from service.reports import ReportPool

@@ -9,7 +9,7 @@ import os
 import sys
 from pathlib import Path
 
-from documents.schema import CaseError, decode_json, load_case, load_document
+from documents.loading import CaseError, decode_json, load_case, load_document
 
 EXIT_INPUT = 2
 UNITS_FLAG = ("--units",)

@@ -13,10 +13,11 @@ from typing import Any
 
 from fastapi import Request
 
-from documents import schema
+from documents import loading
+from documents.case import Case
+from documents.loading import CaseError, parse_case
 from documents.requests.optimize import OptimizeRequest
 from documents.requests.sweep import SweepRequest
-from documents.schema import Case, CaseError, parse_case
 from service.errors import ApiError, Loc
 from service.schemas import TubularImport
 from service.settings import Settings
@@ -50,7 +51,7 @@ async def read_body(request: Request) -> bytes:
 def decode_json(raw: bytes) -> Any:
     """JSON text of the body; a 422 at ['body'] saying where the JSON is broken."""
     try:
-        return schema.decode_json(raw)
+        return loading.decode_json(raw)
     except CaseError as exc:
         raise ApiError(422, ["body"], str(exc), "json_invalid") from None
 

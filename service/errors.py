@@ -20,7 +20,8 @@ from pydantic import BaseModel, Field, ValidationError
 from sqlalchemy.exc import OperationalError
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
-from documents.schema import CaseError, validation_issues
+from documents.errors import validation_issues
+from documents.loading import CaseError
 
 Loc = list[str | int]
 log = logging.getLogger("bha.service")

@@ -6,12 +6,12 @@ from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from documents.case import Case
 from documents.results.documents import read_result
 from documents.results.optimization import OptimizationResult
 from documents.results.simulation import SimulationResult
 from documents.results.sweep import SweepResult
 from documents.results.units import FieldUnitsResult, Units, in_units
-from documents.schema import Case
 from service.store import Job
 
 JobStatus = Literal["queued", "running", "succeeded", "failed", "cancelled", "timed_out"]

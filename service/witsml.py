@@ -51,8 +51,10 @@ from xsdata.formats.dataclass.serializers import XmlSerializer
 from xsdata.formats.dataclass.serializers.config import SerializerConfig
 from xsdata.models.datatype import XmlDateTime
 
+from documents.case import Case
+from documents.components import STEEL_DENSITY_KG_M3, STEEL_YOUNGS_MODULUS_PA
+from documents.loading import parse_case
 from documents.quantities import REGISTRY, to_si
-from documents.schema import STEEL_DENSITY_KG_M3, STEEL_YOUNGS_MODULUS_PA, Case, parse_case
 
 WITSML_20 = "http://www.energistics.org/energyml/data/witsmlv2"
 WITSML_14 = "http://www.witsml.org/schemas/1series"

@@ -378,7 +378,7 @@ def _execute(
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     os.nice(settings.job_niceness)  # inherited by the simulation pool it starts
     exit_when_orphaned(worker_pid)
-    from documents.schema import CaseError
+    from documents.loading import CaseError
     from model.build import compile_models, limit_caches, worker_initializer
     from sweeps.executors import executor_for
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from threadpoolctl import threadpool_limits
 
-from documents.schema import CaseError, parse_case
+from documents.loading import CaseError, parse_case
 from model.analysis import run_simulation
 from sweeps.points import point_case
 

@@ -6,10 +6,11 @@ from typing import Annotated, Literal
 
 from pydantic import Field, ValidationError, model_validator
 
+from documents.base import SchemaModel, field_error
+from documents.case import MAX_HARMONIC, Case
 from documents.quantities import Bound, InUnits, Measure
 from documents.requests.sweep import Distribution, Distributions
 from documents.results.units import UNITS_DESCRIPTION, Units
-from documents.schema import MAX_HARMONIC, Case, SchemaModel, field_error
 
 
 class Bounds(SchemaModel):

@@ -7,9 +7,10 @@ from typing import Annotated, Literal
 
 from pydantic import Field, ValidationError, model_validator
 
+from documents.base import SchemaModel, field_error
+from documents.case import Case
 from documents.quantities import Bound, InUnits, Measure
 from documents.results.units import UNITS_DESCRIPTION, Units
-from documents.schema import Case, SchemaModel, field_error
 
 MAX_POINTS = 100_000
 

@@ -6,12 +6,12 @@ from typing import Annotated
 
 from pydantic import Field, ValidationError
 
+from documents.errors import format_validation_error
 from documents.results.legacy import upgrade
 from documents.results.optimization import OptimizationResult
 from documents.results.simulation import ModesResult, SimulationResult
 from documents.results.sweep import SweepResult
 from documents.results.units import to_si
-from documents.schema import format_validation_error
 
 Result = Annotated[
     SimulationResult | ModesResult | OptimizationResult | SweepResult,

@@ -5,11 +5,11 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
+from documents.case import Case
 from documents.results.base import Document
 from documents.results.base import described as _
 from documents.results.simulation import Excitation, ResonanceMargin, SimulationResult
 from documents.results.statistics import SeverityStatistics
-from documents.schema import Case
 
 
 class StabilizerPosition(Document):

@@ -7,9 +7,9 @@ from __future__ import annotations
 
 from typing import Annotated, Any, Literal
 
+from documents.case import Case
 from documents.results.base import Document
 from documents.results.base import described as _
-from documents.schema import Case
 
 
 class NaturalFrequencies(Document):

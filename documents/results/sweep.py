@@ -8,12 +8,13 @@ from typing import Annotated, Literal
 
 from pydantic import ValidationError, model_validator
 
+from documents.base import field_error
+from documents.case import Case
 from documents.requests.sweep import Samples
 from documents.results.base import Document
 from documents.results.base import described as _
 from documents.results.simulation import BitForce, ResonanceMargin
 from documents.results.statistics import SeverityStatistics
-from documents.schema import Case, field_error
 
 
 class PointContact(Document):

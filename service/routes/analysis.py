@@ -8,9 +8,9 @@ from typing import Any
 
 from fastapi import APIRouter, Depends, Request, Response
 
+from documents.case import Case
 from documents.results.simulation import ModesResult, SimulationResult
 from documents.results.units import FieldUnitsResult, in_units
-from documents.schema import Case
 from service import auth, documents, errors, store
 from service.analysis import AnalysisFailed, AnalysisPool, PoolBusy, TimeLimitExceeded
 from service.deps import (

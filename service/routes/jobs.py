@@ -9,8 +9,8 @@ from typing import Annotated, Any, Literal
 from fastapi import APIRouter, Query, Request, Response
 from sqlalchemy import Engine
 
+from documents.loading import CaseError
 from documents.results.units import UNITS_DESCRIPTION, Units
-from documents.schema import CaseError
 from reports import ReportError
 from service import auth, documents, errors, store
 from service.deps import (

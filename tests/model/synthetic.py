@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from documents.schema import parse_case
+from documents.loading import parse_case
 
 OD, ID = 0.2032, 0.0714
 STEEL = 7850.0

@@ -7,7 +7,7 @@ import json
 import numpy as np
 import pytest
 
-from documents.schema import parse_case
+from documents.loading import parse_case
 from model.analysis import run_modes, run_simulation
 from model.examples import CASES_DIR, example_case, example_names, with_simulation
 from tests import fe_reference as fe

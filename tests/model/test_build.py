@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from documents.schema import parse_case
+from documents.loading import parse_case
 from model.analysis import run_simulation
 from model.build import built_model, case_parameters, limit_caches, model_bytes
 from model.cache import CacheLimits

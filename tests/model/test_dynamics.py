@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 import scipy.linalg
 
-from documents.schema import parse_case
+from documents.loading import parse_case
 from model.build import built_model, case_parameters
 from model.examples import CASES_DIR, example_case
 from model.parameters import pack, station_contact, unpack

@@ -8,7 +8,7 @@ import json
 import numpy as np
 import pytest
 
-from documents.schema import parse_case
+from documents.loading import parse_case
 from model.analysis import run_modes, run_simulation
 from model.build import built_model, case_parameters
 from model.examples import CASES_DIR
@@ -133,7 +133,7 @@ def test_gravity_along_and_across_the_hole():
 
 def test_a_static_state_that_cannot_be_found_is_a_case_error_at_the_field(monkeypatch):
     """Said at `wellbore.inclination_deg` (the CLI's exit 2, the service's 422), with why."""
-    from documents.schema import CaseError
+    from documents.loading import CaseError
     from model import static
 
     monkeypatch.setattr(static, "MAX_ITERATIONS", 1)

@@ -14,7 +14,7 @@ import json
 import pytest
 
 from bench import fe_transient as fet
-from documents.schema import parse_case
+from documents.loading import parse_case
 from model.analysis import run_simulation
 from model.examples import CASES_DIR
 

@@ -6,9 +6,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from documents.case import Resonance
 from documents.requests.optimize import OptimizeRequest
 from documents.results.simulation import NaturalFrequencies
-from documents.schema import Resonance
 from model.analysis import run_modes
 from model.build import built_model, case_parameters
 from model.examples import short_case

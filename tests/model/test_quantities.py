@@ -12,10 +12,11 @@ import numpy as np
 import pytest
 from pydantic import ValidationError
 
+from documents.case import Case
+from documents.loading import CaseError, parse_case
 from documents.quantities import BOUND_KEYS, from_field_units, si_unit, to_field_units
 from documents.requests.optimize import OptimizeRequest
 from documents.requests.sweep import SweepRequest
-from documents.schema import Case, CaseError, parse_case
 from model.analysis import run_modes, run_simulation
 from model.examples import CASES_DIR
 

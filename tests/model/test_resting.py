@@ -7,7 +7,7 @@ import json
 import numpy as np
 import pytest
 
-from documents.schema import parse_case
+from documents.loading import parse_case
 from model.build import built_model
 from model.examples import CASES_DIR
 from model.layout import build_layout

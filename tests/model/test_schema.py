@@ -11,20 +11,10 @@ from typing import Any
 import pytest
 from pydantic import TypeAdapter, ValidationError
 
-from documents.schema import (
-    Bit,
-    Case,
-    CaseError,
-    Collar,
-    Component,
-    Simulation,
-    Stabilizer,
-    VardTool,
-    format_loc,
-    format_validation_error,
-    load_case,
-    parse_case,
-)
+from documents.case import Case, Simulation
+from documents.components import Bit, Collar, Component, Stabilizer, VardTool
+from documents.errors import format_loc, format_validation_error
+from documents.loading import CaseError, load_case, parse_case
 from tests.model.test_quantities import by_hand
 
 REPO = Path(__file__).resolve().parents[2]

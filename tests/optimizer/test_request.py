@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import pytest
 
+from documents.loading import CaseError, load_document
 from documents.requests.optimize import OptimizeRequest
-from documents.schema import CaseError, load_document
 from model.examples import short_case
 from tests.optimizer.requests import request
 
@@ -21,7 +21,7 @@ def test_example_request_loads():
 def _error(doc: dict) -> str:
     with pytest.raises(Exception) as info:
         OptimizeRequest.model_validate(doc)
-    from documents.schema import format_validation_error
+    from documents.errors import format_validation_error
 
     return format_validation_error(info.value)
 

@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 from pydantic import ValidationError
 
+from documents.case import Case
 from documents.requests.optimize import OptimizeRequest
-from documents.schema import Case
 from model.build import built_model, case_parameters
 from model.examples import short_case
 from optimizer.design import design_variables, design_vector

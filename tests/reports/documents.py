@@ -10,8 +10,8 @@ from __future__ import annotations
 
 import json
 
+from documents.loading import parse_case
 from documents.results.documents import read_result
-from documents.schema import parse_case
 from model.analysis import run_simulation
 from model.examples import example_case
 from reports.source import Source, source_of

@@ -9,11 +9,11 @@ from __future__ import annotations
 
 import pytest
 
+from documents.loading import parse_case
 from documents.results.documents import ResultError, read_result
 from documents.results.optimization import OptimizationResult
 from documents.results.simulation import SimulationResult
 from documents.results.sweep import SweepResult
-from documents.schema import parse_case
 from model.analysis import run_simulation
 from reports import render_html
 from tests.results.documents import legacy_document

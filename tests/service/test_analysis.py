@@ -6,7 +6,7 @@ import asyncio
 
 import pytest
 
-from documents.schema import parse_case
+from documents.loading import parse_case
 from model.analysis import run_simulation
 from model.examples import short_case
 from service.analysis import AnalysisPool

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from documents.schema import CaseError
+from documents.loading import CaseError
 from model.analysis import run_simulation
 from model.examples import example_case, example_names
 from service.witsml import WitsmlError, export_tubular, import_tubular, read_tubular

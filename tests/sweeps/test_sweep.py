@@ -7,8 +7,8 @@ import json
 import numpy as np
 import pytest
 
+from documents.loading import parse_case
 from documents.requests.sweep import Samples, SweepRequest
-from documents.schema import parse_case
 from model.analysis import run_simulation
 from model.examples import short_case
 from sweeps.executors import LocalPool, Serial
