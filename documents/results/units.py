@@ -1,7 +1,7 @@
 """Results in the unit system a request asks for: SI (as computed), or field units.
 
 `units: "field"` turns every figure whose SI unit field units change into a quantity
-{"value": v, "unit": u} in its field unit (model/quantities.py: lengths in ft, diameters
+{"value": v, "unit": u} in its field unit (documents/quantities.py: lengths in ft, diameters
 and displacements in in, forces in lbf, torque in ft*lbf, density in ppg, stiffness in
 lbf/in; Hz, rpm, s and degrees stay numbers) and marks the document `"units": "field"`;
 `to_si` undoes it, so such a document reads back as the typed SI result.
