@@ -9,7 +9,7 @@ import pytest
 
 from model.examples import short_case
 from optimizer.examples import optimize_request
-from tests.model.test_quantities import FIELD_CASE, by_hand
+from tests.documents.test_quantities import FIELD_CASE, by_hand
 
 JSON = {"Content-Type": "application/json"}
 

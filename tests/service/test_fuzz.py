@@ -38,7 +38,7 @@ from service.app import create_app
 from service.settings import Settings
 from sweeps.executors import Serial
 from sweeps.run import run_sweep
-from tests.results.documents import legacy_document
+from tests.documents.results.documents import legacy_document
 
 MAX_EXAMPLES = 100  # fuzzing-phase requests per operation, besides the coverage phase's
 TOKEN = "fuzz-token"

@@ -9,8 +9,8 @@ from documents.results.documents import read_result
 from model.examples import short_case
 from optimizer.examples import optimize_request
 from service import store
-from tests.model.test_quantities import _same
-from tests.results.documents import legacy_document
+from tests.documents.results.documents import legacy_document
+from tests.documents.test_quantities import _same
 
 FOOT, INCH, LBF = 0.3048, 0.0254, 4.4482216152605
 

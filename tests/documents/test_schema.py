@@ -15,7 +15,7 @@ from documents.case import Case, Simulation
 from documents.components import Bit, Collar, Component, Stabilizer, VardTool
 from documents.errors import format_loc, format_validation_error
 from documents.loading import CaseError, load_case, parse_case
-from tests.model.test_quantities import by_hand
+from tests.documents.test_quantities import by_hand
 
 REPO = Path(__file__).resolve().parents[2]
 EXAMPLE = REPO / "examples" / "cases" / "vertical-12in-vard.json"

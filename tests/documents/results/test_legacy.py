@@ -16,7 +16,7 @@ from documents.results.simulation import SimulationResult
 from documents.results.sweep import SweepResult
 from model.analysis import run_simulation
 from reports import render_html
-from tests.results.documents import legacy_document
+from tests.documents.results.documents import legacy_document
 
 
 @pytest.fixture(scope="module")
