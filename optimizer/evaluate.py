@@ -4,9 +4,10 @@ from __future__ import annotations
 
 from pydantic import ValidationError
 
+from documents.case import Case
+from documents.loading import CaseError
+from documents.results.simulation import SimulationResult
 from model.analysis import run_simulation
-from model.schema import Case, CaseError
-from results.simulation import SimulationResult
 
 
 def simulate_design(case: dict) -> SimulationResult | str:

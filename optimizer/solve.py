@@ -24,17 +24,17 @@ from collections.abc import Callable
 
 import numpy as np
 
-from model.build import built_model, case_parameters
-from model.schema import Case
+from documents.case import Case
+from documents.results.optimization import EvaluationRecord, OptimizationResult
+from documents.results.simulation import ResonanceMargin
+from documents.results.statistics import statistics
+from model.build import built_model, case_parameters, worker_initializer
 from model.windows import placed_case_parameters
 from optimizer import feasibility, robust
 from optimizer.design import design_case, design_document, design_variables
 from optimizer.feasibility import FEASIBLE, physical
 from optimizer.problem import build_problem
 from optimizer.search import DUPLICATE, Sample, Search, to_severity
-from results.optimization import EvaluationRecord, OptimizationResult
-from results.simulation import ResonanceMargin
-from results.statistics import statistics
 from sweeps.executors import Executor, LocalPool
 
 DESIGN_AXIAL_MODES, DESIGN_LATERAL_MODES = 4, 8
@@ -122,7 +122,7 @@ def optimize(
         z = feasibility.most_feasible(problem, screened.points[closest], opts.max_iterations)
         if feasibility.slack(problem, physical(variables, z)) >= -FEASIBLE:
             feasible = [z]
-    executor = LocalPool() if executor is None else executor
+    executor = LocalPool(initializer=worker_initializer()) if executor is None else executor
     search = Search(
         problem,
         cases_of,

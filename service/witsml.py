@@ -51,8 +51,10 @@ from xsdata.formats.dataclass.serializers import XmlSerializer
 from xsdata.formats.dataclass.serializers.config import SerializerConfig
 from xsdata.models.datatype import XmlDateTime
 
-from model.quantities import registry, to_si
-from model.schema import STEEL_DENSITY_KG_M3, STEEL_YOUNGS_MODULUS_PA, Case, parse_case
+from documents.case import Case
+from documents.components import STEEL_DENSITY_KG_M3, STEEL_YOUNGS_MODULUS_PA
+from documents.loading import parse_case
+from documents.quantities import registry, to_si
 
 WITSML_20 = "http://www.energistics.org/energyml/data/witsmlv2"
 WITSML_14 = "http://www.witsml.org/schemas/1series"

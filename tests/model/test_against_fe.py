@@ -1,4 +1,4 @@
-"""The assumed-modes model against the independent finite element model (tests/fe_reference)."""
+"""The assumed-modes model against the independent finite element model (reference/)."""
 
 from __future__ import annotations
 
@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 
 import reference as fe
+from documents.loading import parse_case
 from model.analysis import run_modes, run_simulation
 from model.examples import CASES_DIR, example_case, example_names, with_simulation
-from model.schema import parse_case
 
 CASES = [name for name in example_names() if name.startswith("vertical-")]  # FE: vertical
 

@@ -13,9 +13,9 @@ import json
 
 import pytest
 
+from documents.loading import parse_case
 from model.analysis import run_simulation
 from model.examples import CASES_DIR
-from model.schema import parse_case
 from reference import transient as fet
 
 SHARED = json.loads((CASES_DIR / "vertical-12in-vard.json").read_text())

@@ -10,9 +10,9 @@ from pathlib import Path
 
 import pytest
 
+from documents.loading import CaseError
 from model.analysis import run_simulation
 from model.examples import example_case, example_names
-from model.schema import CaseError
 from service.witsml import WitsmlError, export_tubular, import_tubular, read_tubular
 from tests.cli import bha, bha_process
 

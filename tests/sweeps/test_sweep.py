@@ -7,12 +7,12 @@ import json
 import numpy as np
 import pytest
 
+from documents.loading import parse_case
+from documents.requests.sweep import Samples, SweepRequest
 from model.analysis import run_simulation
 from model.examples import short_case
-from model.schema import parse_case
 from sweeps.executors import LocalPool, Serial
 from sweeps.points import draw, point_case, points
-from sweeps.request import Samples, SweepRequest
 from sweeps.run import run_sweep
 from tests.cli import bha, bha_process
 
@@ -208,7 +208,8 @@ def test_a_pool_builds_models_as_the_process_that_started_it(tmp_path):
     try:
         build.limit_caches(ours[0])
         build.compile_models(ours[1])
-        (answer,) = LocalPool(workers=1).run(build.process_settings, [()])
+        pool = LocalPool(workers=1, initializer=build.worker_initializer())
+        (answer,) = pool.run(build.process_settings, [()])
     finally:
         build.limit_caches(before[0])
         build.compile_models(before[1])

@@ -7,9 +7,10 @@ from typing import Annotated, Literal
 
 from pydantic import Field, ValidationError, model_validator
 
-from model.quantities import Bound, InUnits, Measure
-from model.schema import Case, SchemaModel, field_error
-from results.units import UNITS_DESCRIPTION, Units
+from documents.base import SchemaModel, field_error
+from documents.case import Case
+from documents.quantities import Bound, InUnits, Measure
+from documents.results.units import UNITS_DESCRIPTION, Units
 
 MAX_POINTS = 100_000
 
