@@ -229,7 +229,7 @@ class Case(SchemaModel):
         span is held on the wall (penetration under 0.1 mm), and a 1 mm seed lifts it off
         and drops it: impacts that ring down at the mud's rate (time constant 5 s) over the
         whole analysis window and that neither this model nor the FE model converges
-        (README, "Directional wells")."""
+        (docs/directional.md)."""
         seed = self.simulation.initial_lateral_displacement_m
         if seed is not None:
             return seed

@@ -122,7 +122,7 @@ def resolution_of(case, layout: Layout) -> Resolution:
     an inclined hole a lateral correction mode for the static sag under gravity, and for
     every span that may rest on the wall (model.resting) the window correction modes
     (model.reduction.window_loads) in the place of eigenmodes, down to half the lateral
-    mode count, over at least RESTING_BUBBLES per span (README, "Directional wells")."""
+    mode count, over at least RESTING_BUBBLES per span (docs/directional.md)."""
     sim = case.simulation
     spans = layout.span_count
     resting = layout.window_spans

@@ -248,7 +248,7 @@ def quadrature_points(layout: Layout, order: int) -> list[tuple[int, int, float,
 
 
 def build_layout(case) -> Layout:
-    """Layout of a validated case (model.schema.Case)."""
+    """Layout of a validated case (documents.case.Case)."""
     comps = case.string
     sections = tuple(
         Section(

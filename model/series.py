@@ -37,7 +37,7 @@ def orbits(eq: Equations, q: np.ndarray, station_shapes: np.ndarray, stations: l
 
 
 def full_series(eq, traj, obs, k_rock, station_shapes, spans) -> dict:
-    """Every sample of the run (the README's 'Series file')."""
+    """Every sample of the run (`bha simulate --series`: docs/service.md)."""
     r_span, f_span = outputs.span_series(eq, obs["radius"], obs["force"], spans)
     na, nl = eq.axial_count, eq.lateral_count
     v, w = orbits(eq, traj.q, station_shapes, worst_stations(eq, obs["radius"], spans))

@@ -1,8 +1,8 @@
-"""What a report is made of: the typed result (results/) and the views the report draws.
+"""What a report is made of: the typed result (documents/results/) and the views the report draws.
 
 A simulation result (`bha simulate`) or an optimization result (`bha optimize`) becomes a
 `Source` of runs; a sweep result is viewed by reports/sweep/source.py. The documents are
-validated once, by results.documents.read_result; the report reads the validated
+validated once, by documents.results.documents.read_result; the report reads the validated
 document's JSON form (`doc`) and its typed margins.
 """
 

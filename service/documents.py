@@ -1,6 +1,6 @@
 """Request documents at the edge: the body read under its size limit, decoded, validated.
 
-The case goes through model.schema (the CLI's own validation and messages); the service
+The case goes through documents.loading (the CLI's own validation and messages); the service
 adds its limits on the work of one request (simulated time, modes, tolerances, steps,
 points, simulations, IPOPT iterations, wall time), each a 422 naming the field.
 """

@@ -1,6 +1,6 @@
 """The static side forces in an inclined hole: at the bit and each stabilizer, per run.
 
-Sign as in the document (results/simulation.py StaticState): a side force is the force the
+Sign as in the document (documents/results/simulation.py StaticState): a side force is the force the
 string exerts on the wall, positive toward the high side; a span's resting wall force
 presses on the low side, so it is drawn negative.
 """

@@ -1,4 +1,4 @@
-"""Quantities with units on input (model/quantities.py): each oilfield unit against its
+"""Quantities with units on input (documents/quantities.py): each oilfield unit against its
 definition, a case written in field units against its SI twin converted by hand, and every
 way a quantity can be wrong refused at its field."""
 

@@ -1,5 +1,5 @@
 """The project's transient in an inclined hole against the independent FE transient
-(bench/fe_transient.py; MODEL.md 'Directional wells'): the shared case at 30 degrees, the
+(reference/transient/; MODEL.md 'Directional wells'): the shared case at 30 degrees, the
 project at its default resolution (24 stations per span and, where a span rests, its 32
 window stations: model.windows) and the FE model with a station at every node of its
 0.1 m mesh, both from their own static state, Newmark 1 ms. The FE model leaves out the
@@ -43,7 +43,7 @@ def _both(doc: dict):
 @pytest.fixture(scope="module")
 def default_run():
     """The shared case as it is at 30 degrees (10 s, window 5-10 s; no initial
-    displacement by default in an inclined hole: model.schema.Case)."""
+    displacement by default in an inclined hole: documents.case.Case)."""
     return _both(_document())
 
 
@@ -98,8 +98,8 @@ def test_a_seed_lifts_resting_spans_off_the_wall(default_run, seeded_run):
     penetration under 0.07 mm) off the wall in both and drops it: peaks of five to seven
     times the static force (project 56.9 kN, FE 37.3 kN), ringing down at the mud's
     c/(2 m_lat) = 0.19 /s (time constant 5.3 s, the window's scale). The vibration severity
-    then measures that ring-down and converges in neither model (README, "Directional
-    wells"); both still agree on which spans rest and on the contact severity."""
+    then measures that ring-down and converges in neither model
+    (docs/directional.md); both still agree on which spans rest and on the contact severity."""
 
     def peak_over_static(ours, fe) -> tuple[float, float]:
         return (

@@ -82,7 +82,7 @@ def _design(case: dict) -> dict:
 
 
 def optimization_doc(baseline: dict, optimized: dict | None) -> dict:
-    """An optimization result (results/optimization.py) around two simulations."""
+    """An optimization result (documents/results/optimization.py) around two simulations."""
     base_case = baseline["input"]
     case = optimized["input"] if optimized else design_case_doc(base_case)
     margins = (optimized or baseline)["resonance"]["margins"]

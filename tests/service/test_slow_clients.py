@@ -7,7 +7,7 @@ still running BHA_SHUTDOWN_TIMEOUT_S after a stop signal (a body that never ends
 cancelled, so the service stops. Not bounded: uvicorn has no timeout for a request's
 headers, nor for a connection that sends nothing, and such connections count against
 BHA_MAX_CONNECTIONS (limit_concurrency): once the limit less one are held open, every
-other request is answered uvicorn's plain-text 503 until they go (slowloris); the README
+other request is answered uvicorn's plain-text 503 until they go (slowloris); docs/service.md
 says so and what to put in front."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Results in field units over HTTP (results/units.py): `?units=field` on simulate, modes
+"""Results in field units over HTTP (documents/results/units.py): `?units=field` on simulate, modes
 and a job, and `units` on an optimize or sweep request; each read back is the SI result."""
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ FOOT, INCH, LBF = 0.3048, 0.0254, 4.4482216152605
 
 
 def _si_twin(field: dict) -> dict:
-    """A field-units result read back (results.documents.read_result) as JSON."""
+    """A field-units result read back (documents.results.documents.read_result) as JSON."""
     return read_result(field).to_dict()
 
 
