@@ -4,11 +4,11 @@
     render_pdf(result) -> bytes    # the same HTML through WeasyPrint (A4)
 
 `result` is a `bha simulate`, `bha optimize` or `bha sweep` result: a typed result
-(documents/results/) or its JSON document, read once by documents.results.documents.read_result (older
-documents upgraded; `job_kind` is a stored job's kind where the document has none);
-anything else raises `ReportError` with a one-line message. Failed or partial results
-(success false, no series, no optimized simulation, sweep points all invalid) give a report
-that says so.
+(documents/results/) or its JSON document, read once by
+documents.results.documents.read_result (older documents upgraded; `job_kind` is a stored
+job's kind where the document has none); anything else raises `ReportError` with a one-line
+message. Failed or partial results (success false, no series, no optimized simulation, sweep
+points all invalid) give a report that says so.
 """
 
 from __future__ import annotations

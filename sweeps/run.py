@@ -1,5 +1,6 @@
 """A sweep: every point evaluated on an executor, gathered in order, with the sample's
-statistics (documents/results/statistics.py: contact severity, vibration severity under `vibration_`)."""
+statistics (documents/results/statistics.py: contact severity, vibration severity under
+`vibration_`)."""
 
 from __future__ import annotations
 

@@ -228,7 +228,8 @@ def test_a_robust_design_states_its_sample_statistics(optimization):
 
 def test_a_report_in_field_units_puts_the_planner_s_unit_first(simulation):
     """units="field": the case's tables in field units with SI after them; a result
-    written in field units (documents/results/units.py) reports the same, by default in field units."""
+    written in field units (documents/results/units.py) reports the same, by default in field
+    units."""
     si, field = render_html(simulation), render_html(simulation, units="field")
     assert "311.2 mm (12.25 in)" in si and "<td>100 kN</td>" in si
     assert "12.252 in (311.2 mm)" in field and "22.48 klbf (100 kN)" in field
