@@ -34,9 +34,10 @@ def check_buckling(case, model: BuiltModel | None = None, p=None) -> float:
     critical = critical_weight_on_bit(model, p)
     wob = case.operation.weight_on_bit_n
     if wob >= critical:
-        raise CaseError(
-            f"operation.weight_on_bit_n: {wob / 1e3:.1f} kN buckles the BHA "
-            f"(critical weight on bit {critical / 1e3:.1f} kN)"
+        raise CaseError.at(
+            ("operation", "weight_on_bit_n"),
+            f"{wob / 1e3:.1f} kN buckles the BHA (critical weight on bit {critical / 1e3:.1f} kN)",
+            "buckling",
         )
     return critical
 

@@ -14,7 +14,7 @@ import json
 import os
 import sys
 from dataclasses import dataclass
-from typing import Annotated, Any, Literal
+from typing import Annotated, Any, Literal, Self
 
 from pydantic import (
     BaseModel,
@@ -33,6 +33,9 @@ MAX_HARMONIC = 50  # highest rotary harmonic order a resonance check takes
 WINDOW_STATIONS = 32  # default window stations per span in an inclined hole (model.windows)
 LATERAL_MODES = 16  # default lateral assumed modes per plane
 
+Loc = tuple[str | int, ...]
+"""A field path as data: pydantic's ``loc``, less its union tags ('string', 3, 'length_m')."""
+
 __all__ = [
     "Bit",
     "Case",
@@ -43,6 +46,7 @@ __all__ = [
     "DrillPipe",
     "Hwdp",
     "Issue",
+    "Loc",
     "MAX_HARMONIC",
     "Operation",
     "Resonance",
@@ -51,11 +55,13 @@ __all__ = [
     "Stabilizer",
     "VardTool",
     "Wellbore",
+    "field_path",
     "format_loc",
     "format_validation_error",
     "load_case",
     "parse_case",
     "validation_issues",
+    "without_union_tags",
 ]
 
 STEEL_YOUNGS_MODULUS_PA = 2.1e11
@@ -390,9 +396,7 @@ class Resonance(SchemaModel):
 # ------------------------------------------------------------------------------- case
 
 
-def field_error(
-    kind: str, message: str, loc: tuple[str | int, ...], value: Any
-) -> InitErrorDetails:
+def field_error(kind: str, message: str, loc: Loc, value: Any) -> InitErrorDetails:
     """A validation error located at a field (for cross-field checks)."""
     return InitErrorDetails(type=PydanticCustomError(kind, message), loc=loc, input=value)
 
@@ -538,35 +542,57 @@ class Case(SchemaModel):
 
 @dataclass(frozen=True)
 class Issue:
-    """One validation problem: the field path, a message in words, pydantic's error type."""
+    """One validation problem: where (the field path, list indices as integers), a message
+    in words, and the error type (pydantic's, or ours)."""
 
-    field: str
+    loc: Loc
     message: str
     type: str
+
+    @property
+    def field(self) -> str:
+        """The field path as text, for one-line messages: 'string[3].length_m'."""
+        return field_path(self.loc)
 
     def __str__(self) -> str:
         return f"{self.field}: {self.message}"
 
 
-def format_loc(loc: tuple[str | int, ...]) -> str:
+def without_union_tags(loc: Loc) -> Loc:
+    """A pydantic loc less the discriminator tag it inserts after a string component's
+    index: ('string', 3, 'stabilizer', 'x') -> ('string', 3, 'x')."""
+    return tuple(
+        part
+        for i, part in enumerate(loc)
+        if not (
+            i >= 2
+            and loc[i - 2] == "string"
+            and isinstance(loc[i - 1], int)
+            and part in _KIND_MODELS
+        )
+    )
+
+
+def field_path(loc: Loc) -> str:
+    """A field path as text: ('string', 3, 'x') -> 'string[3].x'; a key that is no
+    identifier quoted (wellbore["a: b"]), so that the text reads one way only."""
+    path = ""
+    for part in loc:
+        if isinstance(part, int):
+            path += f"[{part}]"
+        elif not part.isidentifier():
+            path += f"[{json.dumps(part)}]"
+        else:
+            path += f".{part}" if path else part
+    return path or "case"
+
+
+def format_loc(loc: Loc) -> str:
     """A pydantic loc as a field path: ('string', 3, 'stabilizer', 'x') -> 'string[3].x'.
 
     The discriminator tag that pydantic inserts after a list index is dropped.
     """
-    path = ""
-    for i, part in enumerate(loc):
-        if isinstance(part, int):
-            path += f"[{part}]"
-        elif (
-            i >= 2
-            and loc[i - 2] == "string"
-            and isinstance(loc[i - 1], int)
-            and (part in _KIND_MODELS)
-        ):
-            pass  # the union tag of a string component, not a field
-        else:
-            path += f".{part}" if path else str(part)
-    return path or "case"
+    return field_path(without_union_tags(loc))
 
 
 _SECTION_MODELS: dict[str, type[BaseModel]] = {
@@ -644,7 +670,7 @@ def _issue(title: str, err: Any) -> Issue:
         if kind not in _OWN_ERROR_TYPES:  # ours already quote the values
             message += _got(err.get("input"))
     message = " ".join(message.split())  # one line, whatever the input held
-    return Issue(field=format_loc(loc), message=message, type=kind)
+    return Issue(loc=without_union_tags(loc), message=message, type=kind)
 
 
 def validation_issues(error: ValidationError) -> list[Issue]:
@@ -667,12 +693,18 @@ def format_validation_error(error: ValidationError, limit: int = 3) -> str:
 class CaseError(ValueError):
     """Bad case input (missing file, invalid JSON, schema violation); str is one line.
 
-    ``issues`` holds every schema problem (empty for file and JSON errors).
+    ``issues`` holds every problem located at a field (empty for file and JSON errors).
     """
 
     def __init__(self, message: str, issues: tuple[Issue, ...] = ()) -> None:
         super().__init__(" ".join(message.split()))
         self.issues = issues
+
+    @classmethod
+    def at(cls, loc: Loc, message: str, kind: str) -> Self:
+        """A problem of the field at ``loc``: str 'path: message', one issue."""
+        issue = Issue(loc, " ".join(message.split()), kind)
+        return cls(str(issue), (issue,))
 
 
 class _DuplicateKey(ValueError):

@@ -101,9 +101,11 @@ def _residual(eq, q: np.ndarray, data: np.ndarray) -> np.ndarray:
 
 
 def _failure(inclination_deg: float, why: str, force: np.ndarray, scale: float):
-    return StaticStateError(
-        f"wellbore.inclination_deg: no static state found at {inclination_deg:g} degrees "
-        f"({why}; residual {np.linalg.norm(force) / scale:.1e} of the gravity load)"
+    return StaticStateError.at(
+        ("wellbore", "inclination_deg"),
+        f"no static state found at {inclination_deg:g} degrees "
+        f"({why}; residual {np.linalg.norm(force) / scale:.1e} of the gravity load)",
+        "no_static_state",
     )
 
 

@@ -74,7 +74,7 @@ class AnalysisPool:
         except ChildEnded as exc:
             raise AnalysisFailed(f"the analysis process ended (exit code {exc.args[0]})") from None
         if outcome == "case_error":
-            raise CaseError(payload)
+            raise CaseError(*payload)
         if outcome == "error":
             raise AnalysisFailed(payload)
         return payload
@@ -90,7 +90,7 @@ def _serve(
     compile_options: CompileOptions,
 ) -> None:
     """The analysis process: answer (kind, case JSON) with ('ok', result document),
-    ('case_error', 'field: reason') or ('error', why), until the pipe closes."""
+    ('case_error', (message, issues)) or ('error', why), until the pipe closes."""
     name_process("bha-analysis")
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the service stops us
     exit_when_orphaned(parent_pid)
@@ -117,7 +117,7 @@ def _serve(
             else:
                 reply = ("ok", run_simulation(case)[0].to_dict())
         except CaseError as exc:
-            reply = ("case_error", str(exc))
+            reply = ("case_error", (str(exc), exc.issues))
         except Exception as exc:  # a model failure is this request's, not the process's
             reply = ("error", f"internal error: {type(exc).__name__}: {exc}")
         connection.send(reply)

@@ -3,14 +3,15 @@
 Every 4xx names the part of the request that is wrong in ``loc`` (``body`` and the field
 path, ``path``, ``query`` or ``header`` and the parameter, ``queue``, or ``client``: the peer);
 the job database not answering is a 503 at ``database``; a bug is a 500 at ``server``
-with an error id, logged with it.
+with an error id, logged with it. A field path is data from where the problem is found
+(pydantic's loc, model.schema.Issue.loc) to the body, never text read back.
 """
 
 from __future__ import annotations
 
 import logging
-import re
 import uuid
+from collections.abc import Iterable
 from typing import Any
 
 from fastapi import FastAPI, Request
@@ -20,13 +21,10 @@ from pydantic import BaseModel, Field, ValidationError
 from sqlalchemy.exc import OperationalError
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
-from model.schema import CaseError, validation_issues
+from model.schema import CaseError, Issue, validation_issues
 
 Loc = list[str | int]
 log = logging.getLogger("bha.service")
-
-_PATH_PREFIX = re.compile(r"^([A-Za-z_]\w*(?:\[\d+\]|\.[A-Za-z_]\w*)*): ")
-_PATH_PART = re.compile(r"\[(\d+)\]|\.?([A-Za-z_]\w*)")
 
 
 class ErrorItem(BaseModel):
@@ -43,8 +41,20 @@ class ErrorBody(BaseModel):
     detail: list[ErrorItem] = Field(description="Every problem found in the request.")
 
 
-class ApiError(Exception):
-    """An error response: status code, one located message, optional headers."""
+class ErrorResponse(Exception):
+    """An error response: status code, located items ({loc, msg, type}), optional headers."""
+
+    def __init__(
+        self, status_code: int, items: list[dict[str, Any]], headers: dict[str, str] | None = None
+    ) -> None:
+        super().__init__(items)
+        self.status_code = status_code
+        self.items = items
+        self.headers = headers
+
+
+class ApiError(ErrorResponse):
+    """An error response of one located message."""
 
     def __init__(
         self,
@@ -54,51 +64,32 @@ class ApiError(Exception):
         kind: str,
         headers: dict[str, str] | None = None,
     ) -> None:
-        super().__init__(msg)
-        self.status_code = status_code
-        self.items = [{"loc": list(loc), "msg": msg, "type": kind}]
-        self.headers = headers
+        super().__init__(status_code, [{"loc": list(loc), "msg": msg, "type": kind}], headers)
 
 
-def field_loc(path: str) -> Loc:
-    """A field path as a loc: 'string[3].outer_diameter_m' -> ['string', 3, 'outer_diameter_m']."""
-    return [int(index) if index else name for index, name in _PATH_PART.findall(path)]
+def issue_items(issues: Iterable[Issue], prefix: Loc) -> list[dict[str, Any]]:
+    """Located issues as error items, each at its field path under ``prefix``."""
+    return [{"loc": [*prefix, *i.loc], "msg": i.message, "type": i.type} for i in issues]
 
 
 def validation_items(error: ValidationError, prefix: Loc) -> list[dict[str, Any]]:
     """A pydantic ValidationError of a document as error items, in the schema's own words."""
-    items = []
-    for raw, issue in zip(error.errors(include_url=False), validation_issues(error), strict=True):
-        loc = field_loc(issue.field) if raw["loc"] else []  # [] : the document itself
-        items.append({"loc": [*prefix, *loc], "msg": issue.message, "type": issue.type})
-    return items
+    return issue_items(validation_issues(error), prefix)
 
 
 def case_error_items(error: CaseError, prefix: Loc) -> list[dict[str, Any]]:
-    """A CaseError ('field.path: reason', or a JSON error of the whole body) as items."""
+    """A CaseError as items: its issues at their fields, or (a JSON error of the whole
+    document) one item at ``prefix``."""
     if error.issues:
-        return [
-            {"loc": [*prefix, *field_loc(i.field)], "msg": i.message, "type": i.type}
-            for i in error.issues
-        ]
-    text = str(error)
-    match = _PATH_PREFIX.match(text)
-    if match:
-        return [
-            {
-                "loc": [*prefix, *field_loc(match.group(1))],
-                "msg": text[match.end() :],
-                "type": "value_error",
-            }
-        ]
-    return [{"loc": list(prefix), "msg": text, "type": "value_error"}]
+        return issue_items(error.issues, prefix)
+    return [{"loc": list(prefix), "msg": str(error), "type": "value_error"}]
 
 
 def _body(items: list[dict[str, Any]]) -> dict[str, Any]:
     return {"detail": items}
 
 
-async def _api_error(_request: Request, exc: ApiError) -> JSONResponse:
+async def _api_error(_request: Request, exc: ErrorResponse) -> JSONResponse:
     return JSONResponse(_body(exc.items), status_code=exc.status_code, headers=exc.headers)
 
 
@@ -156,7 +147,7 @@ async def _bug(request: Request, exc: Exception) -> JSONResponse:
 
 def install(app: FastAPI) -> None:
     """Register the handlers that give every error this body shape."""
-    app.add_exception_handler(ApiError, _api_error)
+    app.add_exception_handler(ErrorResponse, _api_error)
     app.add_exception_handler(RequestValidationError, _request_validation)
     app.add_exception_handler(ValidationError, _validation)
     app.add_exception_handler(CaseError, _case_error)

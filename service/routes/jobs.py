@@ -79,9 +79,7 @@ async def submit_optimize(
     try:  # refused here, not as a failed job: the baseline must be simulable
         await analyse(pool, "buckling", optimize_request.case, settings)
     except CaseError as exc:
-        field, reason = str(exc).split(": ", 1)
-        loc = ["body", "case", *field.split(".")]
-        raise errors.ApiError(422, loc, reason, "buckling") from None
+        raise errors.ErrorResponse(422, errors.case_error_items(exc, ["body", "case"])) from None
     return await asyncio.to_thread(
         _queue,
         engine,
