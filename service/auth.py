@@ -3,8 +3,9 @@
 With tokens, a call needs `Authorization: Bearer <token>` of a named client
 (service/tokens.py): a client sees its own jobs, an admin everyone's. Without tokens every
 caller is the anonymous admin, and the app answers only loopback peers (403) naming the
-service by a loopback Host (421: DNS rebinding), unless BHA_ALLOW_ANONYMOUS; a body must
-then be of its route's media type (415), which a web page cannot send without a preflight.
+service by a loopback Host (421: DNS rebinding), unless BHA_ALLOW_ANONYMOUS. A body must be
+of its route's media type (415), with tokens or without: without them, that is what keeps a
+web page from posting (it cannot send JSON without a preflight).
 """
 
 from __future__ import annotations
@@ -61,18 +62,15 @@ def authenticate(
 
 
 def media_types(*allowed: str) -> Callable[[Request], None]:
-    """A dependency: without tokens, a body's Content-Type must be one of ``allowed`` (415)."""
+    """A dependency: a body's Content-Type must be one of ``allowed`` (415)."""
 
     def check(request: Request) -> None:
-        if request.app.state.settings.tokens():
-            return
         given = request.headers.get("content-type", "").split(";")[0].strip().lower()
         if given not in allowed:
             raise ApiError(
                 415,
                 ["header", "Content-Type"],
-                f"Content-Type {given or 'missing'}: {' or '.join(allowed)} expected "
-                "(required without BHA_API_TOKENS)",
+                f"Content-Type {given or 'missing'}: {' or '.join(allowed)} expected",
                 "unsupported_media_type",
             )
 

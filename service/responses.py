@@ -35,7 +35,7 @@ JOB_ERRORS = {
 BODY_ERRORS = {
     **ERRORS,
     413: {"model": errors.ErrorBody, "description": "Body over BHA_MAX_BODY_BYTES."},
-    415: {"model": errors.ErrorBody, "description": "Without tokens: not a JSON body."},
+    415: {"model": errors.ErrorBody, "description": "Not a JSON body (its Content-Type)."},
 }
 ANALYSIS_ERRORS = {
     **BODY_ERRORS,

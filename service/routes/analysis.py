@@ -137,7 +137,7 @@ _IMPORT_BODY = {
     response_model=ImportedCase,
     responses={
         **BODY_ERRORS,
-        415: {"model": errors.ErrorBody, "description": "Without tokens: not XML or JSON."},
+        415: {"model": errors.ErrorBody, "description": "Not XML or JSON (its Content-Type)."},
     },
     openapi_extra=_IMPORT_BODY,
     dependencies=[Depends(auth.media_types("application/xml", "text/xml", "application/json"))],

@@ -1,5 +1,6 @@
 """Anonymous mode (no tokens): loopback peers only, a loopback Host only (DNS rebinding),
-and bodies of the route's media type only (no POST from a web page without a preflight)."""
+and bodies of the route's media type only (with tokens too: no POST from a web page without a
+preflight)."""
 
 from __future__ import annotations
 
@@ -24,20 +25,29 @@ def _loc_and_type(response) -> tuple[list, str]:
     return item["loc"], item["type"]
 
 
+BODIES = (
+    ("/v1/simulate", short_case(1.0)),
+    ("/v1/modes", short_case(1.0)),
+    ("/v1/optimize", optimize_request()),
+    ("/v1/sweeps", {"case": short_case(1.0), "grid": {"rotary_speed_rpm": [50]}}),
+    ("/v1/cases/import", {"tubular": "<x/>", "well": {}}),
+)
+
+
+@pytest.mark.parametrize("tokens", [False, True])
 @pytest.mark.parametrize("content_type", [*SIMPLE_TYPES, None])
-def test_a_body_that_is_not_json_is_refused(client, content_type):
+def test_a_body_that_is_not_json_is_refused(make_client, content_type, tokens):
+    """415 with tokens or without (with them, after the token is checked: 401 first)."""
+    client = make_client(api_tokens=("t",) if tokens else ())
+    authorization = {"Authorization": "Bearer t"} if tokens else {}
     headers = {} if content_type is None else {"Content-Type": content_type}
-    for path, body in (
-        ("/v1/simulate", short_case(1.0)),
-        ("/v1/modes", short_case(1.0)),
-        ("/v1/optimize", optimize_request()),
-        ("/v1/sweeps", {"case": short_case(1.0), "grid": {"rotary_speed_rpm": [50]}}),
-        ("/v1/cases/import", {"tubular": "<x/>", "well": {}}),
-    ):
-        response = client.post(path, content=json.dumps(body), headers=headers)
+    for path, body in BODIES:
+        response = client.post(path, content=json.dumps(body), headers=headers | authorization)
         assert response.status_code == 415, (path, response.text)
         assert _loc_and_type(response) == (["header", "Content-Type"], "unsupported_media_type")
-    assert client.get("/v1/jobs").json()["total"] == 0  # nothing was queued or kept
+        if tokens:
+            assert client.post(path, content=json.dumps(body), headers=headers).status_code == 401
+    assert client.get("/v1/jobs", headers=authorization).json()["total"] == 0  # nothing queued
 
 
 def test_the_import_takes_xml_and_json(client):
@@ -46,16 +56,6 @@ def test_the_import_takes_xml_and_json(client):
             "/v1/cases/import", content=b"<nope", headers={"Content-Type": content_type}
         )
         assert response.status_code == 422, (content_type, response.text)  # read, then refused
-
-
-def test_with_tokens_the_media_type_is_not_checked(make_client):
-    client = make_client(api_tokens=("t",))
-    response = client.post(
-        "/v1/modes",
-        content=b"{",
-        headers={"Content-Type": "text/plain", "Authorization": "Bearer t"},
-    )
-    assert response.status_code == 422  # the bearer header needs a preflight anyway
 
 
 @pytest.mark.parametrize(
