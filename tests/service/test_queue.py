@@ -9,6 +9,7 @@ from sqlalchemy import create_engine
 from model.compile_options import compiler
 from model.examples import short_case
 from service import store
+from service.processes import BLAS_THREAD_VARIABLES
 from service.settings import Settings
 from service.version import code_version, result_version
 from service.worker import purge
@@ -78,19 +79,70 @@ def test_a_result_of_another_code_version_is_no_cache_hit(make_client, sweep_res
     assert again["request_sha256"] == first["request_sha256"]
 
 
+NUMBER_SETTINGS = {"compile"}  # the settings that change a result's numbers
+
+
+def _other(value):
+    """A value of the same kind as ``value`` but different."""
+    if isinstance(value, bool):
+        return not value
+    if isinstance(value, int | float):
+        return value + 1
+    if isinstance(value, str):
+        return value + "x"
+    return (*value, "x")
+
+
+def _one_blas_thread(monkeypatch) -> None:
+    for name in BLAS_THREAD_VARIABLES:
+        monkeypatch.delenv(name, raising=False)
+
+
 def test_the_result_version_holds_the_settings_that_change_numbers(monkeypatch):
+    _one_blas_thread(monkeypatch)
     interpreted = Settings(compile="off")
-    assert result_version(interpreted) == code_version() + "+compile-off"
-    same_numbers = {"max_connections": 8, "dask_scheduler": "tcp://10.0.0.5:8786"}
-    same_numbers.update(max_built_models=2, cache_dir="/elsewhere", sweep_time_limit_s=60)
-    assert result_version(interpreted.model_copy(update=same_numbers)) == (
-        result_version(interpreted)
-    )
+    assert result_version(interpreted) == code_version() + "+compile-off+blas-1"
+    for name in Settings.model_fields.keys() - NUMBER_SETTINGS:  # the rest change none
+        other = interpreted.model_copy(update={name: _other(getattr(interpreted, name))})
+        assert result_version(other) == result_version(interpreted), name
     if compiler() is not None:
         versions = {result_version(Settings(compile=m)) for m in ("off", "wait", "background")}
         assert len(versions) == 3
     monkeypatch.setenv("CC", "/nonexistent/cc")  # no compiler: every mode runs interpreted
     assert result_version(Settings(compile="wait")) == result_version(interpreted)
+
+
+def test_the_result_version_holds_the_blas_threads_of_the_service_s_processes(monkeypatch):
+    _one_blas_thread(monkeypatch)
+    settings = Settings(compile="off")
+    one = result_version(settings)
+    monkeypatch.setenv("OMP_NUM_THREADS", "01")  # one thread, said otherwise
+    assert result_version(settings) == one
+    monkeypatch.setenv("OPENBLAS_NUM_THREADS", "4")
+    assert result_version(settings) == code_version() + "+compile-off+blas-4.1.1"
+    for name in BLAS_THREAD_VARIABLES:
+        monkeypatch.setenv(name, "4")
+    assert result_version(settings).endswith("+blas-4")
+    monkeypatch.setenv("OMP_NUM_THREADS", "4,2")  # nested OpenMP levels: by their hash
+    version = result_version(settings)
+    assert version != one and len(version) <= 64 and "4,2" not in version  # store column
+
+
+def test_a_service_on_other_blas_threads_does_not_answer_from_the_cache(
+    make_client, sweep_result, monkeypatch
+):
+    """The same request again, once the service's processes run on 2 BLAS threads: queued,
+    not answered from the result computed on one; back on one, answered from it."""
+    _one_blas_thread(monkeypatch)
+    client = make_client()
+    engine = client.app.state.engine
+    first = client.post("/v1/sweeps", json=_sweep(50.0)).json()
+    assert store.finish(engine, store.claim_next(engine), sweep_result)
+    monkeypatch.setenv("OPENBLAS_NUM_THREADS", "2")
+    other = client.post("/v1/sweeps", json=_sweep(50.0)).json()
+    assert other["status"] == "queued" and other["cached_from"] is None
+    monkeypatch.setenv("OPENBLAS_NUM_THREADS", "1")
+    assert client.post("/v1/sweeps", json=_sweep(50.0)).json()["cached_from"] == first["id"]
 
 
 @pytest.mark.skipif(compiler() is None, reason="no C compiler: every mode runs interpreted")
