@@ -60,6 +60,14 @@ class Health(_Response):
         description="Size of the job database, bytes (SQLite: its main file's pages, without "
         "the WAL; PostgreSQL: pg_database_size; null for another database)."
     )
+    spool: Literal["ok", "not_writable"] = Field(
+        description="Whether the job outcomes the job database refuses (locked or away) can "
+        "wait in the spool directory (BHA_SPOOL_DIR): ok, or not_writable (the log says why; "
+        "such an outcome is then lost and its job runs again) (text)."
+    )
+    spooled_outcomes: int = Field(
+        description="Job outcomes waiting in the spool directory for the job database (count)."
+    )
 
 
 class Progress(_Response):

@@ -1,5 +1,9 @@
 """Job outcomes the job store could not take (its database locked or away), kept as files
-until it can: one JSON file per outcome, written whole (a temporary file, then renamed)."""
+until it can: one JSON file per outcome, written whole (a temporary file, then renamed).
+
+A directory the service cannot write (read-only, or not a directory) takes no outcome and
+gives none back: `problem` says so, the workers log it and leave it alone until it can
+be written again, and /healthz reports it."""
 
 from __future__ import annotations
 
@@ -14,10 +18,29 @@ from service import store
 log = logging.getLogger("bha.spool")
 
 
+def problem(directory: Path) -> str | None:
+    """Why outcomes cannot be kept in ``directory`` and removed from it, or None: it is a
+    directory this process may write, or one it may create."""
+    existing = directory
+    while not existing.exists() and existing != existing.parent:
+        existing = existing.parent
+    if not existing.is_dir():
+        return f"{existing} is not a directory"
+    if not os.access(existing, os.W_OK | os.X_OK):  # EROFS and immutable ones too, as root
+        return f"{existing} cannot be written"
+    return None
+
+
+def waiting(directory: Path) -> int:
+    """The outcomes kept in ``directory`` (count)."""
+    return len(list(directory.glob("*.json"))) if directory.is_dir() else 0
+
+
 def keep(
     directory: Path, job: store.Job, status: str, result: dict | None, error: str | None
 ) -> Path:
-    """Write the outcome of this run of ``job`` (succeeded or failed) to ``directory``."""
+    """Write the outcome of this run of ``job`` (succeeded or failed) to ``directory``;
+    OSError when it cannot (`problem`)."""
     directory.mkdir(parents=True, exist_ok=True)
     path = directory / f"{job.id}-{job.attempts}.json"
     outcome = {

@@ -9,7 +9,8 @@ job's latest progress or its heartbeat; a job whose heartbeat is older than
 re-queued by any worker. Each worker also deletes jobs past their retention (`purge`), a
 bounded batch every ``purge_interval_s``. A store
 write that fails is retried for ``store_retry_s``; then a heartbeat is skipped, and a
-job's outcome is kept in the spool directory until a worker loop can record it. The pool
+job's outcome is kept in the spool directory until a worker loop can record it (a spool
+that cannot be written is logged, and such an outcome lost: its job runs again). The pool
 restarts a worker process that died, waiting longer after each death that follows a
 short run.
 
@@ -30,6 +31,7 @@ import threading
 import time
 from functools import partial
 from multiprocessing.connection import Connection
+from pathlib import Path
 from typing import Any
 
 from sqlalchemy.exc import OperationalError, SQLAlchemyError
@@ -137,10 +139,13 @@ def run_worker(settings: Settings, stop_event: Any, parent_pid: int) -> None:
         return stop_event.is_set() or os.getppid() != parent_pid
 
     last_recovery = last_purge = 0.0
+    unwritable: str | None = None  # why the spool cannot be written, when it cannot
     try:
         while not stopping():
+            unwritable = _check_spool(settings.spool_path(), unwritable)
             try:
-                spool.replay(engine, settings.spool_path())
+                if unwritable is None:
+                    _replay(engine, settings.spool_path())
                 if time.monotonic() - last_recovery > settings.heartbeat_timeout_s / 2:
                     _recover(engine, settings)
                     last_recovery = time.monotonic()
@@ -155,6 +160,32 @@ def run_worker(settings: Settings, stop_event: Any, parent_pid: int) -> None:
                 stop_event.wait(settings.poll_interval_s)
     finally:
         engine.dispose()
+
+
+def _check_spool(directory: Path, before: str | None) -> str | None:
+    """Why the spool ``directory`` cannot be written now (None: it can), logged when that
+    changes: its outcomes wait there until it can, and an outcome the job store refuses
+    meanwhile is lost (its job runs again)."""
+    now = spool.problem(directory)
+    if now is not None and now != before:
+        log.error(
+            "spool %s: %s: outcomes the job store refuses cannot wait there (they are lost, "
+            "and their jobs run again); set BHA_SPOOL_DIR to a writable directory",
+            directory,
+            now,
+        )
+    elif now is None and before is not None:
+        log.info("spool %s: writable again", directory)
+    return now
+
+
+def _replay(engine: Any, directory: Path) -> None:
+    """Record the spooled outcomes (spool.replay); one that cannot be read or removed (the
+    spool turned read-only meanwhile) is logged and left for the next loop."""
+    try:
+        spool.replay(engine, directory)
+    except OSError as exc:
+        log.error("spool %s: %s; its outcomes wait", directory, exc)
 
 
 def _recover(engine: Any, settings: Settings) -> None:
@@ -355,7 +386,19 @@ def _conclude(
     try:
         retried(write, settings.store_retry_s)
     except OperationalError:
-        path = spool.keep(settings.spool_path(), job, status, result, error)
+        directory = settings.spool_path()
+        try:
+            path = spool.keep(directory, job, status, result, error)
+        except OSError as exc:
+            log.error(
+                "job %s: job store unavailable and the spool %s cannot be written (%s): the "
+                "outcome is lost; the job runs again (BHA_MAX_ATTEMPTS) once its heartbeat "
+                "is stale",
+                job.id,
+                directory,
+                exc,
+            )
+            return f" (lost: the job store and the spool {directory} refused it)"
         log.error("job %s: job store unavailable; the outcome waits in %s", job.id, path)
         return f" (kept in {path} until the job store is back)"
     return ""

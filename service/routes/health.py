@@ -5,8 +5,8 @@ from __future__ import annotations
 from fastapi import APIRouter
 from sqlalchemy.exc import SQLAlchemyError
 
-from service import errors, store
-from service.deps import EngineDep
+from service import errors, spool, store
+from service.deps import EngineDep, SettingsDep
 from service.schemas import (
     Health,
 )
@@ -23,12 +23,18 @@ router = APIRouter()
     },
     tags=["service"],
 )
-def healthz(engine: EngineDep) -> Health:
-    """The service and its job database answer, and the database's size (no
-    authentication)."""
+def healthz(engine: EngineDep, settings: SettingsDep) -> Health:
+    """The service and its job database answer, the database's size, and whether job
+    outcomes can wait in the spool while the database is away (no authentication)."""
     try:
         size = store.size_bytes(engine)
     except SQLAlchemyError as exc:
         msg = f"the job database does not answer: {type(exc).__name__}"
         raise errors.ApiError(503, ["database"], msg, "database_unavailable") from None
-    return Health(status="ok", database_bytes=size)
+    directory = settings.spool_path()
+    return Health(
+        status="ok",
+        database_bytes=size,
+        spool="ok" if spool.problem(directory) is None else "not_writable",
+        spooled_outcomes=spool.waiting(directory),
+    )

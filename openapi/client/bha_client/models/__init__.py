@@ -25,6 +25,7 @@ from .grid import Grid
 from .grid_point_statistics import GridPointStatistics
 from .grid_point_statistics_grid_point import GridPointStatisticsGridPoint
 from .health import Health
+from .health_spool import HealthSpool
 from .hwdp import Hwdp
 from .imported_case import ImportedCase
 from .infeasibility import Infeasibility
@@ -127,6 +128,7 @@ __all__ = (
     "GridPointStatistics",
     "GridPointStatisticsGridPoint",
     "Health",
+    "HealthSpool",
     "Hwdp",
     "ImportedCase",
     "Infeasibility",

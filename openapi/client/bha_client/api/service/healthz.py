@@ -52,8 +52,8 @@ def sync_detailed(
 ) -> Response[ErrorBody | Health]:
     """Healthz
 
-     The service and its job database answer, and the database's size (no
-    authentication).
+     The service and its job database answer, the database's size, and whether job
+    outcomes can wait in the spool while the database is away (no authentication).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -78,8 +78,8 @@ def sync(
 ) -> ErrorBody | Health | None:
     """Healthz
 
-     The service and its job database answer, and the database's size (no
-    authentication).
+     The service and its job database answer, the database's size, and whether job
+    outcomes can wait in the spool while the database is away (no authentication).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -100,8 +100,8 @@ async def asyncio_detailed(
 ) -> Response[ErrorBody | Health]:
     """Healthz
 
-     The service and its job database answer, and the database's size (no
-    authentication).
+     The service and its job database answer, the database's size, and whether job
+    outcomes can wait in the spool while the database is away (no authentication).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -124,8 +124,8 @@ async def asyncio(
 ) -> ErrorBody | Health | None:
     """Healthz
 
-     The service and its job database answer, and the database's size (no
-    authentication).
+     The service and its job database answer, the database's size, and whether job
+    outcomes can wait in the spool while the database is away (no authentication).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
