@@ -185,7 +185,7 @@ def create(
 ) -> Job:
     """Insert a queued job of ``owner``, or with ``cached`` (a job of the same owner) a job
     already succeeded that refers to its result (no copy); a ``fresh`` one is never
-    answered from the cache, even by a worker.
+    answered from the cache, even by a worker. Returns its summary (no request, no result).
 
     Raises QueueFull when ``max_queued`` jobs are queued already, or ``max_queued_per_owner``
     of ``owner``'s, for a cached job too (it is refused as a queued one would be).
@@ -219,7 +219,7 @@ def create(
         _admit_one_at_a_time(conn)
         conn.execute(jobs.insert().values(**values))
         _check_queue(conn, owner, max_queued, max_queued_per_owner, values["id"])
-    return get(engine, values["id"])
+    return get_summary(engine, values["id"])
 
 
 def _admit_one_at_a_time(conn: Connection) -> None:

@@ -114,12 +114,19 @@ def run(args: argparse.Namespace) -> None:
             raise Failure(f"simulate: {result.status}: {result.message}")
         print(f"simulate {case.name}: contact severity {_severity(result)}")
 
-        job = _parsed("optimize", optimize.sync_detailed(client=client, body=request), 202)
-        cached = f" (the result of job {job.cached_from})" if job.cached_from else ""
-        print(f"submitted job {job.id}{cached}")
-        last = _progress(job)
-        print(last)
-        while job.status not in FINISHED:
+        # The answer is the job's summary; the job (its progress, then its result) is read
+        # at its Location, which an identical request answered from the cache serves at once.
+        submitted = _parsed("optimize", optimize.sync_detailed(client=client, body=request), 202)
+        cached = f" (the result of job {submitted.cached_from})" if submitted.cached_from else ""
+        print(f"submitted job {submitted.id}{cached}")
+        last = ""
+        while True:
+            job = _parsed("get job", get_job.sync_detailed(submitted.id, client=client), 200)
+            if _progress(job) != last:
+                last = _progress(job)
+                print(last)
+            if job.status in FINISHED:
+                break
             if time.monotonic() > deadline:
                 # 200: a queued job, cancelled; 202: a running one, stopping.
                 _parsed("cancel", cancel_job.sync_detailed(job.id, client=client), 200, 202)
@@ -127,10 +134,6 @@ def run(args: argparse.Namespace) -> None:
                     f"job {job.id} still {job.status} after {args.timeout_s:g} s; cancelled"
                 )
             time.sleep(POLL_S)
-            job = _parsed("get job", get_job.sync_detailed(job.id, client=client), 200)
-            if _progress(job) != last:
-                last = _progress(job)
-                print(last)
 
     if job.status != "succeeded":
         raise Failure(f"job {job.id} {job.status}: {job.error or 'no reason given'}")

@@ -54,7 +54,7 @@ router = APIRouter()
     "/optimize",
     operation_id="optimize",
     status_code=202,
-    response_model=JobDetail,
+    response_model=JobSummary,
     responses={**ANALYSIS_ERRORS, **QUEUE_ERRORS},
     openapi_extra=body_schema("OptimizeRequest"),
     dependencies=JSON_BODY,
@@ -68,12 +68,14 @@ async def submit_optimize(
     client: ClientDep,
     response: Response,
     cache: CacheQuery = True,
-) -> JobDetail:
-    """Queue an optimization; 202 with the job and its Location (/v1/jobs/{id}).
+) -> JobSummary:
+    """Queue an optimization; 202 with the job's summary and its Location (/v1/jobs/{id}),
+    where its result is read once it has one.
 
-    A request identical to one of this client's already succeeded under the same code
-    version is answered from it at once (status succeeded, ``cached_from`` its job id),
-    unless ``cache=false``.
+    Unless ``cache=false``, a request identical to one of this client's already succeeded
+    under the same result version is answered from it at once: a job born succeeded,
+    ``cached_from`` naming that job, whose Location serves its result (the same, not a
+    copy).
     """
     optimize_request = documents.read_optimize_request(raw, settings)
     try:  # refused here, not as a failed job: the baseline must be simulable
@@ -102,10 +104,10 @@ def _queue(
     request,
     steps: int,
     use_cache: bool = True,
-) -> JobDetail:
-    """A queued job of ``kind`` and ``client`` (or one answered from an identical
-    succeeded request of the same client, or any client's with BHA_SHARE_CACHE, and code
-    version)."""
+) -> JobSummary:
+    """The summary of a queued job of ``kind`` and ``client`` (or of one answered from an
+    identical succeeded request of the same client, or any client's with BHA_SHARE_CACHE,
+    and result version: a reference to its result, not the result)."""
     document = documents.canonical_json(request)
     digest = documents.request_sha256(document)
     version = result_version(settings)
@@ -130,7 +132,7 @@ def _queue(
     except store.QueueFull as exc:
         raise _queue_full(exc, settings) from None
     response.headers["Location"] = f"/v1/jobs/{job.id}"
-    return detail(job)
+    return JobSummary(**summary(job))
 
 
 def _queue_full(exc: store.QueueFull, settings: Settings) -> errors.ApiError:
@@ -157,7 +159,7 @@ def _queue_full(exc: store.QueueFull, settings: Settings) -> errors.ApiError:
     "/sweeps",
     operation_id="sweep",
     status_code=202,
-    response_model=JobDetail,
+    response_model=JobSummary,
     responses={**BODY_ERRORS, **QUEUE_ERRORS},
     openapi_extra=body_schema("SweepRequest"),
     dependencies=JSON_BODY,
@@ -170,10 +172,10 @@ def submit_sweep(
     client: ClientDep,
     response: Response,
     cache: CacheQuery = True,
-) -> JobDetail:
+) -> JobSummary:
     """Queue a sweep (a vibration map over a grid and/or a Monte Carlo sample); 202 with
-    the job and its Location. Progress counts points; an identical sweep of the same client
-    shares a result."""
+    the job's summary and its Location, where its result is read. Progress counts points;
+    an identical sweep of the same client is answered from its result, as for /optimize."""
     sweep_request = documents.read_sweep_request(raw, settings)
     steps = len(points(sweep_request))
     return _queue(engine, settings, response, client, "sweep", sweep_request, steps, cache)

@@ -286,6 +286,7 @@ def test_reposting_a_big_result_stores_references_within_the_queue_limit(make_cl
     for _ in range(50):
         again = client.post("/v1/sweeps", json=sweep)
         assert again.status_code == 202 and again.json()["cached_from"] == first["id"]
+        assert len(again.content) < 2000 and "result" not in again.json()  # a reference
     grown = client.get("/healthz").json()["database_bytes"] - before
     assert grown < 2 * result_bytes, grown  # 50 copies: 50 x result_bytes
     for rpm in (60.0, 70.0):  # the client's queue fills: a cached answer is refused too

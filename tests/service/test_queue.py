@@ -54,10 +54,12 @@ def test_a_cached_job_shows_its_source_result_without_a_copy(make_client, sweep_
     first = client.post("/v1/sweeps", json=_sweep(50.0)).json()
     assert _raw(engine, first["id"], "version") == result_version(client.app.state.settings)
     assert store.finish(engine, store.claim_next(engine), sweep_result)
-    again = client.post("/v1/sweeps", json=_sweep(50.0)).json()
+    posted = client.post("/v1/sweeps", json=_sweep(50.0))
+    again = posted.json()
     assert again["status"] == "succeeded" and again["cached_from"] == first["id"]
+    assert "result" not in again and posted.headers["location"] == f"/v1/jobs/{again['id']}"
     assert _raw(engine, again["id"], "result") is None
-    shown = client.get(f"/v1/jobs/{again['id']}").json()["result"]
+    shown = client.get(posted.headers["location"]).json()["result"]
     assert shown == client.get(f"/v1/jobs/{first['id']}").json()["result"] is not None
     deleted = client.delete(f"/v1/jobs/{first['id']}")  # the source goes, its result stays
     assert deleted.status_code == 200 and deleted.json()["id"] == first["id"]

@@ -77,7 +77,8 @@ def test_cached_job_is_born_succeeded(engine):
     hit = store.find_succeeded(engine, "h", "optimize", store.ANONYMOUS)
     copy = store.create(engine, {"n": 1}, "h", starts_total=2, cached=hit)
     assert copy.status == "succeeded" and copy.cached_from == job.id
-    assert copy.result == {"status": "optimal"} and copy.starts_done == 2
+    assert copy.result is None and copy.starts_done == 2  # a summary: the result is the source's
+    assert store.get(engine, copy.id).result == {"status": "optimal"}
 
 
 def test_progress_is_recorded_for_the_running_attempt_only(engine):

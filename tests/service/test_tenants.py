@@ -76,7 +76,8 @@ def test_the_result_cache_is_per_client(make_client, sweep_result):
     assert store.finish(engine, store.claim_next(engine), sweep_result)
     again = _submit(client, ALICE)  # the same request of the same client: the cache
     assert again["status"] == "succeeded" and again["cached_from"] == first["id"]
-    assert again["owner"] == "alice" and again["result"] is not None
+    assert again["owner"] == "alice" and "result" not in again  # a reference: its Location
+    assert client.get(f"/v1/jobs/{again['id']}", headers=ALICE).json()["result"] is not None
     for headers in (BOB, ROOT):  # the same request of others: jobs of their own, queued
         theirs = _submit(client, headers)
         assert theirs["status"] == "queued" and theirs["cached_from"] is None

@@ -6,7 +6,7 @@ import httpx
 from ... import errors
 from ...client import AuthenticatedClient, Client
 from ...models.error_body import ErrorBody
-from ...models.job_detail import JobDetail
+from ...models.job_summary import JobSummary
 from ...models.optimize_request import OptimizeRequest
 from ...types import UNSET, Response, Unset
 
@@ -38,9 +38,9 @@ def _get_kwargs(
     return _kwargs
 
 
-def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> ErrorBody | JobDetail | None:
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> ErrorBody | JobSummary | None:
     if response.status_code == 202:
-        response_202 = JobDetail.from_dict(response.json())
+        response_202 = JobSummary.from_dict(response.json())
 
         return response_202
 
@@ -97,7 +97,7 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[ErrorBody | JobDetail]:
+) -> Response[ErrorBody | JobSummary]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -111,14 +111,16 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: OptimizeRequest,
     cache: bool | Unset = True,
-) -> Response[ErrorBody | JobDetail]:
+) -> Response[ErrorBody | JobSummary]:
     """Submit Optimize
 
-     Queue an optimization; 202 with the job and its Location (/v1/jobs/{id}).
+     Queue an optimization; 202 with the job's summary and its Location (/v1/jobs/{id}),
+    where its result is read once it has one.
 
-    A request identical to one of this client's already succeeded under the same code
-    version is answered from it at once (status succeeded, ``cached_from`` its job id),
-    unless ``cache=false``.
+    Unless ``cache=false``, a request identical to one of this client's already succeeded
+    under the same result version is answered from it at once: a job born succeeded,
+    ``cached_from`` naming that job, whose Location serves its result (the same, not a
+    copy).
 
     Args:
         cache (bool | Unset): false: run the request afresh, not answered from an identical
@@ -130,7 +132,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[ErrorBody | JobDetail]
+        Response[ErrorBody | JobSummary]
     """
 
     kwargs = _get_kwargs(
@@ -150,14 +152,16 @@ def sync(
     client: AuthenticatedClient,
     body: OptimizeRequest,
     cache: bool | Unset = True,
-) -> ErrorBody | JobDetail | None:
+) -> ErrorBody | JobSummary | None:
     """Submit Optimize
 
-     Queue an optimization; 202 with the job and its Location (/v1/jobs/{id}).
+     Queue an optimization; 202 with the job's summary and its Location (/v1/jobs/{id}),
+    where its result is read once it has one.
 
-    A request identical to one of this client's already succeeded under the same code
-    version is answered from it at once (status succeeded, ``cached_from`` its job id),
-    unless ``cache=false``.
+    Unless ``cache=false``, a request identical to one of this client's already succeeded
+    under the same result version is answered from it at once: a job born succeeded,
+    ``cached_from`` naming that job, whose Location serves its result (the same, not a
+    copy).
 
     Args:
         cache (bool | Unset): false: run the request afresh, not answered from an identical
@@ -169,7 +173,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        ErrorBody | JobDetail
+        ErrorBody | JobSummary
     """
 
     return sync_detailed(
@@ -184,14 +188,16 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: OptimizeRequest,
     cache: bool | Unset = True,
-) -> Response[ErrorBody | JobDetail]:
+) -> Response[ErrorBody | JobSummary]:
     """Submit Optimize
 
-     Queue an optimization; 202 with the job and its Location (/v1/jobs/{id}).
+     Queue an optimization; 202 with the job's summary and its Location (/v1/jobs/{id}),
+    where its result is read once it has one.
 
-    A request identical to one of this client's already succeeded under the same code
-    version is answered from it at once (status succeeded, ``cached_from`` its job id),
-    unless ``cache=false``.
+    Unless ``cache=false``, a request identical to one of this client's already succeeded
+    under the same result version is answered from it at once: a job born succeeded,
+    ``cached_from`` naming that job, whose Location serves its result (the same, not a
+    copy).
 
     Args:
         cache (bool | Unset): false: run the request afresh, not answered from an identical
@@ -203,7 +209,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[ErrorBody | JobDetail]
+        Response[ErrorBody | JobSummary]
     """
 
     kwargs = _get_kwargs(
@@ -221,14 +227,16 @@ async def asyncio(
     client: AuthenticatedClient,
     body: OptimizeRequest,
     cache: bool | Unset = True,
-) -> ErrorBody | JobDetail | None:
+) -> ErrorBody | JobSummary | None:
     """Submit Optimize
 
-     Queue an optimization; 202 with the job and its Location (/v1/jobs/{id}).
+     Queue an optimization; 202 with the job's summary and its Location (/v1/jobs/{id}),
+    where its result is read once it has one.
 
-    A request identical to one of this client's already succeeded under the same code
-    version is answered from it at once (status succeeded, ``cached_from`` its job id),
-    unless ``cache=false``.
+    Unless ``cache=false``, a request identical to one of this client's already succeeded
+    under the same result version is answered from it at once: a job born succeeded,
+    ``cached_from`` naming that job, whose Location serves its result (the same, not a
+    copy).
 
     Args:
         cache (bool | Unset): false: run the request afresh, not answered from an identical
@@ -240,7 +248,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        ErrorBody | JobDetail
+        ErrorBody | JobSummary
     """
 
     return (

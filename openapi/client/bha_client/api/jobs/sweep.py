@@ -6,7 +6,7 @@ import httpx
 from ... import errors
 from ...client import AuthenticatedClient, Client
 from ...models.error_body import ErrorBody
-from ...models.job_detail import JobDetail
+from ...models.job_summary import JobSummary
 from ...models.sweep_request import SweepRequest
 from ...types import UNSET, Response, Unset
 
@@ -38,9 +38,9 @@ def _get_kwargs(
     return _kwargs
 
 
-def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> ErrorBody | JobDetail | None:
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> ErrorBody | JobSummary | None:
     if response.status_code == 202:
-        response_202 = JobDetail.from_dict(response.json())
+        response_202 = JobSummary.from_dict(response.json())
 
         return response_202
 
@@ -92,7 +92,7 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[ErrorBody | JobDetail]:
+) -> Response[ErrorBody | JobSummary]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -106,12 +106,12 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: SweepRequest,
     cache: bool | Unset = True,
-) -> Response[ErrorBody | JobDetail]:
+) -> Response[ErrorBody | JobSummary]:
     """Submit Sweep
 
      Queue a sweep (a vibration map over a grid and/or a Monte Carlo sample); 202 with
-    the job and its Location. Progress counts points; an identical sweep of the same client
-    shares a result.
+    the job's summary and its Location, where its result is read. Progress counts points;
+    an identical sweep of the same client is answered from its result, as for /optimize.
 
     Args:
         cache (bool | Unset): false: run the request afresh, not answered from an identical
@@ -123,7 +123,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[ErrorBody | JobDetail]
+        Response[ErrorBody | JobSummary]
     """
 
     kwargs = _get_kwargs(
@@ -143,12 +143,12 @@ def sync(
     client: AuthenticatedClient,
     body: SweepRequest,
     cache: bool | Unset = True,
-) -> ErrorBody | JobDetail | None:
+) -> ErrorBody | JobSummary | None:
     """Submit Sweep
 
      Queue a sweep (a vibration map over a grid and/or a Monte Carlo sample); 202 with
-    the job and its Location. Progress counts points; an identical sweep of the same client
-    shares a result.
+    the job's summary and its Location, where its result is read. Progress counts points;
+    an identical sweep of the same client is answered from its result, as for /optimize.
 
     Args:
         cache (bool | Unset): false: run the request afresh, not answered from an identical
@@ -160,7 +160,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        ErrorBody | JobDetail
+        ErrorBody | JobSummary
     """
 
     return sync_detailed(
@@ -175,12 +175,12 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: SweepRequest,
     cache: bool | Unset = True,
-) -> Response[ErrorBody | JobDetail]:
+) -> Response[ErrorBody | JobSummary]:
     """Submit Sweep
 
      Queue a sweep (a vibration map over a grid and/or a Monte Carlo sample); 202 with
-    the job and its Location. Progress counts points; an identical sweep of the same client
-    shares a result.
+    the job's summary and its Location, where its result is read. Progress counts points;
+    an identical sweep of the same client is answered from its result, as for /optimize.
 
     Args:
         cache (bool | Unset): false: run the request afresh, not answered from an identical
@@ -192,7 +192,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[ErrorBody | JobDetail]
+        Response[ErrorBody | JobSummary]
     """
 
     kwargs = _get_kwargs(
@@ -210,12 +210,12 @@ async def asyncio(
     client: AuthenticatedClient,
     body: SweepRequest,
     cache: bool | Unset = True,
-) -> ErrorBody | JobDetail | None:
+) -> ErrorBody | JobSummary | None:
     """Submit Sweep
 
      Queue a sweep (a vibration map over a grid and/or a Monte Carlo sample); 202 with
-    the job and its Location. Progress counts points; an identical sweep of the same client
-    shares a result.
+    the job's summary and its Location, where its result is read. Progress counts points;
+    an identical sweep of the same client is answered from its result, as for /optimize.
 
     Args:
         cache (bool | Unset): false: run the request afresh, not answered from an identical
@@ -227,7 +227,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        ErrorBody | JobDetail
+        ErrorBody | JobSummary
     """
 
     return (
