@@ -282,11 +282,13 @@ def _serve(args) -> int:
         )
         return EXIT_INPUT
     from service.app import create_app
+    from service.protocol import JsonErrorsProtocol
 
     uvicorn.run(
         create_app(settings),
         host=args.host,
         port=args.port,
+        http=JsonErrorsProtocol,  # uvicorn's own 400 and 503 in the service's error shape
         limit_concurrency=settings.max_connections,
         timeout_keep_alive=settings.keep_alive_timeout_s,
         h11_max_incomplete_event_size=settings.max_header_bytes,

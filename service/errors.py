@@ -4,7 +4,8 @@ Every 4xx names the part of the request that is wrong in ``loc`` (``body`` and t
 path, ``path``, ``query`` or ``header`` and the parameter, ``queue``, or ``client``: the peer);
 the job database not answering is a 503 at ``database``; a bug is a 500 at ``server``
 with an error id, logged with it. A field path is data from where the problem is found
-(pydantic's loc, model.schema.Issue.loc) to the body, never text read back.
+(pydantic's loc, model.schema.Issue.loc) to the body, never text read back. uvicorn's own
+answers take this shape in service/protocol.py.
 """
 
 from __future__ import annotations
@@ -30,8 +31,9 @@ log = logging.getLogger("bha.service")
 class ErrorItem(BaseModel):
     loc: Loc = Field(
         description="Where the problem is: 'body' then the field path (list indices as "
-        "integers), or 'path', 'query', 'header' and the parameter name, 'queue', or 'client' "
-        "(the peer)."
+        "integers, keys as sent), or 'path', 'query', 'header' and the parameter name, "
+        "'queue', 'client' (the peer), 'request' (not HTTP the server can read), 'server' "
+        "or 'database'."
     )
     msg: str = Field(description="What is wrong, in words (units as in the field name).")
     type: str = Field(description="Error type (pydantic's, or the service's own).")

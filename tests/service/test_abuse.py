@@ -565,7 +565,7 @@ def test_requests_beyond_the_waiting_room_or_the_connection_limit_are_503(loopba
     try:
         time.sleep(0.2)
         with httpx.Client(base_url=loopback.base, timeout=30) as fresh:
-            assert fresh.get("/healthz").status_code == 503
+            assert _only_error(fresh.get("/healthz"), 503)["type"] == "connection_limit"
     finally:
         for sock in idle:
             sock.close()

@@ -140,6 +140,7 @@ def test_bha_serve_runs_uvicorn_with_its_limits(monkeypatch):
     import uvicorn
 
     from service import cli
+    from service.protocol import JsonErrorsProtocol
 
     for name, value in {"BHA_MAX_CONNECTIONS": "32", "BHA_KEEP_ALIVE_TIMEOUT_S": "3"}.items():
         monkeypatch.setenv(name, value)
@@ -152,6 +153,7 @@ def test_bha_serve_runs_uvicorn_with_its_limits(monkeypatch):
     assert options["limit_concurrency"] == 32 and options["timeout_keep_alive"] == 3
     assert options["h11_max_incomplete_event_size"] == 16 * 1024
     assert options["timeout_graceful_shutdown"] == 30
+    assert options["http"] is JsonErrorsProtocol  # uvicorn's own refusals in our error shape
     settings = app.state.settings  # the command line's options, not written to the environment
     assert settings.workers == 3 and settings.allow_anonymous and settings.max_connections == 32
     assert "BHA_WORKERS" not in os.environ and "BHA_ALLOW_ANONYMOUS" not in os.environ

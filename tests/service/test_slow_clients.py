@@ -4,15 +4,17 @@ bound and what they do not.
 Bounded: a keep-alive connection idle after a response is closed after
 BHA_KEEP_ALIVE_TIMEOUT_S; headers trickled past BHA_MAX_HEADER_BYTES are a 400; requests
 still running BHA_SHUTDOWN_TIMEOUT_S after a stop signal (a body that never ends) are
-cancelled, so the service stops. Not bounded: uvicorn has no timeout for a request's
-headers, nor for a connection that sends nothing, and such connections count against
-BHA_MAX_CONNECTIONS (limit_concurrency): once the limit less one are held open, every
-other request is answered uvicorn's plain-text 503 until they go (slowloris); the README
-says so and what to put in front."""
+cancelled and answered 503, so the service stops. Not bounded: uvicorn has no timeout for
+a request's headers, nor for a connection that sends nothing, and such connections count
+against BHA_MAX_CONNECTIONS (limit_concurrency): once the limit less one are held open,
+every other request is answered 503 until they go (slowloris); the README says so and what
+to put in front. Each of these answers is in the service's JSON error shape
+(service/protocol.py)."""
 
 from __future__ import annotations
 
 import contextlib
+import json
 import os
 import signal
 import socket
@@ -87,6 +89,24 @@ def _closed_within(sock: socket.socket, timeout_s: float) -> bool:
     return True
 
 
+def _answer(sock: socket.socket) -> tuple[int, dict]:
+    """The status and the error item of the one answer on ``sock``, read to the close."""
+    data = b""
+    with contextlib.suppress(ConnectionResetError):
+        while chunk := sock.recv(65536):
+            data += chunk
+    head, _, body = data.partition(b"\r\n\r\n")
+    assert b"content-type: application/json" in head.lower(), head
+    (item,) = json.loads(body)["detail"]
+    return int(head.split()[1]), item
+
+
+def _refused(server: Serve) -> tuple[int, dict]:
+    """The status and error item of GET /healthz on a connection of its own."""
+    with server.connect(b"GET /healthz HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n") as sock:
+        return _answer(sock)
+
+
 def _answered_again(server: Serve) -> None:
     """Wait until the server has seen the test's earlier connections go."""
     deadline = time.monotonic() + 10
@@ -111,8 +131,13 @@ def test_what_bha_serve_bounds_for_slow_clients_and_what_it_does_not(tmp_path):
             for n in range(30):  # 30 lines of 100 bytes
                 big.sendall(b"X-Drip-%02d: " % n + b"a" * 88 + b"\r\n")
                 time.sleep(0.01)
-        assert big.recv(64).startswith(b"HTTP/1.1 400 Bad Request")
+        status, item = _answer(big)
+        assert status == 400 and item["loc"] == ["request"] and item["type"] == "bad_request"
+        assert item["msg"] == "request line and headers over 2048 bytes (BHA_MAX_HEADER_BYTES)"
         big.close()
+        with server.connect(b"GET /healthz HTTP/1.1\r\nHost 127.0.0.1\r\n\r\n") as bad:
+            status, item = _answer(bad)  # a header line without its colon
+        assert status == 400 and item["msg"].startswith("not a valid HTTP/1.1 request: ")
 
         # Slow headers: held open with no timeout, and at the limit less one (the
         # request's own connection counts too) every other request is a 503.
@@ -122,7 +147,9 @@ def test_what_bha_serve_bounds_for_slow_clients_and_what_it_does_not(tmp_path):
         slow.append(server.connect(HALF_OPEN))
         slow.append(server.connect())  # one that sends nothing at all
         time.sleep(0.3)
-        assert server.healthz() == 503
+        status, item = _refused(server)
+        assert status == 503 and item["loc"] == ["server"] and item["type"] == "connection_limit"
+        assert f"serves {LIMIT} connections and requests at once" in item["msg"]
         time.sleep(2.5)  # past twice the keep-alive timeout
         for sock in slow[:-1]:
             sock.sendall(b"X-Still-There: yes\r\n")  # a slowloris goes on trickling
@@ -141,5 +168,7 @@ def test_a_body_that_never_ends_does_not_hold_a_stop(tmp_path):
         )
         time.sleep(0.5)  # the request runs, waiting for the rest of its body
         stop_s = server.stop()
+        status, item = _answer(stuck)
         stuck.close()
     assert server.process.returncode is not None and 1.5 < stop_s < 15.0, stop_s
+    assert status == 503 and item["loc"] == ["server"] and item["type"] == "shutting_down"

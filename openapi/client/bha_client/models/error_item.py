@@ -13,8 +13,9 @@ T = TypeVar("T", bound="ErrorItem")
 class ErrorItem:
     """
     Attributes:
-        loc (list[int | str]): Where the problem is: 'body' then the field path (list indices as integers), or 'path',
-            'query', 'header' and the parameter name, 'queue', or 'client' (the peer).
+        loc (list[int | str]): Where the problem is: 'body' then the field path (list indices as integers, keys as
+            sent), or 'path', 'query', 'header' and the parameter name, 'queue', 'client' (the peer), 'request' (not HTTP
+            the server can read), 'server' or 'database'.
         msg (str): What is wrong, in words (units as in the field name).
         type_ (str): Error type (pydantic's, or the service's own).
     """
