@@ -36,7 +36,7 @@ from bha_client.types import Response
 ROOT = Path(__file__).resolve().parents[2]
 CASE = Path("examples/cases/vertical-12in-vard.json")
 REQUEST = Path("examples/requests/optimize-vertical-12in-vard.json")
-FINISHED = ("succeeded", "failed", "cancelled")
+FINISHED = ("succeeded", "failed", "cancelled", "timed_out")
 POLL_S = 0.5
 
 
