@@ -10,7 +10,10 @@ uvicorn answers plain text:
   answered 500): 503 at ``server``, shutting_down, when it had not begun its answer.
 
 `bha serve` runs it; `uvicorn service.app:app --http service.protocol:JsonErrorsProtocol`
-does too. What uvicorn answers before or beside this class stays its own (README).
+does too. Left as uvicorn has them: plain `uvicorn service.app:app` (or `--http httptools`)
+answers its own plain text; a connection closed idle (keep-alive timeout, stop) or one
+whose request never completes gets no answer; a request h11 cannot read after the app
+began its answer, or one a stop cancels then, ends with the connection closed.
 """
 
 from __future__ import annotations
