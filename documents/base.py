@@ -28,8 +28,10 @@ class SchemaModel(BaseModel):
     __get_pydantic_json_schema__ = classmethod(quantity_json_schema)
 
 
-def field_error(
-    kind: str, message: str, loc: tuple[str | int, ...], value: Any
-) -> InitErrorDetails:
+Loc = tuple[str | int, ...]
+"""A field path as data: pydantic's ``loc``, less its union tags ('string', 3, 'length_m')."""
+
+
+def field_error(kind: str, message: str, loc: Loc, value: Any) -> InitErrorDetails:
     """A validation error located at a field (for cross-field checks)."""
     return InitErrorDetails(type=PydanticCustomError(kind, message), loc=loc, input=value)

@@ -6,49 +6,79 @@ pydantic ``ValidationError`` as one line such as
 from __future__ import annotations
 
 import difflib
+import json
 from dataclasses import dataclass
 from typing import Any
 
 from pydantic import BaseModel, ValidationError
 
-from documents.base import _fmt
+from documents.base import Loc, _fmt
 from documents.case import Case, Operation, Resonance, Simulation, Wellbore
 from documents.components import _KIND_MODELS, COMPONENT_KINDS
 
-__all__ = ["Issue", "format_loc", "format_validation_error", "validation_issues"]
+__all__ = [
+    "Issue",
+    "field_path",
+    "format_loc",
+    "format_validation_error",
+    "validation_issues",
+    "without_union_tags",
+]
 
 
 @dataclass(frozen=True)
 class Issue:
-    """One validation problem: the field path, a message in words, pydantic's error type."""
+    """One validation problem: where (the field path, list indices as integers), a message
+    in words, and the error type (pydantic's, or ours)."""
 
-    field: str
+    loc: Loc
     message: str
     type: str
+
+    @property
+    def field(self) -> str:
+        """The field path as text, for one-line messages: 'string[3].length_m'."""
+        return field_path(self.loc)
 
     def __str__(self) -> str:
         return f"{self.field}: {self.message}"
 
 
-def format_loc(loc: tuple[str | int, ...]) -> str:
+def without_union_tags(loc: Loc) -> Loc:
+    """A pydantic loc less the discriminator tag it inserts after a string component's
+    index: ('string', 3, 'stabilizer', 'x') -> ('string', 3, 'x')."""
+    return tuple(
+        part
+        for i, part in enumerate(loc)
+        if not (
+            i >= 2
+            and loc[i - 2] == "string"
+            and isinstance(loc[i - 1], int)
+            and part in _KIND_MODELS
+        )
+    )
+
+
+def field_path(loc: Loc) -> str:
+    """A field path as text: ('string', 3, 'x') -> 'string[3].x'; a key that is no
+    identifier quoted (wellbore["a: b"]), so that the text reads one way only."""
+    path = ""
+    for part in loc:
+        if isinstance(part, int):
+            path += f"[{part}]"
+        elif not part.isidentifier():
+            path += f"[{json.dumps(part)}]"
+        else:
+            path += f".{part}" if path else part
+    return path or "case"
+
+
+def format_loc(loc: Loc) -> str:
     """A pydantic loc as a field path: ('string', 3, 'stabilizer', 'x') -> 'string[3].x'.
 
     The discriminator tag that pydantic inserts after a list index is dropped.
     """
-    path = ""
-    for i, part in enumerate(loc):
-        if isinstance(part, int):
-            path += f"[{part}]"
-        elif (
-            i >= 2
-            and loc[i - 2] == "string"
-            and isinstance(loc[i - 1], int)
-            and (part in _KIND_MODELS)
-        ):
-            pass  # the union tag of a string component, not a field
-        else:
-            path += f".{part}" if path else str(part)
-    return path or "case"
+    return field_path(without_union_tags(loc))
 
 
 _SECTION_MODELS: dict[str, type[BaseModel]] = {
@@ -126,7 +156,7 @@ def _issue(title: str, err: Any) -> Issue:
         if kind not in _OWN_ERROR_TYPES:  # ours already quote the values
             message += _got(err.get("input"))
     message = " ".join(message.split())  # one line, whatever the input held
-    return Issue(field=format_loc(loc), message=message, type=kind)
+    return Issue(loc=without_union_tags(loc), message=message, type=kind)
 
 
 def validation_issues(error: ValidationError) -> list[Issue]:

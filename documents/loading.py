@@ -6,10 +6,11 @@ from __future__ import annotations
 import json
 import os
 import sys
-from typing import Any
+from typing import Any, Self
 
 from pydantic import BaseModel, ValidationError
 
+from documents.base import Loc
 from documents.case import Case
 from documents.errors import Issue, format_validation_error, validation_issues
 
@@ -19,12 +20,18 @@ __all__ = ["CaseError", "load_case", "parse_case"]
 class CaseError(ValueError):
     """Bad case input (missing file, invalid JSON, schema violation); str is one line.
 
-    ``issues`` holds every schema problem (empty for file and JSON errors).
+    ``issues`` holds every problem located at a field (empty for file and JSON errors).
     """
 
     def __init__(self, message: str, issues: tuple[Issue, ...] = ()) -> None:
         super().__init__(" ".join(message.split()))
         self.issues = issues
+
+    @classmethod
+    def at(cls, loc: Loc, message: str, kind: str) -> Self:
+        """A problem of the field at ``loc``: str 'path: message', one issue."""
+        issue = Issue(loc, " ".join(message.split()), kind)
+        return cls(str(issue), (issue,))
 
 
 class _DuplicateKey(ValueError):
