@@ -10,7 +10,7 @@ from threadpoolctl import threadpool_limits
 
 from model import outputs, series
 from model.build import BuiltModel, built_model, case_parameters
-from model.layout import boundaries
+from model.heights import boundaries, height
 from model.parameters import station_contact, unpack
 from model.schema import CaseError
 from model.simulate import initial_state, integrate
@@ -116,7 +116,7 @@ def mode_shapes(model: BuiltModel, p: np.ndarray, reduced: dict) -> ModeShapes:
     order = np.argsort(heights)
     node_h = np.zeros(lay.axial_dofs)
     for e in lay.axial_elements:
-        node_h[e.left] = bounds[e.component] + e.index / e.count * lengths[e.component]
+        node_h[e.left] = height(lengths, bounds, e.component, e.index / e.count)
     axial = reduced["axial_basis"][:, : model.resolution.axial_modes]
     return ModeShapes(
         lateral_heights_m=heights[order].tolist(),

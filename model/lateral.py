@@ -17,7 +17,8 @@ import functools
 import casadi as ca
 import numpy as np
 
-from model.layout import Layout, boundaries, height, quadrature_points, support_heights
+from model.heights import boundaries, height, support_heights
+from model.layout import Layout, quadrature_points
 
 
 def _legendre(x, count: int):
@@ -83,7 +84,7 @@ def span_shapes_at(geometry, span: int, xi, bubbles: int):
 
 def span_geometry(layout: Layout, lengths):
     """Lengths, component boundaries and support heights (symbolic), computed once."""
-    return lengths, boundaries(lengths), support_heights(layout, lengths)
+    return lengths, boundaries(lengths), support_heights(layout.stabilizers, lengths)
 
 
 def scatter(layout: Layout, span: int, bubbles: int, local):

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from model.heights import boundaries, height
 from model.resting import spans_that_may_rest
 
 G = 9.81  # m/s2
@@ -140,31 +141,6 @@ class Layout:
         return np.concatenate([regular, windows])
 
 
-def boundaries(lengths):
-    """Heights of the component boundaries above the bit, [0, ..., L] (m)."""
-    out = [0 * lengths[0]]
-    for i in range(lengths.shape[0]):
-        out.append(out[-1] + lengths[i])
-    return out
-
-
-def height(lengths, bounds, component: int, fraction: float):
-    """Height above the bit of a (component, fraction) point, m."""
-    return bounds[component] + fraction * lengths[component]
-
-
-def component_at(lengths, s: float) -> int:
-    """Index of the component holding height s (m; [s0, s1), the top one's top included)."""
-    tops = np.cumsum(np.asarray(lengths, dtype=float))
-    return int(min(np.searchsorted(tops, s, side="right"), len(tops) - 1))
-
-
-def support_heights(layout: Layout, lengths):
-    """Lateral supports: the bit face and every stabilizer centre, m."""
-    bounds = boundaries(lengths)
-    return [0 * lengths[0]] + [height(lengths, bounds, i, 0.5) for i in layout.stabilizers]
-
-
 def _spans(stabilizers: list[int]) -> tuple[tuple[Segment, ...], ...]:
     spans = []
     lower = None  # component index of the stabilizer below, None for the bit
@@ -202,8 +178,8 @@ def _axial_elements(lengths, top_support: float, shock_sub):
     elements = []
     dof = 0
     shock_dofs = None
-    s0 = 0.0
-    for c, length in enumerate(lengths):
+    bottoms = boundaries(np.asarray(lengths))[:-1]
+    for c, (length, s0) in enumerate(zip(lengths, bottoms, strict=True)):
         target = AXIAL_ELEMENT_BHA_M if s0 < top_support else AXIAL_ELEMENT_STRING_M
         n = max(2, 2 * math.ceil(length / target / 2))  # even: the centre is a node
         for k in range(n):
@@ -214,7 +190,6 @@ def _axial_elements(lengths, top_support: float, shock_sub):
                 left = dof
             dof += 1
             elements.append(AxialElement(c, k, n, left, dof))
-        s0 += length
     last = elements[-1]
     elements[-1] = AxialElement(last.component, last.index, last.count, last.left, -1)
     return tuple(elements), dof, shock_dofs  # dof count: the top node is not a dof
@@ -269,8 +244,7 @@ def build_layout(case) -> Layout:
     hole = case.wellbore.hole_diameter_m
     spans = _spans(list(stabilizers))
     stations = _stations(spans, sections, lengths, hole, case.simulation.contact_stations_per_span)
-    bounds = np.concatenate([[0.0], np.cumsum(lengths)])
-    top = float(bounds[stabilizers[-1]] + lengths[stabilizers[-1]] / 2)
+    top = float(height(lengths, boundaries(np.asarray(lengths)), stabilizers[-1], 0.5))
     elements, ndof, shock_dofs = _axial_elements(lengths, top, shock_sub)
     layout = Layout(
         sections=sections,

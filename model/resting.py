@@ -18,6 +18,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from model.heights import boundaries, support_heights
+
 if TYPE_CHECKING:  # model.layout asks this module which spans get a window
     from model.layout import Layout
 
@@ -30,9 +32,9 @@ def spans_that_may_rest(case, layout: Layout) -> tuple[int, ...]:
         return ()
     rho_m = case.wellbore.mud_density_kg_m3
     lengths = np.array([c.length_m for c in case.string])
-    bounds = np.concatenate([[0.0], np.cumsum(lengths)])
+    bounds = np.array(boundaries(lengths))
     weights = np.array([s.buoyed_weight_n_m(rho_m) for s in layout.sections])
-    supports = [0.0] + [bounds[i] + lengths[i] / 2 for i in layout.stabilizers]
+    supports = support_heights(layout.stabilizers, lengths)
     flagged = []
     for j, segments in enumerate(layout.spans):
         touchable = [

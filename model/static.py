@@ -20,7 +20,8 @@ import scipy.linalg
 from model.build import BuiltModel
 from model.contact import hertz_force, radial_displacement
 from model.equations import Equations
-from model.layout import G, boundaries, support_heights
+from model.heights import boundaries, height, support_heights
+from model.layout import G
 from model.parameters import station_contact, unpack
 from model.schema import CaseError
 from model.tilt import bit_tilt
@@ -179,10 +180,10 @@ def station_heights(model: BuiltModel, p: np.ndarray) -> np.ndarray:
     values = unpack(lay, p)
     lengths = np.asarray(values["lengths_m"], dtype=float)
     bounds = boundaries(lengths)
-    supports = np.array(support_heights(lay, lengths), dtype=float)
+    supports = np.array(support_heights(lay.stabilizers, lengths), dtype=float)
     span = lay.station_span[len(lay.stations) :]
     xi = np.asarray(values["window_xi"], dtype=float)
-    regular = [bounds[s.component] + s.fraction * lengths[s.component] for s in lay.stations]
+    regular = [height(lengths, bounds, s.component, s.fraction) for s in lay.stations]
     return np.concatenate([regular, supports[span] + xi * (supports[span + 1] - supports[span])])
 
 

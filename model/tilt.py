@@ -28,8 +28,9 @@ import math
 import numpy as np
 import scipy.linalg
 
+from model.heights import boundaries
 from model.lateral import lateral_gravity, static_axial_force
-from model.layout import Layout, boundaries
+from model.layout import Layout
 
 ELEMENT_M = 0.05  # longest beam element of the span's local problem, m
 _GAUSS_X, _GAUSS_W = np.polynomial.legendre.leggauss(4)  # exact for the element integrands

@@ -19,7 +19,7 @@ from __future__ import annotations
 import numpy as np
 
 from model.build import BuiltModel, built_model, case_parameters
-from model.layout import component_at, support_heights
+from model.heights import component_at, support_heights
 from model.parameters import section_hertz_stiffness, unpack
 from model.static import solve_static, state_field, station_heights, station_state
 
@@ -45,7 +45,7 @@ def place_windows(
         values[k] for k in ("hertz_stiffness_n_m1_5", "station_clearance_m", "window_xi")
     )
     lengths = np.asarray(values["lengths_m"], dtype=float)
-    supports = np.array(support_heights(lay, lengths), dtype=float)
+    supports = np.array(support_heights(lay.stabilizers, lengths), dtype=float)
     count, regular = lay.window_stations, len(lay.stations)
     span_of = lay.station_span[:regular]
     for w, j in enumerate(lay.window_spans):

@@ -12,6 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from model.build import BuiltModel
+from model.heights import support_heights
 from model.parameters import parameter_offsets
 from model.schema import Case
 from results.optimization import Design
@@ -66,13 +67,12 @@ def design_variables(request, model: BuiltModel, p0: np.ndarray) -> list[DesignV
             )
         )
     lengths = np.array([c.length_m for c in case.string])
-    bounds_m = np.concatenate([[0.0], np.cumsum(lengths)])
+    centres = support_heights(model.layout.stabilizers, lengths)[1:]
     for s in v.stabilizer_positions_m:
         comp = model.layout.stabilizers[s.stabilizer]
         direction = np.zeros(p0.size)
         direction[offsets["lengths_m"] + comp - 1] = 1.0
         direction[offsets["lengths_m"] + comp + 1] = -1.0
-        centre = float(bounds_m[comp] + lengths[comp] / 2)
         out.append(
             DesignVariable(
                 f"stabilizer {s.stabilizer}",
@@ -80,7 +80,7 @@ def design_variables(request, model: BuiltModel, p0: np.ndarray) -> list[DesignV
                 s.stabilizer,
                 s.min,
                 s.max,
-                centre,
+                float(centres[s.stabilizer]),
                 direction,
             )
         )
