@@ -2,7 +2,8 @@
 
 Everything a design, a sweep or an operating point may change enters the CasADi functions
 as one of these named parameters, so that a built model serves all of them and the
-optimizer gets exact derivatives with respect to each.
+optimizer gets exact derivatives with respect to each. Their names, sizes, order and case
+fields are model/parameter_table.py's.
 """
 
 from __future__ import annotations
@@ -13,29 +14,18 @@ import casadi as ca
 import numpy as np
 
 from model.layout import STEEL_POISSON, Layout
+from model.parameter_table import TABLE
 
 
 def parameter_sizes(layout: Layout) -> dict[str, int]:
-    """Name and length of every parameter, in the order of the packed vector."""
-    return {
-        "lengths_m": len(layout.sections),
-        "mud_density_kg_m3": 1,
-        "added_mass_coefficient": 1,
-        "viscous_damping_n_s_m2": 1,
-        "formation_axial_stiffness_n_m": 1,
-        "shock_sub_stiffness_n_m": 1,
-        "shock_sub_damping_n_s_m": 1,
-        "weight_on_bit_n": 1,
-        "torque_on_bit_n_m": 1,
-        "rotary_speed_rpm": 1,
-        "vard_force_amplitude_n": 1,
-        "vard_frequency_hz": 1,
-        "hertz_stiffness_n_m1_5": layout.station_count,
-        "station_clearance_m": layout.station_count,
-        "window_xi": len(layout.window_spans) * layout.window_stations,
-        "initial_lateral_displacement_m": 1,
-        "inclination_deg": 1,
+    """Name and length of every parameter, in the order of the packed vector (the table's)."""
+    sizes = {
+        "one": 1,
+        "component": len(layout.sections),
+        "station": layout.station_count,
+        "window_station": len(layout.window_spans) * layout.window_stations,
     }
+    return {row.name: sizes[row.size] for row in TABLE if row.size is not None}
 
 
 def parameter_offsets(layout: Layout) -> dict[str, int]:
@@ -115,26 +105,14 @@ def station_contact(layout: Layout, p) -> tuple[np.ndarray, np.ndarray]:
     )
 
 
-def case_values(case, layout: Layout) -> dict[str, object]:
-    """Parameter values of a validated case."""
-    comps = case.string
-    shock = comps[layout.shock_sub] if layout.shock_sub is not None else None
-    vard = comps[layout.vard_tool] if layout.vard_tool is not None else None
-    wb, op = case.wellbore, case.operation
-    return {
-        "lengths_m": [c.length_m for c in comps],
-        "mud_density_kg_m3": wb.mud_density_kg_m3,
-        "added_mass_coefficient": wb.added_mass_coefficient,
-        "viscous_damping_n_s_m2": wb.viscous_damping_n_s_m2,
-        "formation_axial_stiffness_n_m": wb.formation_axial_stiffness_n_m,
-        "shock_sub_stiffness_n_m": shock.axial_stiffness_n_m if shock else 0.0,
-        "shock_sub_damping_n_s_m": shock.axial_damping_n_s_m if shock else 0.0,
-        "weight_on_bit_n": op.weight_on_bit_n,
-        "torque_on_bit_n_m": op.torque_on_bit_n_m,
-        "rotary_speed_rpm": op.rotary_speed_rpm,
-        "vard_force_amplitude_n": vard.force_amplitude_n if vard else 0.0,
-        "vard_frequency_hz": vard.frequency_hz if vard else 0.0,
-        **station_values(case, layout),
-        "initial_lateral_displacement_m": case.initial_lateral_displacement_m,
-        "inclination_deg": wb.inclination_deg,
+def derived_values(case, layout: Layout) -> dict[str, object]:
+    """The values of the table's rows without a case path: the stations' and the seed."""
+    return station_values(case, layout) | {
+        "initial_lateral_displacement_m": case.initial_lateral_displacement_m
     }
+
+
+def case_values(case, layout: Layout) -> dict[str, object]:
+    """Parameter values of a validated case: each row's at its case path, the rest derived."""
+    fields = {row.name: row.read(case) for row in TABLE if row.size and row.path}
+    return fields | derived_values(case, layout)

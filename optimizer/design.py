@@ -13,6 +13,7 @@ import numpy as np
 
 from model.build import BuiltModel
 from model.heights import support_heights
+from model.parameter_table import PARAMETERS, TABLE
 from model.parameters import parameter_offsets
 from model.schema import Case
 from results.optimization import Design
@@ -23,7 +24,7 @@ class DesignVariable:
     """One design variable: name, bounds, baseline value and dp per unit of it."""
 
     name: str
-    key: str  # request key: shock_sub_stiffness_n_m, vard_frequency_hz, stabilizer_positions_m
+    key: str  # request key: a design row's name (model.parameter_table) or stabilizer_positions_m
     stabilizer: int | None
     lower: float
     upper: float
@@ -45,25 +46,26 @@ class DesignVariable:
 
 
 def design_variables(request, model: BuiltModel, p0: np.ndarray) -> list[DesignVariable]:
-    """The request's variables, in a fixed order (shock sub, VARD, stabilizers)."""
+    """The request's variables, in a fixed order: the parameter table's design values
+    (shock sub, VARD), then the stabilizers."""
     offsets, v, case = parameter_offsets(model.layout), request.variables, request.case
     out = []
-    for key in ("shock_sub_stiffness_n_m", "vard_frequency_hz"):
-        bounds = getattr(v, key)
+    for row in TABLE:
+        bounds = None if row.design is None else getattr(v, row.name)
         if bounds is None:
             continue
         direction = np.zeros(p0.size)
-        direction[offsets[key]] = 1.0
+        direction[offsets[row.name]] = 1.0
         out.append(
             DesignVariable(
-                key,
-                key,
+                row.name,
+                row.name,
                 None,
                 bounds.min,
                 bounds.max,
-                float(p0[offsets[key]]),
+                float(p0[offsets[row.name]]),
                 direction,
-                logarithmic=key == "shock_sub_stiffness_n_m",
+                logarithmic=row.design == "log",
             )
         )
     lengths = np.array([c.length_m for c in case.string])
@@ -117,16 +119,18 @@ def design_vector(variables: list[DesignVariable], design: Design) -> np.ndarray
 
 
 def design_case(case: Case, model: BuiltModel, variables: list[DesignVariable], x) -> Case:
-    """The full case document of a design (what `bha simulate` accepts)."""
+    """The full case document of a design (what `bha simulate` accepts): each design value
+    at its parameter's case path, each stabilizer's move in the collars beside it."""
     doc = case.model_dump()
+    lengths = PARAMETERS["lengths_m"]
     for var, value in zip(variables, x, strict=True):
-        if var.key == "shock_sub_stiffness_n_m":
-            doc["string"][model.layout.shock_sub]["axial_stiffness_n_m"] = float(value)
-        elif var.key == "vard_frequency_hz":
-            doc["string"][model.layout.vard_tool]["frequency_hz"] = float(value)
-        else:
-            comp = model.layout.stabilizers[var.stabilizer]
-            move = float(value) - var.baseline
-            doc["string"][comp - 1]["length_m"] += move
-            doc["string"][comp + 1]["length_m"] -= move
+        if var.stabilizer is None:
+            PARAMETERS[var.key].write(doc, float(value))
+            continue
+        comp = model.layout.stabilizers[var.stabilizer]
+        move = float(value) - var.baseline
+        moved = lengths.read(doc)
+        moved[comp - 1] += move
+        moved[comp + 1] -= move
+        lengths.write(doc, moved)
     return Case.model_validate(doc)

@@ -9,22 +9,8 @@ import math
 
 import numpy as np
 
+from model.parameter_table import PARAMETERS
 from sweeps.request import Samples, SweepRequest
-
-# where each swept or sampled input lives in the case document
-OPERATION = ("rotary_speed_rpm", "weight_on_bit_n")
-WELLBORE = (
-    "inclination_deg",
-    "formation_axial_stiffness_n_m",
-    "formation_youngs_modulus_pa",
-    "viscous_damping_n_s_m2",
-    "mud_density_kg_m3",
-)
-TOOL_FIELDS = {
-    "vard_frequency_hz": ("vard_tool", "frequency_hz"),
-    "vard_force_amplitude_n": ("vard_tool", "force_amplitude_n"),
-    "shock_sub_stiffness_n_m": ("shock_sub", "axial_stiffness_n_m"),
-}
 
 
 def grid_axes(request: SweepRequest) -> dict[str, list[float]]:
@@ -60,15 +46,9 @@ def points(request: SweepRequest) -> list[dict[str, float]]:
 
 
 def point_case(case: dict, inputs: dict[str, float]) -> dict:
-    """The case document with the point's inputs written in (validated by the caller)."""
+    """The case document with the point's inputs written in at their case paths
+    (model/parameter_table.py; validated by the caller)."""
     doc = copy.deepcopy(case)
-    kinds = [c["kind"] for c in doc["string"]]
     for name, value in inputs.items():
-        if name in OPERATION:
-            doc["operation"][name] = value
-        elif name in WELLBORE:
-            doc["wellbore"][name] = value
-        else:
-            kind, field = TOOL_FIELDS[name]
-            doc["string"][kinds.index(kind)][field] = value
+        PARAMETERS[name].write(doc, value)
     return doc
