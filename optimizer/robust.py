@@ -20,13 +20,15 @@ from model.schema import Case
 from model.windows import placed_case_parameters
 from optimizer.design import design_case
 from optimizer.problem import DesignProblem, build_problem, stacked_problem
+from results.statistics import statistics
 from sweeps.points import draw, point_case
 from sweeps.request import Samples
 
-STATISTICS: dict[str, Callable[[np.ndarray], float]] = {
-    "mean": lambda s: float(np.mean(s)),
-    "p90": lambda s: float(np.percentile(s, 90)),
-}
+
+def sample_statistic(name: str) -> Callable[[np.ndarray], float]:
+    """The sample's `name` statistic (mean or p90) of its severities, N: the one the
+    results state (results/statistics.py)."""
+    return lambda severities: statistics(list(severities))[f"{name}_n"]
 
 
 @dataclass(frozen=True)

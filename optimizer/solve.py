@@ -177,7 +177,7 @@ def _problems(request, model, variables):
         nominal_case = design_case(case, model, variables, x).model_dump()
         return [nominal_case, *robust.sample_cases(case, model, variables, sample, x)]
 
-    return nominal, problem, cases_of, robust.STATISTICS[u.statistic]
+    return nominal, problem, cases_of, robust.sample_statistic(u.statistic)
 
 
 def _search(search: Search, candidates, opts, report) -> tuple[str, int, tuple | None]:

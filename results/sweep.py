@@ -3,7 +3,6 @@ in the request's order, and the sample's statistics per grid point."""
 
 from __future__ import annotations
 
-import itertools
 from typing import Annotated, Literal
 
 from pydantic import ValidationError, model_validator
@@ -12,7 +11,7 @@ from model.schema import Case, field_error
 from results.base import Document
 from results.base import described as _
 from results.simulation import BitForce, ResonanceMargin
-from results.statistics import SeverityStatistics
+from results.statistics import SeverityStatistics, grid_product
 from sweeps.request import Samples
 
 
@@ -108,9 +107,7 @@ class SweepResult(Document):
     def _points_in_grid_order(self) -> SweepResult:
         """One point per grid point and sample, the grid's product in order; one statistics
         entry per grid point."""
-        combos = [
-            dict(zip(self.grid, vs, strict=True)) for vs in itertools.product(*self.grid.values())
-        ]
+        combos = grid_product(self.grid)
         per = self.samples.count if self.samples else 1
         errors = []
         if len(self.points) != len(combos) * per:

@@ -4,12 +4,12 @@ of input values, and the case document of a point."""
 from __future__ import annotations
 
 import copy
-import itertools
 import math
 
 import numpy as np
 
 from model.parameter_table import PARAMETERS
+from results.statistics import grid_product
 from sweeps.request import Samples, SweepRequest
 
 
@@ -39,8 +39,7 @@ def draw(samples: Samples) -> list[dict[str, float]]:
 
 def points(request: SweepRequest) -> list[dict[str, float]]:
     """Every point's inputs: grid product (first input outermost), each at every sample."""
-    axes = grid_axes(request)
-    grid = [dict(zip(axes, values, strict=True)) for values in itertools.product(*axes.values())]
+    grid = grid_product(grid_axes(request))
     sample = [{}] if request.samples is None else draw(request.samples)
     return [{**g, **s} for g in grid for s in sample]
 

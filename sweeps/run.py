@@ -6,7 +6,7 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 
-from results.statistics import statistics, vibration_statistics
+from results.statistics import grid_statistics
 from results.sweep import SweepResult
 from sweeps.evaluate import evaluate
 from sweeps.executors import Executor, LocalPool
@@ -44,18 +44,9 @@ def run_sweep(
     not_run = [i for i, r in enumerate(results) if r is None]
     for i in not_run:
         results[i] = _not_run(inputs[i])
-    grid, stats = grid_axes(request), None
-    if request.samples is not None:
-        per = request.samples.count
-        groups = [results[i : i + per] for i in range(0, len(results), per)]
-        stats = [
-            {
-                "grid_point": {k: v for k, v in g[0]["inputs"].items() if k in grid},
-                **statistics([r.get("contact_severity_n") for r in g]),
-                **vibration_statistics([r.get("vibration_severity_n") for r in g]),
-            }
-            for g in groups
-        ]
+    grid = grid_axes(request)
+    samples = request.samples
+    stats = None if samples is None else grid_statistics(grid, results, samples.count)
     return SweepResult(
         case=request.case.name,
         input=request.case,

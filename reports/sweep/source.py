@@ -10,12 +10,11 @@ validated result's JSON form.
 
 from __future__ import annotations
 
-import itertools
 from dataclasses import dataclass
 
 import numpy as np
 
-from results.statistics import statistics
+from results.statistics import grid_groups, grid_product, grid_statistics
 from results.sweep import SweepResult
 
 SAFE_SEVERITY_N = 1.0  # a point's shown severity (N) below this: contact- or vibration-free
@@ -193,17 +192,18 @@ def _measure(result: SweepResult) -> Measure:
     return VIBRATION if inclined and has else CONTACT
 
 
-def _statistics(doc: dict, groups: list[tuple[dict, ...]], measure: Measure) -> list[dict]:
+def _statistics(doc: dict, per: int, measure: Measure) -> list[dict]:
     """The measure's statistics per grid point: the document's, else those of its points
     (a sweep without a sample, or one written before the vibration statistics)."""
     stats = doc["statistics"]
     if stats is not None and measure is CONTACT:
         return stats
     if stats is None or any(s[VIBRATION_STATISTICS[0]] is None and s["count"] for s in stats):
-        return [statistics([p[measure.key] if simulated(p) else None for p in g]) for g in groups]
+        stats = grid_statistics(doc["grid"], doc["points"], per)
+    keys = STATISTICS if measure is CONTACT else VIBRATION_STATISTICS
     return [
         {"count": s["count"], "failed": s["failed"]}
-        | dict(zip(STATISTICS, (s[k] for k in VIBRATION_STATISTICS), strict=True))
+        | dict(zip(STATISTICS, (s[k] for k in keys), strict=True))
         for s in stats
     ]
 
@@ -212,14 +212,15 @@ def read_sweep(result: SweepResult, units: str = "si") -> Sweep:
     """The report's view of a sweep result, its tables in `units`."""
     doc = result.to_dict()
     axes = doc["grid"]
-    combos = [dict(zip(axes, vs, strict=True)) for vs in itertools.product(*axes.values())]
     per = result.samples.count if result.samples else 1
     points = doc["points"]
-    groups = [tuple(points[i * per : (i + 1) * per]) for i in range(len(combos))]
     measure = _measure(result)
-    stats = _statistics(doc, groups, measure)
+    stats = _statistics(doc, per, measure)
     grid_points = tuple(
-        GridPoint(i, combos[i], groups[i], stats[i], measure) for i in range(len(combos))
+        GridPoint(i, inputs, tuple(group), stats[i], measure)
+        for i, (inputs, group) in enumerate(
+            zip(grid_product(axes), grid_groups(points, per), strict=True)
+        )
     )
     return Sweep(
         result.case,

@@ -14,8 +14,9 @@ from optimizer.design import design_variables, design_vector
 from optimizer.evaluate import simulate_design
 from optimizer.problem import build_problem
 from optimizer.request import OptimizeRequest
-from optimizer.robust import sample_cases, sample_problem, uncertainty_sample
+from optimizer.robust import sample_cases, sample_problem, sample_statistic, uncertainty_sample
 from optimizer.solve import design_model_case, optimize
+from results.statistics import statistics
 from sweeps.executors import LocalPool
 from tests.optimizer.requests import request
 
@@ -52,6 +53,14 @@ def test_an_uncertainty_block_that_says_nothing_is_refused_at_its_field(
     with pytest.raises(ValidationError) as err:
         OptimizeRequest.model_validate(robust_request(variables, uncertainty))
     assert any(e["loc"] == loc for e in err.value.errors())
+
+
+def test_the_robust_statistic_is_the_results_one():
+    """The mean and p90 a robust design minimises are those its result states."""
+    severities = np.array([5.0, 1.0, 3.0])
+    assert sample_statistic("mean")(severities) == 3.0
+    p90 = sample_statistic("p90")(severities)
+    assert p90 == statistics(list(severities))["p90_n"] == pytest.approx(4.6)  # 3 + 0.8 * 2
 
 
 @pytest.fixture(scope="module")
