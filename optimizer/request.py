@@ -224,6 +224,17 @@ class OptimizeRequest(SchemaModel):
                         None,
                     )
                 )
+            placement = u.stabilizer_placement_m
+            if placement is not None and placement.kind == "lognormal":
+                errors.append(
+                    field_error(
+                        "signed_offset",
+                        "a placement offset is signed (above or below the design height): "
+                        "uniform or normal, not lognormal (its draws are all positive)",
+                        ("uncertainty", "stabilizer_placement_m", "kind"),
+                        "lognormal",
+                    )
+                )
         stabs = [i for i, k in enumerate(kinds) if k == "stabilizer"]
         seen: set[int] = set()
         for n, s in enumerate(v.stabilizer_positions_m):

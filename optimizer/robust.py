@@ -21,7 +21,7 @@ from model.windows import placed_case_parameters
 from optimizer.design import design_case
 from optimizer.problem import DesignProblem, build_problem, stacked_problem
 from results.statistics import statistics
-from sweeps.points import draw, point_case
+from sweeps.points import draw, draws, point_case
 from sweeps.request import Samples
 
 
@@ -48,12 +48,8 @@ def uncertainty_sample(uncertainty, variables) -> UncertaintySample:
     if placement is not None:
         rng = np.random.default_rng([uncertainty.seed, 1])  # apart from the inputs' stream
         for j, v in enumerate(variables):
-            if v.stabilizer is None:
-                continue
-            if placement.kind == "uniform":
-                offsets[:, j] = rng.uniform(placement.min, placement.max, n)
-            else:  # normal (a lognormal offset would be one-sided: treated as normal)
-                offsets[:, j] = rng.normal(placement.mean, placement.std, n)
+            if v.stabilizer is not None:
+                offsets[:, j] = draws(placement, rng, n)
     return UncertaintySample(inputs, offsets, uncertainty.statistic)
 
 

@@ -10,7 +10,7 @@ import numpy as np
 
 from model.parameter_table import PARAMETERS
 from results.statistics import grid_product
-from sweeps.request import Samples, SweepRequest
+from sweeps.request import Distribution, Samples, SweepRequest
 
 
 def grid_axes(request: SweepRequest) -> dict[str, list[float]]:
@@ -18,22 +18,26 @@ def grid_axes(request: SweepRequest) -> dict[str, list[float]]:
     return {} if request.grid is None else request.grid.model_dump(exclude_none=True)
 
 
+def draws(distribution: Distribution, rng: np.random.Generator, count: int) -> np.ndarray:
+    """``count`` draws of one distribution from ``rng``: uniform on [min, max], normal with
+    the mean and std, lognormal with the mean and std of the draws themselves (a positive
+    quantity's: the request refuses it where a quantity may be negative)."""
+    if distribution.kind == "uniform":
+        return rng.uniform(distribution.min, distribution.max, count)
+    if distribution.kind == "normal":
+        return rng.normal(distribution.mean, distribution.std, count)
+    sigma2 = math.log1p((distribution.std / distribution.mean) ** 2)
+    mu = math.log(distribution.mean) - sigma2 / 2
+    return rng.lognormal(mu, math.sqrt(sigma2), count)
+
+
 def draw(samples: Samples) -> list[dict[str, float]]:
     """``samples.count`` reproducible draws (numpy PCG64 from ``seed``), inputs in the
-    order of the Distributions fields; lognormal matches the given mean and std."""
+    order of the Distributions fields."""
     rng = np.random.default_rng(samples.seed)
-    columns = {}
-    for name, d in samples.distributions:
-        if d is None:
-            continue
-        if d.kind == "uniform":
-            columns[name] = rng.uniform(d.min, d.max, samples.count)
-        elif d.kind == "normal":
-            columns[name] = rng.normal(d.mean, d.std, samples.count)
-        else:
-            sigma2 = math.log1p((d.std / d.mean) ** 2)
-            mu = math.log(d.mean) - sigma2 / 2
-            columns[name] = rng.lognormal(mu, math.sqrt(sigma2), samples.count)
+    columns = {
+        name: draws(d, rng, samples.count) for name, d in samples.distributions if d is not None
+    }
     return [{k: float(v[i]) for k, v in columns.items()} for i in range(samples.count)]
 
 

@@ -55,6 +55,19 @@ def test_an_uncertainty_block_that_says_nothing_is_refused_at_its_field(
     assert any(e["loc"] == loc for e in err.value.errors())
 
 
+def test_a_lognormal_placement_is_refused_at_its_field():
+    """A placement offset is signed (above or below the design height): a lognormal one,
+    whose draws are all positive, is an error at its field, not a normal draw."""
+    lognormal = {"kind": "lognormal", "mean": 0.1, "std": 0.05}
+    with pytest.raises(ValidationError) as err:
+        OptimizeRequest.model_validate(
+            robust_request(uncertainty={**UNCERTAINTY, "stabilizer_placement_m": lognormal})
+        )
+    assert [e["loc"] for e in err.value.errors()] == [
+        ("uncertainty", "stabilizer_placement_m", "kind")
+    ]
+
+
 def test_the_robust_statistic_is_the_results_one():
     """The mean and p90 a robust design minimises are those its result states."""
     severities = np.array([5.0, 1.0, 3.0])

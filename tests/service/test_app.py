@@ -141,6 +141,16 @@ def test_bad_optimize_request_names_the_nested_field(client):
     assert ["body", "variables", "vard_frequency_hz"] in _locs(response)
 
 
+def test_a_lognormal_stabilizer_placement_is_a_422_at_its_field(client):
+    doc = optimize_request()
+    doc["variables"] = {"stabilizer_positions_m": [{"stabilizer": 1, "min": 16.5, "max": 19.0}]}
+    placement = {"kind": "lognormal", "mean": 0.1, "std": 0.05}
+    doc["uncertainty"] = {"stabilizer_placement_m": placement}
+    response = client.post("/v1/optimize", json=doc)
+    assert response.status_code == 422, response.text
+    assert _locs(response) == [["body", "uncertainty", "stabilizer_placement_m", "kind"]]
+
+
 def test_big_body_is_a_413(make_client):
     client = make_client(max_body_bytes=1000)
     response = client.post("/v1/simulate", json=short_case(1.0))

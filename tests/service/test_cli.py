@@ -113,6 +113,22 @@ def test_bad_input_is_one_line_and_exit_code_2(tmp_path, edit, field):
     assert "Traceback" not in run.stderr
 
 
+def test_a_lognormal_stabilizer_placement_is_one_line_and_exit_code_2(tmp_path, capsys):
+    from optimizer.examples import optimize_request
+    from service.cli import main
+
+    doc = optimize_request()
+    doc["variables"] = {"stabilizer_positions_m": [{"stabilizer": 1, "min": 16.5, "max": 19.0}]}
+    placement = {"kind": "lognormal", "mean": 0.1, "std": 0.05}
+    doc["uncertainty"] = {"stabilizer_placement_m": placement}
+    path = tmp_path / "request.json"
+    path.write_text(json.dumps(doc))
+    assert main(["optimize", str(path)]) == 2  # in-process: the entry point is tested above
+    err = capsys.readouterr().err
+    assert err.startswith("bha: ") and err.count("\n") == 1, err
+    assert "uncertainty.stabilizer_placement_m.kind" in err and "lognormal" in err
+
+
 def test_buckling_message_names_the_critical_load(tmp_path):
     run = bha("modes", _bad_case(tmp_path, lambda d: d["operation"].update(weight_on_bit_n=5e5)))
     assert "critical weight on bit 359." in run.stderr
