@@ -12,7 +12,7 @@ from documents.loading import CaseError
 from documents.results.simulation import ModeShapes, ModesResult, SimulationResult, StaticState
 from model import outputs, series
 from model.build import BuiltModel, built_model, case_parameters
-from model.layout import boundaries
+from model.heights import boundaries, height
 from model.parameters import station_contact, unpack
 from model.simulate import initial_state, integrate
 from model.stability import critical_weight_on_bit
@@ -117,7 +117,7 @@ def mode_shapes(model: BuiltModel, p: np.ndarray, reduced: dict) -> ModeShapes:
     order = np.argsort(heights)
     node_h = np.zeros(lay.axial_dofs)
     for e in lay.axial_elements:
-        node_h[e.left] = bounds[e.component] + e.index / e.count * lengths[e.component]
+        node_h[e.left] = height(lengths, bounds, e.component, e.index / e.count)
     axial = reduced["axial_basis"][:, : model.resolution.axial_modes]
     return ModeShapes(
         lateral_heights_m=heights[order].tolist(),

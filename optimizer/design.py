@@ -14,6 +14,8 @@ import numpy as np
 from documents.case import Case
 from documents.results.optimization import Design
 from model.build import BuiltModel
+from model.heights import support_heights
+from model.parameter_table import PARAMETERS, TABLE
 from model.parameters import parameter_offsets
 
 
@@ -22,7 +24,7 @@ class DesignVariable:
     """One design variable: name, bounds, baseline value and dp per unit of it."""
 
     name: str
-    key: str  # request key: shock_sub_stiffness_n_m, vard_frequency_hz, stabilizer_positions_m
+    key: str  # request key: a design row's name (model.parameter_table) or stabilizer_positions_m
     stabilizer: int | None
     lower: float
     upper: float
@@ -44,35 +46,35 @@ class DesignVariable:
 
 
 def design_variables(request, model: BuiltModel, p0: np.ndarray) -> list[DesignVariable]:
-    """The request's variables, in a fixed order (shock sub, VARD, stabilizers)."""
+    """The request's variables, in a fixed order: the parameter table's design values
+    (shock sub, VARD), then the stabilizers."""
     offsets, v, case = parameter_offsets(model.layout), request.variables, request.case
     out = []
-    for key in ("shock_sub_stiffness_n_m", "vard_frequency_hz"):
-        bounds = getattr(v, key)
+    for row in TABLE:
+        bounds = None if row.design is None else getattr(v, row.name)
         if bounds is None:
             continue
         direction = np.zeros(p0.size)
-        direction[offsets[key]] = 1.0
+        direction[offsets[row.name]] = 1.0
         out.append(
             DesignVariable(
-                key,
-                key,
+                row.name,
+                row.name,
                 None,
                 bounds.min,
                 bounds.max,
-                float(p0[offsets[key]]),
+                float(p0[offsets[row.name]]),
                 direction,
-                logarithmic=key == "shock_sub_stiffness_n_m",
+                logarithmic=row.design == "log",
             )
         )
     lengths = np.array([c.length_m for c in case.string])
-    bounds_m = np.concatenate([[0.0], np.cumsum(lengths)])
+    centres = support_heights(model.layout.stabilizers, lengths)[1:]
     for s in v.stabilizer_positions_m:
         comp = model.layout.stabilizers[s.stabilizer]
         direction = np.zeros(p0.size)
         direction[offsets["lengths_m"] + comp - 1] = 1.0
         direction[offsets["lengths_m"] + comp + 1] = -1.0
-        centre = float(bounds_m[comp] + lengths[comp] / 2)
         out.append(
             DesignVariable(
                 f"stabilizer {s.stabilizer}",
@@ -80,7 +82,7 @@ def design_variables(request, model: BuiltModel, p0: np.ndarray) -> list[DesignV
                 s.stabilizer,
                 s.min,
                 s.max,
-                centre,
+                float(centres[s.stabilizer]),
                 direction,
             )
         )
@@ -117,16 +119,18 @@ def design_vector(variables: list[DesignVariable], design: Design) -> np.ndarray
 
 
 def design_case(case: Case, model: BuiltModel, variables: list[DesignVariable], x) -> Case:
-    """The full case document of a design (what `bha simulate` accepts)."""
+    """The full case document of a design (what `bha simulate` accepts): each design value
+    at its parameter's case path, each stabilizer's move in the collars beside it."""
     doc = case.model_dump()
+    lengths = PARAMETERS["lengths_m"]
     for var, value in zip(variables, x, strict=True):
-        if var.key == "shock_sub_stiffness_n_m":
-            doc["string"][model.layout.shock_sub]["axial_stiffness_n_m"] = float(value)
-        elif var.key == "vard_frequency_hz":
-            doc["string"][model.layout.vard_tool]["frequency_hz"] = float(value)
-        else:
-            comp = model.layout.stabilizers[var.stabilizer]
-            move = float(value) - var.baseline
-            doc["string"][comp - 1]["length_m"] += move
-            doc["string"][comp + 1]["length_m"] -= move
+        if var.stabilizer is None:
+            PARAMETERS[var.key].write(doc, float(value))
+            continue
+        comp = model.layout.stabilizers[var.stabilizer]
+        move = float(value) - var.baseline
+        moved = lengths.read(doc)
+        moved[comp - 1] += move
+        moved[comp + 1] -= move
+        lengths.write(doc, moved)
     return Case.model_validate(doc)

@@ -17,16 +17,18 @@ import numpy as np
 
 from documents.case import Case
 from documents.requests.sweep import Samples
+from documents.results.statistics import statistics
 from model.build import BuiltModel
 from model.windows import placed_case_parameters
 from optimizer.design import design_case
 from optimizer.problem import DesignProblem, build_problem, stacked_problem
-from sweeps.points import draw, point_case
+from sweeps.points import draw, draws, point_case
 
-STATISTICS: dict[str, Callable[[np.ndarray], float]] = {
-    "mean": lambda s: float(np.mean(s)),
-    "p90": lambda s: float(np.percentile(s, 90)),
-}
+
+def sample_statistic(name: str) -> Callable[[np.ndarray], float]:
+    """The sample's `name` statistic (mean or p90) of its severities, N: the one the
+    results state (results/statistics.py)."""
+    return lambda severities: statistics(list(severities))[f"{name}_n"]
 
 
 @dataclass(frozen=True)
@@ -46,12 +48,8 @@ def uncertainty_sample(uncertainty, variables) -> UncertaintySample:
     if placement is not None:
         rng = np.random.default_rng([uncertainty.seed, 1])  # apart from the inputs' stream
         for j, v in enumerate(variables):
-            if v.stabilizer is None:
-                continue
-            if placement.kind == "uniform":
-                offsets[:, j] = rng.uniform(placement.min, placement.max, n)
-            else:  # normal (a lognormal offset would be one-sided: treated as normal)
-                offsets[:, j] = rng.normal(placement.mean, placement.std, n)
+            if v.stabilizer is not None:
+                offsets[:, j] = draws(placement, rng, n)
     return UncertaintySample(inputs, offsets, uncertainty.statistic)
 
 

@@ -3,7 +3,6 @@ in the request's order, and the sample's statistics per grid point."""
 
 from __future__ import annotations
 
-import itertools
 from typing import Annotated, Literal
 
 from pydantic import ValidationError, model_validator
@@ -14,7 +13,7 @@ from documents.requests.sweep import Samples
 from documents.results.base import Document
 from documents.results.base import described as _
 from documents.results.simulation import BitForce, ResonanceMargin
-from documents.results.statistics import SeverityStatistics
+from documents.results.statistics import SeverityStatistics, grid_product
 
 
 class PointContact(Document):
@@ -109,9 +108,7 @@ class SweepResult(Document):
     def _points_in_grid_order(self) -> SweepResult:
         """One point per grid point and sample, the grid's product in order; one statistics
         entry per grid point."""
-        combos = [
-            dict(zip(self.grid, vs, strict=True)) for vs in itertools.product(*self.grid.values())
-        ]
+        combos = grid_product(self.grid)
         per = self.samples.count if self.samples else 1
         errors = []
         if len(self.points) != len(combos) * per:

@@ -9,12 +9,13 @@ from pydantic import ValidationError
 
 from documents.case import Case
 from documents.requests.optimize import OptimizeRequest
+from documents.results.statistics import statistics
 from model.build import built_model, case_parameters
 from model.examples import short_case
 from optimizer.design import design_variables, design_vector
 from optimizer.evaluate import simulate_design
 from optimizer.problem import build_problem
-from optimizer.robust import sample_cases, sample_problem, uncertainty_sample
+from optimizer.robust import sample_cases, sample_problem, sample_statistic, uncertainty_sample
 from optimizer.solve import design_model_case, optimize
 from sweeps.executors import LocalPool
 from tests.optimizer.requests import request
@@ -52,6 +53,27 @@ def test_an_uncertainty_block_that_says_nothing_is_refused_at_its_field(
     with pytest.raises(ValidationError) as err:
         OptimizeRequest.model_validate(robust_request(variables, uncertainty))
     assert any(e["loc"] == loc for e in err.value.errors())
+
+
+def test_a_lognormal_placement_is_refused_at_its_field():
+    """A placement offset is signed (above or below the design height): a lognormal one,
+    whose draws are all positive, is an error at its field, not a normal draw."""
+    lognormal = {"kind": "lognormal", "mean": 0.1, "std": 0.05}
+    with pytest.raises(ValidationError) as err:
+        OptimizeRequest.model_validate(
+            robust_request(uncertainty={**UNCERTAINTY, "stabilizer_placement_m": lognormal})
+        )
+    assert [e["loc"] for e in err.value.errors()] == [
+        ("uncertainty", "stabilizer_placement_m", "kind")
+    ]
+
+
+def test_the_robust_statistic_is_the_results_one():
+    """The mean and p90 a robust design minimises are those its result states."""
+    severities = np.array([5.0, 1.0, 3.0])
+    assert sample_statistic("mean")(severities) == 3.0
+    p90 = sample_statistic("p90")(severities)
+    assert p90 == statistics(list(severities))["p90_n"] == pytest.approx(4.6)  # 3 + 0.8 * 2
 
 
 @pytest.fixture(scope="module")
