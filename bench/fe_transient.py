@@ -107,7 +107,7 @@ def _static_check(case: dict, model: dict) -> list[str]:
             f"  MODEL.md at 30 deg: spans {r30['resting_spans']} rest, "
             f"{r30['resting_wall_force_n'] / 1e3:.1f} kN in all; lowest lateral f about the "
             "resting state " + ", ".join(f"{f:.2f}" for f in r30["lateral_hz_static"]) + " Hz "
-            "(the v plane's, at a 0.2 m mesh: tests/model/test_fe_reference.py)"
+            "(the v plane's, at a 0.2 m mesh: tests/reference/test_fe_reference.py)"
         )
     return out
 

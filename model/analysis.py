@@ -8,11 +8,11 @@ from dataclasses import dataclass
 import numpy as np
 from threadpoolctl import threadpool_limits
 
+from documents.heights import boundaries, height
 from documents.loading import CaseError
 from documents.results.simulation import ModeShapes, ModesResult, SimulationResult, StaticState
 from model import outputs, series
 from model.build import BuiltModel, built_model, case_parameters
-from model.heights import boundaries, height
 from model.parameters import station_contact, unpack
 from model.simulate import initial_state, integrate
 from model.stability import critical_weight_on_bit

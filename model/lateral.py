@@ -17,7 +17,7 @@ import functools
 import casadi as ca
 import numpy as np
 
-from model.heights import boundaries, height, support_heights
+from documents.heights import boundaries, height, support_heights
 from model.layout import Layout, quadrature_points
 
 

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from model.heights import boundaries, height
+from documents.heights import boundaries, height
 from model.resting import spans_that_may_rest
 
 G = 9.81  # m/s2

@@ -18,7 +18,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from model.heights import boundaries, support_heights
+from documents.heights import boundaries, support_heights
 
 if TYPE_CHECKING:  # model.layout asks this module which spans get a window
     from model.layout import Layout

@@ -17,12 +17,12 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 
+from documents.heights import boundaries, height, support_heights
 from documents.loading import CaseError
 from documents.results.simulation import SpanStatic, StaticState, SupportForce
 from model.build import BuiltModel
 from model.contact import hertz_force, radial_displacement
 from model.equations import Equations
-from model.heights import boundaries, height, support_heights
 from model.layout import G
 from model.parameters import station_contact, unpack
 from model.tilt import bit_tilt

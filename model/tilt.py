@@ -28,7 +28,7 @@ import math
 import numpy as np
 import scipy.linalg
 
-from model.heights import boundaries
+from documents.heights import boundaries
 from model.lateral import lateral_gravity, static_axial_force
 from model.layout import Layout
 

@@ -18,8 +18,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from documents.heights import component_at, support_heights
 from model.build import BuiltModel, built_model, case_parameters
-from model.heights import component_at, support_heights
 from model.parameters import section_hertz_stiffness, unpack
 from model.static import solve_static, state_field, station_heights, station_state
 

@@ -12,9 +12,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from documents.case import Case
+from documents.heights import support_heights
 from documents.results.optimization import Design
 from model.build import BuiltModel
-from model.heights import support_heights
 from model.parameter_table import PARAMETERS, TABLE
 from model.parameters import parameter_offsets
 

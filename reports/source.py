@@ -10,6 +10,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numpy as np
+
+from documents.heights import boundaries
 from documents.results.optimization import OptimizationResult
 from documents.results.simulation import ResonanceMargin, SimulationResult
 from reports.units import label
@@ -72,12 +75,12 @@ def tendency(bit_side_force_n: float) -> str:
 
 def components(case: dict) -> list[Component]:
     """The case's string with each component's bottom and top height above the bit (m)."""
-    out, bottom = [], 0.0
-    for i, comp in enumerate(case["string"]):
-        top = bottom + float(comp["length_m"])
-        out.append(Component(i, comp["kind"], bottom, top, comp))
-        bottom = top
-    return out
+    string = case["string"]
+    bounds = boundaries(np.array([float(comp["length_m"]) for comp in string]))
+    return [
+        Component(i, comp["kind"], float(bounds[i]), float(bounds[i + 1]), comp)
+        for i, comp in enumerate(string)
+    ]
 
 
 @dataclass(frozen=True)

@@ -3,8 +3,7 @@
 Component i occupies [s_i, s_i+1) with s_i+1 = s_i + length_i. The model's and the
 optimizer's heights are computed here from the component lengths, numbers and CasADi
 expressions alike, so the built model's symbolic heights and the numeric ones of a layout
-or a design are the same sums. Imports nothing of the project's (reports/source.py, which
-may not import the model, sums its own until this can live with the case document).
+or a design are the same sums; a report's component table too (reports/source.py).
 """
 
 from __future__ import annotations
