@@ -12,12 +12,10 @@ space stretches smoothly with the stabilizer positions.
 
 from __future__ import annotations
 
-import functools
-
 import casadi as ca
 import numpy as np
 
-from model.layout import Layout, boundaries, height, quadrature_points, support_heights
+from model.layout import Layout, boundaries, quadrature_points, support_heights
 
 
 def _legendre(x, count: int):
@@ -31,7 +29,8 @@ def _legendre(x, count: int):
 
 
 def local_shapes(xi, span_length, bubbles: int):
-    """Values, d/ds and d2/ds2 of a span's local functions at xi (CasADi columns)."""
+    """Values, d/ds and d2/ds2 of a span's local functions at the points xi (a CasADi
+    column; span_length one, or one per point): one row per point, one column per function."""
     h = [span_length * xi * (1 - xi) ** 2, -span_length * xi**2 * (1 - xi)]
     dh = [(1 - xi) ** 2 - 2 * xi * (1 - xi), -2 * xi * (1 - xi) + xi**2]
     d2h = [(-4 * (1 - xi) + 2 * xi) / span_length, (-2 + 6 * xi) / span_length]
@@ -44,7 +43,7 @@ def local_shapes(xi, span_length, bubbles: int):
         h.append(q * pk)
         dh.append((dq * pk + q * dpk) / span_length)
         d2h.append((d2q * pk + 2 * dq * dpk + q * d2pk) / span_length**2)
-    return ca.vertcat(*h), ca.vertcat(*dh), ca.vertcat(*d2h)
+    return ca.horzcat(*h), ca.horzcat(*dh), ca.horzcat(*d2h)
 
 
 def space_size(layout: Layout, bubbles: int) -> int:
@@ -58,39 +57,62 @@ def local_indices(layout: Layout, span: int, bubbles: int) -> list[int]:
     return [span, span + 1] + list(range(first, first + bubbles))
 
 
-@functools.lru_cache(maxsize=8)
-def _shape_function(bubbles: int) -> ca.Function:
-    xi, length = ca.SX.sym("xi"), ca.SX.sym("span_length")
-    return ca.Function("span_shapes", [xi, length], list(local_shapes(xi, length, bubbles)))
-
-
-def local_shapes_at(geometry, span: int, component: int, fraction: float, bubbles: int):
-    """A span's local function values, slopes, curvatures at (component, fraction); and xi.
-
-    `geometry` is (lengths, boundaries, support heights) of `span_geometry`.
-    """
-    lengths, bounds, supports = geometry
-    a, b = supports[span], supports[span + 1]
-    xi = (height(lengths, bounds, component, fraction) - a) / (b - a)
-    return (*_shape_function(bubbles)(xi, b - a), xi)
-
-
-def span_shapes_at(geometry, span: int, xi, bubbles: int):
-    """A span's local function values, slopes, curvatures at span fraction xi; and xi."""
-    _, _, supports = geometry
-    return (*_shape_function(bubbles)(xi, supports[span + 1] - supports[span]), xi)
-
-
 def span_geometry(layout: Layout, lengths):
     """Lengths, component boundaries and support heights (symbolic), computed once."""
     return lengths, boundaries(lengths), support_heights(layout, lengths)
 
 
-def scatter(layout: Layout, span: int, bubbles: int, local):
-    """A full-space column from a span's local column."""
-    col = ca.SX.zeros(space_size(layout, bubbles))
-    col[local_indices(layout, span, bubbles)] = local
-    return col
+def gather(column, index) -> ca.SX:
+    """The entries of a CasADi column at `index` (a column, a 1 x 1 one's too)."""
+    return column[[int(i) for i in index], 0]
+
+
+def span_lengths(geometry, spans) -> ca.SX:
+    """The length of the span of every point (a column; `spans` one index per point)."""
+    supports = geometry[2]
+    lengths = ca.vertcat(*[b - a for a, b in zip(supports[:-1], supports[1:], strict=True)])
+    return gather(lengths, spans)
+
+
+def span_xi(geometry, spans, components, fractions) -> ca.SX:
+    """The span fraction xi of (component, fraction) points of the given spans (a column)."""
+    lengths, bounds, supports = geometry
+    # the heights of the points above the bit (model.layout.height)
+    s = gather(ca.vertcat(*bounds), components) + ca.DM(fractions) * gather(lengths, components)
+    return (s - gather(ca.vertcat(*supports), spans)) / span_lengths(geometry, spans)
+
+
+def point_arrays(points):
+    """(span, component, fraction, weight) tuples (`quadrature_points`) as four arrays."""
+    return (np.array(v) for v in zip(*points, strict=True))
+
+
+def point_indices(layout: Layout, spans, bubbles: int) -> np.ndarray:
+    """Global indices of the local functions of every point's span (points x functions)."""
+    return np.array([local_indices(layout, j, bubbles) for j in spans], dtype=int).reshape(
+        len(spans), bubbles + 2
+    )
+
+
+def scatter(layout: Layout, spans, bubbles: int, local) -> ca.SX:
+    """Points' rows in the full space (sparse) from their rows of local functions, `local`
+    (points x local functions; `spans` the span of every point)."""
+    count, n_local = local.shape
+    cols = point_indices(layout, spans, bubbles).ravel().tolist()
+    rows = np.repeat(np.arange(count), n_local).tolist()
+    return ca.SX.triplet(rows, cols, ca.vec(local.T), count, space_size(layout, bubbles))
+
+
+def support_rows(layout: Layout, spans, bottom, top) -> ca.SX:
+    """Points' rows over the supports (sparse): `bottom` (a column, one entry per point) at
+    the support below each point's span, `top` at the one above; either may be None."""
+    count, n_sup = len(spans), layout.span_count + 1
+    out = ca.SX(count, n_sup)
+    for offset, values in ((0, bottom), (1, top)):
+        if values is not None:
+            cols = (np.asarray(spans, dtype=int) + offset).tolist()
+            out = out + ca.SX.triplet(list(range(count)), cols, values, count, n_sup)
+    return out
 
 
 def axial_gravity(p):
@@ -129,6 +151,9 @@ def support_functions(xi, span_length):
 def ritz_matrices(layout: Layout, p: dict, bubbles: int, order: int) -> dict:
     """Symbolic lateral Ritz matrices of one plane (Gauss quadrature per segment).
 
+    Formed for all Gauss points at once; each entry is the sum of the points' terms in the
+    order of the points, the same floating-point sums as a point-by-point quadrature.
+
     mass: int m_lat psi psi^T; bending: int EI psi'' psi''^T; geometric: int N0 psi' psi'^T;
     unit_compression: -int psi' psi'^T (geometric stiffness per newton of WOB);
     damping: c int psi psi^T (mud); torque: int psi' psi''^T (times T_b it couples the
@@ -144,53 +169,111 @@ def ritz_matrices(layout: Layout, p: dict, bubbles: int, order: int) -> dict:
     """
     lengths = p["lengths_m"]
     geometry = span_geometry(layout, lengths)
-    supports = geometry[2]
-    n, n_sup = space_size(layout, bubbles), layout.span_count + 1
-    names = ("mass", "bending", "geometric", "unit_compression", "damping", "torque")
-    mats = {k: ca.SX.zeros(n, n) for k in names}
-    sup_names = ("support_stiffness", "support_slope_below", "support_slope_above")
-    sup = {k: ca.SX.zeros(n, n_sup) for k in (*sup_names, "support_torque")}
-    vecs = {"eccentric_load": ca.SX.zeros(n), "initial_shape": ca.SX.zeros(n)}
-    vecs["gravity_load"], vecs["weight_load"] = ca.SX.zeros(n), ca.SX.zeros(n)
-    support_gravity = ca.SX.zeros(n_sup)
+    spans, comps, fracs, wfracs = point_arrays(quadrature_points(layout, order))
+    xi = span_xi(geometry, spans, comps, fracs)
+    span_length = span_lengths(geometry, spans)
+    val, d1, d2 = local_shapes(xi, span_length, bubbles)
     rho_m, added = p["mud_density_kg_m3"], p["added_mass_coefficient"]
-    sin_alpha = lateral_gravity(p)
-    for span, comp, frac, wfrac in quadrature_points(layout, order):
-        sec = layout.sections[comp]
-        w = wfrac * lengths[comp]
-        val, d1, d2, xi = local_shapes_at(geometry, span, comp, frac, bubbles)
-        m_lat = sec.lateral_mass_kg_m(rho_m, added)
-        n0 = static_axial_force(layout, lengths, comp, frac, p)
-        idx = local_indices(layout, span, bubbles)
-        local = {
-            "mass": w * m_lat * (val @ val.T),
-            "bending": w * sec.bending_stiffness_n_m2 * (d2 @ d2.T),
-            "geometric": w * n0 * (d1 @ d1.T),
-            "unit_compression": -w * (d1 @ d1.T),
-            "damping": w * p["viscous_damping_n_s_m2"] * (val @ val.T),
-            "torque": w * (d1 @ d2.T),
-        }
-        for k, block in local.items():
-            mats[k][idx, idx] = mats[k][idx, idx] + block
-        ecc = w * sec.axial_mass_kg_m * sec.mass_eccentricity_m * val
-        vecs["eccentric_load"][idx] = vecs["eccentric_load"][idx] + ecc
-        vecs["initial_shape"][idx] = (
-            vecs["initial_shape"][idx] + w * m_lat * ca.sin(np.pi * xi) * val
-        )
-        weight = w * sec.buoyed_weight_n_m(rho_m)
-        vecs["weight_load"][idx] = vecs["weight_load"][idx] - weight * val
-        vecs["gravity_load"][idx] = vecs["gravity_load"][idx] - sin_alpha * weight * val
-        length = supports[span + 1] - supports[span]
-        for i, (eta, eta_s, eta_ss) in zip(
-            (span, span + 1), support_functions(xi, length), strict=True
-        ):
-            terms = {
-                "support_stiffness": w
-                * (sec.bending_stiffness_n_m2 * eta_ss * d2 + n0 * eta_s * d1),
-                "support_slope_above" if i == span else "support_slope_below": w * eta_s * d1,
-                "support_torque": w * (eta_s * d2 - eta_ss * d1),
-            }
-            for k, column in terms.items():
-                sup[k][idx, i] = sup[k][idx, i] + column
-            support_gravity[i] = support_gravity[i] - sin_alpha * weight * eta
-    return {**mats, **vecs, **sup, "support_gravity": support_gravity}
+    sections = [layout.sections[c] for c in comps]
+    w = ca.DM(wfracs) * gather(lengths, comps)
+    m_lat = _per_component(layout, comps, lambda sec: sec.lateral_mass_kg_m(rho_m, added))
+    ei = ca.DM([sec.bending_stiffness_n_m2 for sec in sections])
+    n0 = ca.vertcat(
+        *[
+            static_axial_force(layout, lengths, c, ca.DM(fracs[sel]), p)
+            for c, sel in _segments(spans, comps)
+        ]
+    )
+    weight = w * _per_component(layout, comps, lambda sec: sec.buoyed_weight_n_m(rho_m))
+    gravity = lateral_gravity(p) * weight
+    idx = point_indices(layout, spans, bubbles)
+    n = space_size(layout, bubbles)
+    upper = np.triu_indices(bubbles + 2)  # local pairs (a <= b): upper triangles globally too
+    full = np.indices((bubbles + 2, bubbles + 2)).reshape(2, -1)
+    vv, ss, cc = (_products(f, f, upper) for f in (val, d1, d2))
+    out = {
+        "mass": _symmetric(_matrix(w * m_lat, vv, idx, upper, n)),
+        "bending": _symmetric(_matrix(w * ei, cc, idx, upper, n)),
+        "geometric": _symmetric(_matrix(w * n0, ss, idx, upper, n)),
+        "unit_compression": _symmetric(_matrix(-w, ss, idx, upper, n)),
+        "damping": _symmetric(_matrix(w * p["viscous_damping_n_s_m2"], vv, idx, upper, n)),
+        "torque": _matrix(w, _products(d1, d2, full), idx, full, n),
+    }
+    bottom, top = support_functions(xi, span_length)
+    supports = np.concatenate([idx + n * spans[:, None], idx + n * (spans[:, None] + 1)], axis=1)
+    k, n_sup = bubbles + 2, layout.span_count + 1
+    wk = _by_point(w, k)
+    stiffness, torque = [], []  # every point's terms against its bottom, then top support
+    for _, eta_s, eta_ss in (bottom, top):
+        stiffness.append(wk * (_by_point(ei * eta_ss, k) * d2 + _by_point(n0 * eta_s, k) * d1))
+        torque.append(wk * (_by_point(eta_s, k) * d2 - _by_point(eta_ss, k) * d1))
+    for name, terms in (("support_stiffness", stiffness), ("support_torque", torque)):
+        out[name] = ca.reshape(_summed(ca.horzcat(*terms), supports, n * n_sup), n, n_sup)
+    val, d1 = (scatter(layout, spans, bubbles, f) for f in (val, d1))
+    eta = support_rows(layout, spans, bottom[0], top[0])
+    out |= {
+        "eccentric_load": ca.mtimes(
+            val.T,
+            w
+            * ca.DM([sec.axial_mass_kg_m for sec in sections])
+            * ca.DM([sec.mass_eccentricity_m for sec in sections]),
+        ),
+        "initial_shape": ca.mtimes(val.T, w * m_lat * ca.sin(np.pi * xi)),
+        "gravity_load": -ca.mtimes(val.T, gravity),
+        "weight_load": -ca.mtimes(val.T, weight),
+        "support_slope_below": ca.mtimes(d1.T, support_rows(layout, spans, None, w * top[1])),
+        "support_slope_above": ca.mtimes(d1.T, support_rows(layout, spans, w * bottom[1], None)),
+        "support_gravity": -ca.mtimes(eta.T, gravity),
+    }
+    return {k: ca.densify(v) for k, v in out.items()}
+
+
+def _per_component(layout: Layout, comps, value) -> ca.SX:
+    """A column of one value per point from the sections of the points' components, each
+    component's value computed once."""
+    values = {c: value(layout.sections[c]) for c in sorted(set(comps.tolist()))}
+    return ca.vertcat(*[values[c] for c in comps.tolist()])
+
+
+def _segments(spans, comps):
+    """(component, point indices) of every run of points in one span and component."""
+    keys = list(zip(spans.tolist(), comps.tolist(), strict=True))
+    starts = [i for i in range(len(keys)) if i == 0 or keys[i] != keys[i - 1]]
+    return [
+        (keys[a][1], list(range(a, b)))
+        for a, b in zip(starts, starts[1:] + [len(keys)], strict=True)
+    ]
+
+
+def _by_point(column, count: int) -> ca.SX:
+    """A column of one value per point, repeated over `count` columns (elementwise use)."""
+    return ca.repmat(column, 1, count)
+
+
+def _products(left, right, pairs) -> ca.SX:
+    """Every point's products left_a right_b over the local index pairs (a, b)."""
+    a, b = pairs
+    return left[:, a.tolist()] * right[:, b.tolist()]
+
+
+def _summed(terms, targets, size: int) -> ca.SX:
+    """A column of `size` entries, each the sum in the order of the points of the terms
+    (points x k) that `targets` (points x k flat indices, distinct within a row) aims at it:
+    the sums the point-by-point quadrature forms."""
+    count, k = terms.shape
+    rows = np.repeat(np.arange(count), k).tolist()
+    spread = ca.SX.triplet(rows, targets.ravel().tolist(), ca.vec(terms.T), count, size)
+    return ca.sum1(spread).T
+
+
+def _matrix(weights, products, idx, pairs, n: int) -> ca.SX:
+    """sum_g w_g psi_a psi_b over the points into the full space (n x n), the `products`
+    of local pairs (a, b) of every point at its span's global indices `idx`."""
+    a, b = pairs
+    terms = _by_point(weights, products.shape[1]) * products
+    return ca.reshape(_summed(terms, idx[:, a] + n * idx[:, b], n * n), n, n)
+
+
+def _symmetric(upper) -> ca.SX:
+    """The symmetric matrix of an upper triangle."""
+    return upper + ca.triu(upper, False).T

@@ -179,44 +179,32 @@ def _ritz_function(layout: Layout, res: Resolution):
     ax = axial.fe_matrices(layout, p_sym)
     lengths = p_sym["lengths_m"]
     geometry = lateral.span_geometry(layout, lengths)
-    points = quadrature_points(layout, res.nonlinear_order)
-    slopes, weights = [], []
-    for span, comp, frac, wfrac in points:
-        _, d1, _, _ = lateral.local_shapes_at(geometry, span, comp, frac, res.bubbles)
-        slopes.append(lateral.scatter(layout, span, res.bubbles, d1))
-        weights.append(wfrac * lengths[comp])
-    station_vals, station_support = [], []
-    supports = geometry[2]
-    windows = p_sym["window_xi"]
-    stations = [
-        (
-            st.span,
-            lateral.local_shapes_at(geometry, st.span, st.component, st.fraction, res.bubbles),
-        )
-        for st in layout.stations
-    ] + [
-        (
-            j,
-            lateral.span_shapes_at(
-                geometry, j, windows[w * layout.window_stations + i], res.bubbles
-            ),
-        )
-        for w, j in enumerate(layout.window_spans)
-        for i in range(layout.window_stations)
-    ]
-    for span, (v, _, _, xi) in stations:
-        station_vals.append(lateral.scatter(layout, span, res.bubbles, v))
-        bottom, top = lateral.support_functions(xi, supports[span + 1] - supports[span])
-        column = ca.SX.zeros(layout.span_count + 1)
-        column[span], column[span + 1] = bottom[0], top[0]
-        station_support.append(column)
+    spans, comps, fracs, wfracs = lateral.point_arrays(
+        quadrature_points(layout, res.nonlinear_order)
+    )
+    xi = lateral.span_xi(geometry, spans, comps, fracs)
+    _, d1, _ = lateral.local_shapes(xi, lateral.span_lengths(geometry, spans), res.bubbles)
+    at = layout.station_span  # the regular stations at (component, fraction), then windows
+    regular = layout.stations
+    xi_st = ca.vertcat(
+        lateral.span_xi(
+            geometry,
+            [st.span for st in regular],
+            [st.component for st in regular],
+            [st.fraction for st in regular],
+        ),
+        p_sym["window_xi"],
+    )
+    length_st = lateral.span_lengths(geometry, at)
+    shapes, _, _ = lateral.local_shapes(xi_st, length_st, res.bubbles)
+    bottom, top = lateral.support_functions(xi_st, length_st)
     outputs = {
         **{f"lateral_{k}": v for k, v in lat.items()},
         **{f"axial_{k}": v for k, v in ax.items()},
-        "lateral_slopes": ca.horzcat(*slopes),
-        "lateral_station_shapes": ca.horzcat(ca.SX(lat["mass"].shape[0], 0), *station_vals),
-        "support_station_shapes": ca.horzcat(ca.SX(layout.span_count + 1, 0), *station_support),
-        "slope_weights": ca.vertcat(*weights),
+        "lateral_slopes": ca.densify(lateral.scatter(layout, spans, res.bubbles, d1).T),
+        "lateral_station_shapes": ca.densify(lateral.scatter(layout, at, res.bubbles, shapes).T),
+        "support_station_shapes": ca.densify(lateral.support_rows(layout, at, bottom[0], top[0]).T),
+        "slope_weights": ca.DM(wfracs) * lateral.gather(lengths, comps),
         "span_compliance": ca.vertcat(
             *axial.span_compliance(layout, lengths, p_sym["shock_sub_stiffness_n_m"])
         ),
