@@ -9,41 +9,65 @@ and the static VARD correction mode are computed in this space (model.reduction)
 from __future__ import annotations
 
 import casadi as ca
+import numpy as np
 
 from model.layout import Layout
 
 
 class _Assembly:
-    """Entries of a symbolic sparse matrix, summed per (row, column) in the order added
-    (the same sums as adding into the matrix, without re-indexing it at every entry)."""
+    """Entries of a symbolic sparse matrix, each the sum of its terms in the order added
+    (the same sums as adding into the matrix term by term, formed for all entries at once)."""
 
     def __init__(self, n: int):
         self.n = n
-        self.entries: dict[tuple[int, int], object] = {}
+        self.rows: list[np.ndarray] = []
+        self.cols: list[np.ndarray] = []
+        self.terms: list[ca.SX] = []
 
-    def add(self, i: int, j: int, value) -> None:
-        if i >= 0 and j >= 0:
-            old = self.entries.get((i, j))
-            self.entries[(i, j)] = value if old is None else old + value
+    def add(self, i, j, values) -> None:
+        """Add values (a column) at the entries (i, j) (arrays; -1 = fixed: left out)."""
+        i, j = np.atleast_1d(i), np.atleast_1d(j)
+        keep = np.flatnonzero((i >= 0) & (j >= 0))
+        self.rows.append(i[keep])
+        self.cols.append(j[keep])
+        self.terms.append(values[keep.tolist(), 0])
 
-    def link(self, i: int, j: int, value) -> None:
+    def _pairs(self, i, j, diagonal, coupling) -> None:
+        """Add [[diagonal, coupling], [coupling, diagonal]] between dofs i and j (arrays),
+        element by element: (i, i), (j, j), (i, j), (j, i)."""
+        i, j = np.atleast_1d(i), np.atleast_1d(j)
+        count = len(i)
+        values = ca.vertcat(diagonal, coupling)
+        index = np.arange(count)[:, None] + np.array([0, 0, count, count])
+        self.add(
+            np.stack([i, j, i, j], axis=1).ravel(),
+            np.stack([i, j, j, i], axis=1).ravel(),
+            values[index.ravel().tolist(), 0],
+        )
+
+    def link(self, i, j, value) -> None:
         """Add value * [[1, -1], [-1, 1]] between dofs i, j (-1 = fixed)."""
-        self.add(i, i, value)
-        self.add(j, j, value)
-        self.add(i, j, -value)
-        self.add(j, i, -value)
+        self._pairs(i, j, value, -value)
 
-    def consistent(self, i: int, j: int, value) -> None:
+    def consistent(self, i, j, value) -> None:
         """Add value / 6 * [[2, 1], [1, 2]] between dofs i, j (consistent line integral)."""
-        self.add(i, i, value / 3)
-        self.add(j, j, value / 3)
-        self.add(i, j, value / 6)
-        self.add(j, i, value / 6)
+        self._pairs(i, j, value / 3, value / 6)
 
     def matrix(self) -> ca.SX:
-        rows, cols = zip(*self.entries, strict=True)
+        rows, cols = np.concatenate(self.rows), np.concatenate(self.cols)
+        terms = ca.vertcat(*self.terms)
+        keys, entry = np.unique(rows * self.n + cols, return_inverse=True)
+        order = np.argsort(entry, kind="stable")  # each entry's terms, in the order added
+        first = np.searchsorted(entry[order], np.arange(len(keys)))
+        count = np.bincount(entry, minlength=len(keys))
+        value = terms[order[first].tolist(), 0]
+        for level in range(1, count.max()):
+            more = np.flatnonzero(count > level)
+            value[more.tolist(), 0] = (
+                value[more.tolist(), 0] + terms[(order[first[more] + level]).tolist(), 0]
+            )
         return ca.SX.triplet(
-            list(rows), list(cols), ca.vertcat(*self.entries.values()), self.n, self.n
+            (keys // self.n).tolist(), (keys % self.n).tolist(), value, self.n, self.n
         )
 
 
@@ -55,13 +79,15 @@ def fe_matrices(layout: Layout, p: dict) -> dict:
     """
     n = layout.axial_dofs
     lengths = p["lengths_m"]
+    elements = layout.axial_elements
+    sections = [layout.sections[e.component] for e in elements]
+    left = np.array([e.left for e in elements])
+    right = np.array([e.right for e in elements])
+    h = lengths[[e.component for e in elements], 0] / ca.DM([e.count for e in elements])
     k, m, c = _Assembly(n), _Assembly(n), _Assembly(n)
-    for e in layout.axial_elements:
-        sec = layout.sections[e.component]
-        h = lengths[e.component] / e.count
-        k.link(e.left, e.right, sec.axial_stiffness_n / h)
-        m.consistent(e.left, e.right, sec.axial_mass_kg_m * h)
-        c.consistent(e.left, e.right, p["viscous_damping_n_s_m2"] * h)
+    k.link(left, right, ca.DM([sec.axial_stiffness_n for sec in sections]) / h)
+    m.consistent(left, right, ca.DM([sec.axial_mass_kg_m for sec in sections]) * h)
+    c.consistent(left, right, p["viscous_damping_n_s_m2"] * h)
     k.add(0, 0, p["formation_axial_stiffness_n_m"])
     if layout.shock_sub_dofs is not None:
         lo, up = layout.shock_sub_dofs
