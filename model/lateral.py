@@ -78,7 +78,7 @@ def span_lengths(geometry, spans) -> ca.SX:
 def span_xi(geometry, spans, components, fractions) -> ca.SX:
     """The span fraction xi of (component, fraction) points of the given spans (a column)."""
     lengths, bounds, supports = geometry
-    # the heights of the points above the bit (model.layout.height)
+    # the heights of the points above the bit (documents.heights.height)
     s = gather(ca.vertcat(*bounds), components) + ca.DM(fractions) * gather(lengths, components)
     return (s - gather(ca.vertcat(*supports), spans)) / span_lengths(geometry, spans)
 
