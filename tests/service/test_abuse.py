@@ -267,7 +267,8 @@ def test_a_10000_point_sweep_times_out_and_another_client_runs_next(server_facto
         assert _seconds(first["finished_at"], first["started_at"]) < 3 + 3 + 2  # limit, grace
         work = first["result"]["work"]
         assert work["points"] == 10_000 and work["not_run"] > 0
-        assert all(j["started_at"] is None for j in rest)  # alice's first, then mallory's next
+        # alice's first, then mallory's next (which may have started since alice's finished)
+        assert all(j["started_at"] is None or j["started_at"] > started["started_at"] for j in rest)
 
 
 # 2. A cached re-post copies the result outside the queue limit; listings decode results.

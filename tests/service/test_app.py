@@ -246,8 +246,12 @@ def test_optimize_request_with_a_buckling_baseline_is_refused_at_submission(clie
 
 
 def test_simulate_over_the_time_limit_is_a_422_and_the_next_one_runs(make_client):
+    """A case in contact from its first step (a 50 mm seed) integrates about 0.4 s per
+    simulated second here: 10 s of it is several times the 0.5 s limit on any machine."""
     client = make_client(simulate_time_limit_s=0.5, analysis_processes=1)
-    response = client.post("/v1/simulate", json=short_case(1.0))  # the build alone takes ~2 s
+    case = short_case(10.0)
+    case["simulation"]["initial_lateral_displacement_m"] = 0.05
+    response = client.post("/v1/simulate", json=case)
     assert response.status_code == 422, response.text
     assert _locs(response) == [["body", "simulation", "duration_s"]]
     assert "longer than 0.5 s (BHA_SIMULATE_TIME_LIMIT_S)" in response.json()["detail"][0]["msg"]
