@@ -25,6 +25,17 @@ def free_port() -> int:
         return sock.getsockname()[1]
 
 
+def end_process(process: subprocess.Popen, signal_number: int) -> None:
+    """Send ``signal_number`` and wait up to 30 s for the process to end; SIGKILL it if it
+    hangs."""
+    process.send_signal(signal_number)
+    try:
+        process.wait(30)
+    except subprocess.TimeoutExpired:
+        process.kill()
+        process.wait(10)
+
+
 class Server:
     """`python -m uvicorn service.app:app` (with ``serve``: `bha serve`, uvicorn with the
     service's connection limits and timeouts) on a free port, on the given database (a
@@ -102,11 +113,6 @@ class Server:
     def stop(self) -> int:
         """SIGTERM (graceful: running jobs go back to the queue), SIGKILL if it hangs."""
         if self.process.poll() is None:
-            self.process.send_signal(signal.SIGTERM)
-            try:
-                self.process.wait(30)
-            except subprocess.TimeoutExpired:
-                self.process.kill()
-                self.process.wait(10)
+            end_process(self.process, signal.SIGTERM)
         self.log.close()
         return self.process.returncode

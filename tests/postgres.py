@@ -17,11 +17,20 @@ import subprocess
 import tempfile
 import time
 import uuid
+from collections.abc import Iterator
 from pathlib import Path
 
 import psycopg
 
-from service.local import free_port
+from service.local import end_process, free_port
+
+
+def running_postgres() -> Iterator[PostgresServer]:
+    """A fixture's server: started for the fixture's scope, stopped (its cluster removed)
+    at the end of it."""
+    server = PostgresServer()
+    yield server
+    server.stop()
 
 
 def _bindir() -> Path:
@@ -113,12 +122,7 @@ class PostgresServer:
 
     def halt(self) -> None:
         """Fast shutdown (SIGINT: clients disconnected at once); the cluster is kept."""
-        self.process.send_signal(signal.SIGINT)
-        try:
-            self.process.wait(30)
-        except subprocess.TimeoutExpired:
-            self.process.kill()
-            self.process.wait(10)
+        end_process(self.process, signal.SIGINT)
 
     def stop(self) -> None:
         """Halt the server and remove the cluster."""

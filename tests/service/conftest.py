@@ -11,7 +11,7 @@ import pytest
 from service.app import create_app
 from service.local import Server
 from service.settings import Settings
-from tests.postgres import PostgresServer
+from tests.postgres import running_postgres
 
 with warnings.catch_warnings():  # starlette's note about its httpx client, not ours
     warnings.filterwarnings("ignore", message="Using `httpx` with `starlette.testclient`")
@@ -46,9 +46,7 @@ def client(make_client) -> TestClient:
 @pytest.fixture(scope="session")
 def postgres():
     """A PostgreSQL server on loopback for the session (tests/postgres.py)."""
-    server = PostgresServer()
-    yield server
-    server.stop()
+    yield from running_postgres()
 
 
 @pytest.fixture

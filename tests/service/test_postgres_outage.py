@@ -19,7 +19,7 @@ from model.examples import short_case
 from service import documents, store
 from service.settings import Settings
 from service.worker import run_job
-from tests.postgres import PostgresServer
+from tests.postgres import running_postgres
 from tests.service.test_store_outage import recorded_by_a_worker
 
 SWEEP = {"case": short_case(0.5), "grid": {"rotary_speed_rpm": [45.0, 55.0, 65.0, 75.0]}}
@@ -28,9 +28,7 @@ SWEEP = {"case": short_case(0.5), "grid": {"rotary_speed_rpm": [45.0, 55.0, 65.0
 @pytest.fixture(scope="module")
 def server():
     """A PostgreSQL server of this module's own: its outages disturb no other test."""
-    server = PostgresServer()
-    yield server
-    server.stop()
+    yield from running_postgres()
 
 
 @pytest.fixture
