@@ -8,10 +8,14 @@ import warnings
 
 import pytest
 
+from documents.requests.sweep import SweepRequest
 from service.app import create_app
 from service.local import Server
 from service.settings import Settings
+from sweeps.executors import Serial
+from sweeps.run import run_sweep
 from tests.postgres import running_postgres
+from tests.service.examples import tiny_sweep
 
 with warnings.catch_warnings():  # starlette's note about its httpx client, not ours
     warnings.filterwarnings("ignore", message="Using `httpx` with `starlette.testclient`")
@@ -41,6 +45,12 @@ def make_client(tmp_path):
 @pytest.fixture
 def client(make_client) -> TestClient:
     return make_client()
+
+
+@pytest.fixture(scope="module")
+def tiny_sweep_result() -> dict:
+    """A real result of the tiny sweep at 50 rpm, for a job marked succeeded by hand."""
+    return run_sweep(SweepRequest.model_validate(tiny_sweep(50.0)), Serial()).to_dict()
 
 
 @pytest.fixture(scope="session")

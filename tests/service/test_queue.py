@@ -6,7 +6,6 @@ from __future__ import annotations
 import pytest
 from sqlalchemy import create_engine
 
-from documents.requests.sweep import SweepRequest
 from model.compile_options import compiler
 from model.examples import short_case
 from service import store
@@ -14,20 +13,7 @@ from service.processes import BLAS_THREAD_VARIABLES
 from service.settings import Settings
 from service.version import code_version, result_version
 from service.worker import purge
-from sweeps.executors import Serial
-from sweeps.run import run_sweep
-
-
-def _sweep(rpm: float) -> dict:
-    case = short_case(0.01)
-    case["simulation"].update(axial_modes=2, lateral_modes=2)
-    return {"case": case, "grid": {"rotary_speed_rpm": [rpm]}}
-
-
-@pytest.fixture(scope="module")
-def sweep_result() -> dict:
-    """A real result of the tiny sweep, for a job marked succeeded by hand."""
-    return run_sweep(SweepRequest.model_validate(_sweep(50.0)), Serial()).to_dict()
+from tests.service.examples import tiny_sweep
 
 
 def _raw(engine, job_id: str, column: str):
@@ -40,21 +26,21 @@ def _raw(engine, job_id: str, column: str):
 def test_a_client_over_its_queue_limit_gets_a_429_with_retry_after(make_client):
     client = make_client(max_queued_jobs_per_owner=2, queue_retry_after_s=7)
     for rpm in (50.0, 60.0):
-        assert client.post("/v1/sweeps", json=_sweep(rpm)).status_code == 202
-    response = client.post("/v1/sweeps", json=_sweep(70.0))
+        assert client.post("/v1/sweeps", json=tiny_sweep(rpm)).status_code == 202
+    response = client.post("/v1/sweeps", json=tiny_sweep(70.0))
     assert response.status_code == 429 and response.headers["Retry-After"] == "7"
     (item,) = response.json()["detail"]
     assert item["loc"] == ["queue"] and item["type"] == "owner_queue_full"
     assert "BHA_MAX_QUEUED_JOBS_PER_OWNER = 2" in item["msg"]
 
 
-def test_a_cached_job_shows_its_source_result_without_a_copy(make_client, sweep_result):
+def test_a_cached_job_shows_its_source_result_without_a_copy(make_client, tiny_sweep_result):
     client = make_client()
     engine = client.app.state.engine
-    first = client.post("/v1/sweeps", json=_sweep(50.0)).json()
+    first = client.post("/v1/sweeps", json=tiny_sweep(50.0)).json()
     assert _raw(engine, first["id"], "version") == result_version(client.app.state.settings)
-    assert store.finish(engine, store.claim_next(engine), sweep_result)
-    posted = client.post("/v1/sweeps", json=_sweep(50.0))
+    assert store.finish(engine, store.claim_next(engine), tiny_sweep_result)
+    posted = client.post("/v1/sweeps", json=tiny_sweep(50.0))
     again = posted.json()
     assert again["status"] == "succeeded" and again["cached_from"] == first["id"]
     assert "result" not in again and posted.headers["location"] == f"/v1/jobs/{again['id']}"
@@ -69,14 +55,14 @@ def test_a_cached_job_shows_its_source_result_without_a_copy(make_client, sweep_
     assert [j["id"] for j in page["items"]] == [again["id"]] and "result" not in page["items"][0]
 
 
-def test_a_result_of_another_code_version_is_no_cache_hit(make_client, sweep_result):
+def test_a_result_of_another_code_version_is_no_cache_hit(make_client, tiny_sweep_result):
     client = make_client()
     engine = client.app.state.engine
-    first = client.post("/v1/sweeps", json=_sweep(50.0)).json()
-    assert store.finish(engine, store.claim_next(engine), sweep_result)
+    first = client.post("/v1/sweeps", json=tiny_sweep(50.0)).json()
+    assert store.finish(engine, store.claim_next(engine), tiny_sweep_result)
     with engine.begin() as conn:  # as if computed by an older model
         conn.execute(store.jobs.update().values(version="src-0000000000000000"))
-    again = client.post("/v1/sweeps", json=_sweep(50.0)).json()
+    again = client.post("/v1/sweeps", json=tiny_sweep(50.0)).json()
     assert again["status"] == "queued" and again["cached_from"] is None
     assert again["request_sha256"] == first["request_sha256"]
 
@@ -131,51 +117,57 @@ def test_the_result_version_holds_the_blas_threads_of_the_service_s_processes(mo
 
 
 def test_a_service_on_other_blas_threads_does_not_answer_from_the_cache(
-    make_client, sweep_result, monkeypatch
+    make_client, tiny_sweep_result, monkeypatch
 ):
     """The same request again, once the service's processes run on 2 BLAS threads: queued,
     not answered from the result computed on one; back on one, answered from it."""
     _one_blas_thread(monkeypatch)
     client = make_client()
     engine = client.app.state.engine
-    first = client.post("/v1/sweeps", json=_sweep(50.0)).json()
-    assert store.finish(engine, store.claim_next(engine), sweep_result)
+    first = client.post("/v1/sweeps", json=tiny_sweep(50.0)).json()
+    assert store.finish(engine, store.claim_next(engine), tiny_sweep_result)
     monkeypatch.setenv("OPENBLAS_NUM_THREADS", "2")
-    other = client.post("/v1/sweeps", json=_sweep(50.0)).json()
+    other = client.post("/v1/sweeps", json=tiny_sweep(50.0)).json()
     assert other["status"] == "queued" and other["cached_from"] is None
     monkeypatch.setenv("OPENBLAS_NUM_THREADS", "1")
-    assert client.post("/v1/sweeps", json=_sweep(50.0)).json()["cached_from"] == first["id"]
+    assert client.post("/v1/sweeps", json=tiny_sweep(50.0)).json()["cached_from"] == first["id"]
 
 
 @pytest.mark.skipif(compiler() is None, reason="no C compiler: every mode runs interpreted")
-def test_services_whose_settings_change_numbers_do_not_answer_each_other(make_client, sweep_result):
+def test_services_whose_settings_change_numbers_do_not_answer_each_other(
+    make_client, tiny_sweep_result
+):
     """Two services on one database, one running the interpreted model, one the compiled:
     neither answers the other's requests from the cache; one whose settings differ in
     nothing that changes numbers does."""
     interpreted, compiled = make_client(compile="off"), make_client(compile="wait")
     engine = interpreted.app.state.engine
-    first = interpreted.post("/v1/sweeps", json=_sweep(50.0)).json()
-    assert store.finish(engine, store.claim_next(engine), sweep_result)
-    other = compiled.post("/v1/sweeps", json=_sweep(50.0)).json()
+    first = interpreted.post("/v1/sweeps", json=tiny_sweep(50.0)).json()
+    assert store.finish(engine, store.claim_next(engine), tiny_sweep_result)
+    other = compiled.post("/v1/sweeps", json=tiny_sweep(50.0)).json()
     assert other["status"] == "queued" and other["cached_from"] is None
     assert other["request_sha256"] == first["request_sha256"]
-    assert store.finish(engine, store.claim_next(engine), sweep_result)
-    assert compiled.post("/v1/sweeps", json=_sweep(50.0)).json()["cached_from"] == other["id"]
-    assert interpreted.post("/v1/sweeps", json=_sweep(50.0)).json()["cached_from"] == first["id"]
+    assert store.finish(engine, store.claim_next(engine), tiny_sweep_result)
+    assert compiled.post("/v1/sweeps", json=tiny_sweep(50.0)).json()["cached_from"] == other["id"]
+    assert (
+        interpreted.post("/v1/sweeps", json=tiny_sweep(50.0)).json()["cached_from"] == first["id"]
+    )
     alike = make_client(compile="off", max_connections=8, max_built_models=2)
-    assert alike.post("/v1/sweeps", json=_sweep(50.0)).json()["cached_from"] == first["id"]
+    assert alike.post("/v1/sweeps", json=tiny_sweep(50.0)).json()["cached_from"] == first["id"]
 
 
-def test_cache_false_runs_afresh_and_no_worker_answers_it_from_the_cache(make_client, sweep_result):
+def test_cache_false_runs_afresh_and_no_worker_answers_it_from_the_cache(
+    make_client, tiny_sweep_result
+):
     """?cache=false: queued though an identical request succeeded, and the worker that
     claims it runs it rather than answering it from that job."""
     from service.worker import _next_job
 
     client = make_client()
     engine = client.app.state.engine
-    client.post("/v1/sweeps", json=_sweep(50.0))
-    assert store.finish(engine, store.claim_next(engine), sweep_result)
-    fresh = client.post("/v1/sweeps?cache=false", json=_sweep(50.0)).json()
+    client.post("/v1/sweeps", json=tiny_sweep(50.0))
+    assert store.finish(engine, store.claim_next(engine), tiny_sweep_result)
+    fresh = client.post("/v1/sweeps?cache=false", json=tiny_sweep(50.0)).json()
     assert fresh["status"] == "queued" and fresh["cached_from"] is None
     settings = client.app.state.settings.model_copy(update={"poll_interval_s": 0.1})
     assert _next_job(engine, settings, lambda: False)

@@ -3,34 +3,18 @@ as for no job at all), an admin everyone's; the result cache is per client."""
 
 from __future__ import annotations
 
-import pytest
-
-from documents.requests.sweep import SweepRequest
 from model.examples import short_case
 from service import store
 from service.tokens import token_hash
-from sweeps.executors import Serial
-from sweeps.run import run_sweep
+from tests.service.examples import tiny_sweep
 
 TOKENS = ("alice:alice-token", "bob:bob-token", "root:root-token:admin")
 ALICE, BOB, ROOT = ({"Authorization": f"Bearer {name}-token"} for name in ("alice", "bob", "root"))
 NO_JOB = "0" * 32
 
 
-def _sweep(rpm: float) -> dict:
-    case = short_case(0.01)
-    case["simulation"].update(axial_modes=2, lateral_modes=2)
-    return {"case": case, "grid": {"rotary_speed_rpm": [rpm]}}
-
-
-@pytest.fixture(scope="module")
-def sweep_result() -> dict:
-    """A real result of the tiny sweep, for a job marked succeeded by hand."""
-    return run_sweep(SweepRequest.model_validate(_sweep(50.0)), Serial()).to_dict()
-
-
 def _submit(client, headers: dict, rpm: float = 50.0) -> dict:
-    response = client.post("/v1/sweeps", json=_sweep(rpm), headers=headers)
+    response = client.post("/v1/sweeps", json=tiny_sweep(rpm), headers=headers)
     assert response.status_code == 202, response.text
     return response.json()
 
@@ -69,11 +53,11 @@ def test_a_client_sees_reports_and_cancels_only_its_own_jobs(make_client):
     assert client.get("/v1/jobs", headers=ROOT).json()["total"] == 2  # root submitted none
 
 
-def test_the_result_cache_is_per_client(make_client, sweep_result):
+def test_the_result_cache_is_per_client(make_client, tiny_sweep_result):
     client = make_client(api_tokens=TOKENS)
     engine = client.app.state.engine
     first = _submit(client, ALICE)
-    assert store.finish(engine, store.claim_next(engine), sweep_result)
+    assert store.finish(engine, store.claim_next(engine), tiny_sweep_result)
     again = _submit(client, ALICE)  # the same request of the same client: the cache
     assert again["status"] == "succeeded" and again["cached_from"] == first["id"]
     assert again["owner"] == "alice" and "result" not in again  # a reference: its Location
@@ -134,12 +118,12 @@ def test_an_admin_lists_one_client_s_jobs_and_a_client_only_its_own(make_client)
     assert refused.status_code == 403 and refused.json()["detail"][0]["loc"] == ["query", "owner"]
 
 
-def test_a_shared_cache_answers_one_client_with_another_s_result(make_client, sweep_result):
+def test_a_shared_cache_answers_one_client_with_another_s_result(make_client, tiny_sweep_result):
     """BHA_SHARE_CACHE: a team that shares designs; off (the default), see above."""
     client = make_client(api_tokens=TOKENS, share_cache=True)
     first = _submit(client, ALICE)
     engine = client.app.state.engine
-    store.finish(engine, store.claim_next(engine), sweep_result)
+    store.finish(engine, store.claim_next(engine), tiny_sweep_result)
     again = _submit(client, BOB)
     assert again["owner"] == "bob" and again["status"] == "succeeded"
     assert again["cached_from"] == first["id"]
