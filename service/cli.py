@@ -20,34 +20,38 @@ UNITS_OPTION = {
     "forces in lbf, torque in ft*lbf, density in ppg, stiffness in lbf/in, each as a "
     "{value, unit} quantity (Hz, rpm, s and degrees stay numbers)",
 }
+ANALYSES = {  # command: its help, its document argument and that argument's help
+    "modes": ("natural frequencies and mode shapes (fast)", "case", "case document (JSON)"),
+    "simulate": ("simulate the case and report contact, bit force", "case", "case document (JSON)"),
+    "optimize": (
+        "choose shock sub, stabilizers, VARD frequency",
+        "request",
+        "optimize request document (JSON)",
+    ),
+    "sweep": (
+        "vibration map / Monte Carlo sample of a case",
+        "request",
+        "sweep request document (JSON)",
+    ),
+}
 
 
 class _Parser(argparse.ArgumentParser):
     def error(self, message: str) -> None:  # one line and exit code 2, no usage dump
-        sys.stderr.write(f"bha: {message}\n")
-        raise SystemExit(EXIT_INPUT)
+        raise SystemExit(_refused(message))
 
 
 def _parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="bha", description="Drillstring BHA vibration model")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
-    modes = sub.add_parser("modes", help="natural frequencies and mode shapes (fast)")
-    modes.add_argument("case", type=Path, help="case document (JSON)")
-    modes.add_argument("-o", "--output", type=Path, help="write the result here, not stdout")
-    modes.add_argument(*UNITS_FLAG, **UNITS_OPTION)
-    sim = sub.add_parser("simulate", help="simulate the case and report contact, bit force")
-    sim.add_argument("case", type=Path, help="case document (JSON)")
-    sim.add_argument("-o", "--output", type=Path, help="write the result here, not stdout")
-    sim.add_argument(*UNITS_FLAG, **UNITS_OPTION)
-    sim.add_argument("--series", type=Path, help="write the time histories here (JSON)")
-    opt = sub.add_parser("optimize", help="choose shock sub, stabilizers, VARD frequency")
-    opt.add_argument("request", type=Path, help="optimize request document (JSON)")
-    opt.add_argument("-o", "--output", type=Path, help="write the result here, not stdout")
-    opt.add_argument(*UNITS_FLAG, **UNITS_OPTION)
-    sweep = sub.add_parser("sweep", help="vibration map / Monte Carlo sample of a case")
-    sweep.add_argument("request", type=Path, help="sweep request document (JSON)")
-    sweep.add_argument("-o", "--output", type=Path, help="write the result here, not stdout")
-    sweep.add_argument(*UNITS_FLAG, **UNITS_OPTION)
+    for command, (words, document, document_help) in ANALYSES.items():
+        analysis = sub.add_parser(command, help=words)
+        analysis.add_argument(document, type=Path, help=document_help)
+        analysis.add_argument("-o", "--output", type=Path, help="write the result here, not stdout")
+        analysis.add_argument(*UNITS_FLAG, **UNITS_OPTION)
+    sub.choices["simulate"].add_argument(
+        "--series", type=Path, help="write the time histories here (JSON)"
+    )
     report = sub.add_parser("report", help="design report of a simulate or optimize result")
     report.add_argument("result", type=Path, help="result document (JSON) of simulate/optimize")
     report.add_argument(
@@ -86,6 +90,12 @@ def _parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _refused(message: object) -> int:
+    """The exit code of bad input, ``message`` saying why on one line of stderr."""
+    sys.stderr.write(f"bha: {message}\n")
+    return EXIT_INPUT
+
+
 def _count(text: str) -> int:
     if not text.isdigit():
         raise argparse.ArgumentTypeError(f"must be a whole number of 0 or more (got {text!r})")
@@ -116,8 +126,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         compile_options = options_from_environ()  # the CLI's: BHA_COMPILE, BHA_CACHE_DIR
     except CompileSettingError as exc:
-        sys.stderr.write(f"bha: {exc}\n")
-        return EXIT_INPUT
+        return _refused(exc)
     from model.analysis import run_modes, run_simulation  # heavy imports after parsing
     from model.build import compile_models
 
@@ -134,11 +143,9 @@ def main(argv: list[str] | None = None) -> int:
             return 0
         result, series = run_simulation(case, with_series=args.series is not None)
     except CaseError as exc:
-        sys.stderr.write(f"bha: {exc}\n")
-        return EXIT_INPUT
+        return _refused(exc)
     except OSError as exc:
-        sys.stderr.write(f"bha: cannot write output: {exc}\n")
-        return EXIT_INPUT
+        return _refused(f"cannot write output: {exc}")
     _write(result.to_dict(), args.output, args.units)
     if series is not None:
         _write(series, args.series)
@@ -163,8 +170,7 @@ def _optimize(args) -> int:
     try:
         request = load_document(args.request, OptimizeRequest)
     except CaseError as exc:
-        sys.stderr.write(f"bha: {exc}\n")
-        return EXIT_INPUT
+        return _refused(exc)
     budget = request.options.max_evaluations
     with tqdm(desc="screening", total=budget, unit="sim", file=sys.stderr) as bar:
 
@@ -177,8 +183,7 @@ def _optimize(args) -> int:
         try:
             result = optimize(request, progress, _executor())
         except CaseError as exc:
-            sys.stderr.write(f"bha: {exc}\n")
-            return EXIT_INPUT
+            return _refused(exc)
     _write(result.to_dict(), args.output, args.units or request.units)
     return 0 if result.status in ("optimal", "infeasible", "max_evaluations") else 1
 
@@ -192,8 +197,7 @@ def _sweep(args) -> int:
     try:
         request = load_document(args.request, SweepRequest)
     except CaseError as exc:
-        sys.stderr.write(f"bha: {exc}\n")
-        return EXIT_INPUT
+        return _refused(exc)
     with tqdm(desc="points", unit="pt", file=sys.stderr) as bar:
 
         def progress(done: int, total: int) -> None:
@@ -221,14 +225,11 @@ def _interchange(args) -> int:
         case, notes = import_tubular(args.tubular.read_bytes(), well)
         _write(case.model_dump(mode="json"), args.output)
     except WitsmlError as exc:
-        sys.stderr.write(f"bha: {args.tubular}: {exc}\n")
-        return EXIT_INPUT
+        return _refused(f"{args.tubular}: {exc}")
     except CaseError as exc:
-        sys.stderr.write(f"bha: {exc}\n")
-        return EXIT_INPUT
+        return _refused(exc)
     except OSError as exc:
-        sys.stderr.write(f"bha: {exc.filename}: {exc.strerror}\n")
-        return EXIT_INPUT
+        return _refused(f"{exc.filename}: {exc.strerror}")
     for note in notes:
         sys.stderr.write(f"bha import: {note}\n")
     return 0
@@ -240,8 +241,7 @@ def _report(args) -> int:
 
     suffix = args.output.suffix.lower()
     if suffix not in (".html", ".pdf"):
-        sys.stderr.write(f"bha: -o {args.output}: the report file must end in .html or .pdf\n")
-        return EXIT_INPUT
+        return _refused(f"-o {args.output}: the report file must end in .html or .pdf")
     try:
         result = from_field_units(decode_json(args.result.read_bytes(), f"{args.result}: "))
         units = args.units or result.get("units")
@@ -252,11 +252,9 @@ def _report(args) -> int:
         )
         args.output.write_bytes(content)
     except (CaseError, ReportError) as exc:
-        sys.stderr.write(f"bha: {exc}\n")
-        return EXIT_INPUT
+        return _refused(exc)
     except OSError as exc:
-        sys.stderr.write(f"bha: {exc.filename or args.result}: {exc.strerror}\n")
-        return EXIT_INPUT
+        return _refused(f"{exc.filename or args.result}: {exc.strerror}")
     return 0
 
 
@@ -274,14 +272,12 @@ def _serve(args) -> int:
     try:
         settings = load_settings(**options)  # a bad BHA_* variable: one line, before uvicorn
     except SettingsError as exc:
-        sys.stderr.write(f"bha: {exc}\n")
-        return EXIT_INPUT
+        return _refused(exc)
     if not (settings.tokens() or settings.allow_anonymous or loopback_name(args.host)):
-        sys.stderr.write(
-            f"bha: --host {args.host}: without BHA_API_TOKENS the service listens on loopback "
-            "only; set tokens, or pass --allow-anonymous\n"
+        return _refused(
+            f"--host {args.host}: without BHA_API_TOKENS the service listens on loopback "
+            "only; set tokens, or pass --allow-anonymous"
         )
-        return EXIT_INPUT
     from service.app import create_app
     from service.protocol import JsonErrorsProtocol
 

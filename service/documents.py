@@ -33,6 +33,11 @@ def _too_large(limit: int) -> ApiError:
     )
 
 
+def _limit_exceeded(loc: Loc, message: str) -> ApiError:
+    """A 422 at ``loc``: the request asks more work than this service's limit."""
+    return ApiError(422, loc, message, "limit_exceeded")
+
+
 async def read_body(request: Request) -> bytes:
     """The request body, refused (413) past ``max_body_bytes`` before it is all read."""
     limit = request.app.state.settings.max_body_bytes
@@ -88,22 +93,18 @@ def read_optimize_request(raw: bytes, settings: Settings) -> OptimizeRequest:
     per_design = 1 + (request.uncertainty.count if request.uncertainty else 0)
     simulations = opts.max_evaluations * per_design
     if simulations > settings.max_sweep_points:
-        raise ApiError(
-            422,
+        raise _limit_exceeded(
             ["body", "options", "max_evaluations"],
             f"up to {simulations} simulations (max_evaluations x (1 + uncertainty.count)); "
             f"at most {settings.max_sweep_points} on this service (BHA_MAX_SWEEP_POINTS)",
-            "limit_exceeded",
         )
     iterations = opts.starts * opts.max_iterations
     if iterations > settings.max_optimizer_iterations:
-        raise ApiError(
-            422,
+        raise _limit_exceeded(
             ["body", "options", "max_iterations"],
             f"starts x max_iterations = {opts.starts} x {opts.max_iterations} = {iterations}; "
             f"at most {settings.max_optimizer_iterations} on this service "
             "(BHA_MAX_OPTIMIZER_ITERATIONS)",
-            "limit_exceeded",
         )
     check_time_limit(opts.time_limit_s, settings.optimize_time_limit_s, "OPTIMIZE")
     return request
@@ -115,12 +116,10 @@ def read_sweep_request(raw: bytes, settings: Settings) -> SweepRequest:
     check_limits(request.case, settings, ["body", "case"])
     count = len(points(request))
     if count > settings.max_sweep_points:
-        raise ApiError(
-            422,
+        raise _limit_exceeded(
             ["body", "grid" if request.grid is not None else "samples"],
             f"{count} points; at most {settings.max_sweep_points} on this service "
             "(BHA_MAX_SWEEP_POINTS)",
-            "limit_exceeded",
         )
     check_time_limit(request.options.time_limit_s, settings.sweep_time_limit_s, "SWEEP")
     return request
@@ -129,11 +128,9 @@ def read_sweep_request(raw: bytes, settings: Settings) -> SweepRequest:
 def check_time_limit(asked_s: float | None, limit_s: float, kind: str) -> None:
     """Refuse (422) a request's options.time_limit_s above the service's limit of its kind."""
     if asked_s is not None and asked_s > limit_s:
-        raise ApiError(
-            422,
+        raise _limit_exceeded(
             ["body", "options", "time_limit_s"],
             f"at most {limit_s:g} s on this service (BHA_{kind}_TIME_LIMIT_S); got {asked_s:g} s",
-            "limit_exceeded",
         )
 
 
@@ -142,38 +139,30 @@ def check_limits(case: Case, settings: Settings, prefix: Loc) -> None:
     this service runs."""
     sim = case.simulation
     if sim.duration_s > settings.max_duration_s:
-        raise ApiError(
-            422,
+        raise _limit_exceeded(
             [*prefix, "simulation", "duration_s"],
             f"at most {settings.max_duration_s:g} s on this service (BHA_MAX_DURATION_S); "
             f"got {sim.duration_s:g} s",
-            "limit_exceeded",
         )
     modes = sim.axial_modes + sim.lateral_modes
     if modes > settings.max_modes:
-        raise ApiError(
-            422,
+        raise _limit_exceeded(
             [*prefix, "simulation", "lateral_modes"],
             f"axial_modes + lateral_modes must be at most {settings.max_modes} on this "
             f"service (BHA_MAX_MODES); got {sim.axial_modes} + {sim.lateral_modes} = {modes}",
-            "limit_exceeded",
         )
     for name in ("absolute_tolerance", "relative_tolerance"):
         if getattr(sim, name) < settings.min_tolerance:
-            raise ApiError(
-                422,
+            raise _limit_exceeded(
                 [*prefix, "simulation", name],
                 f"at least {settings.min_tolerance:g} on this service (BHA_MIN_TOLERANCE); "
                 f"got {getattr(sim, name):g}",
-                "limit_exceeded",
             )
     if sim.max_steps_per_sample > settings.max_steps_per_sample:
-        raise ApiError(
-            422,
+        raise _limit_exceeded(
             [*prefix, "simulation", "max_steps_per_sample"],
             f"at most {settings.max_steps_per_sample} on this service "
             f"(BHA_MAX_STEPS_PER_SAMPLE); got {sim.max_steps_per_sample}",
-            "limit_exceeded",
         )
 
 
