@@ -80,41 +80,17 @@ def figure(source: Source, fig_id: str) -> str:
 
 def _inputs(source: Source) -> list[str]:
     case = source.baseline.case
-    out = [
-        html.table(
-            tables.settings_table(
-                "tab-wellbore", "Wellbore, mud and formation", case["wellbore"], source.units
-            )
-        ),
-        html.table(
-            tables.settings_table(
-                "tab-operation", "Operating point", case["operation"], source.units
-            )
-        ),
-    ]
-    settings = {**case.get("simulation", {}), **case.get("resonance", {})}
-    out.append(
-        html.table(
-            tables.settings_table(
-                "tab-settings", "Simulation and resonance settings", settings, source.units
-            )
-        )
-    )
+    out = [html.table(t) for t in tables.case_settings_tables(case, source.units)]
     if source.kind == "optimization":
         out.append(html.table(tables.design_table(source.optimization, source.units)))
     title = "Components from the bit up" + (" (baseline)" if source.kind == "optimization" else "")
     out.append(html.table(tables.components_table("tab-components", title, case, source.units)))
     if source.optimized_case is not None:
-        out.append(
-            html.table(
-                tables.components_table(
-                    "tab-components-optimized",
-                    "Components from the bit up (optimized)",
-                    source.optimized_case,
-                    source.units,
-                )
-            )
+        title = "Components from the bit up (optimized)"
+        optimized = tables.components_table(
+            "tab-components-optimized", title, source.optimized_case, source.units
         )
+        out.append(html.table(optimized))
     out.append(figure(source, "fig-bha"))
     return out
 
@@ -122,14 +98,10 @@ def _inputs(source: Source) -> list[str]:
 def _static(source: Source) -> list[str]:
     """The static state in the inclined hole: side forces, and a table per run."""
     out = [figure(source, "fig-side-force")]
-    for run in source.runs:
-        if run.inclined:
-            out.append(html.table(tables.static_table(run, f"tab-static-{run.label}")))
-            out.append(
-                html.table(
-                    tables.static_totals_table(run, f"tab-static-all-{run.label}", source.units)
-                )
-            )
+    for run in (r for r in source.runs if r.inclined):
+        static = tables.static_table(run, f"tab-static-{run.label}")
+        totals = tables.static_totals_table(run, f"tab-static-all-{run.label}", source.units)
+        out += [html.table(static), html.table(totals)]
     return out
 
 
@@ -143,9 +115,11 @@ def _resonance(source: Source) -> list[str]:
 
 def _contact(source: Source) -> list[str]:
     out = [figure(source, "fig-contact-severity")]
-    for run in source.runs:
-        if run.contact:
-            out.append(html.table(tables.contact_table(run, f"tab-contact-{run.label}")))
+    out += [
+        html.table(tables.contact_table(run, f"tab-contact-{run.label}"))
+        for run in source.runs
+        if run.contact
+    ]
     return out
 
 

@@ -152,6 +152,10 @@ class Run:
         """One lateral frequency per mode (the modes the margins number)."""
         return list(self.doc["natural_frequencies_hz"]["lateral_per_mode"])
 
+    def family_hz(self, family: str) -> list[float]:
+        """The natural frequencies of 'axial' or 'lateral' (one per mode), Hz."""
+        return self.axial_hz if family == "axial" else self.lateral_hz
+
     @property
     def margins(self) -> list[ResonanceMargin]:
         return list(self.result.resonance.margins)
@@ -166,7 +170,7 @@ class Run:
         for m in self.margins:
             if (m.family, m.mode) == (family, number):
                 return m.natural_frequency_hz
-        freqs = self.axial_hz if family == "axial" else self.lateral_hz
+        freqs = self.family_hz(family)
         return freqs[number - 1] if 0 < number <= len(freqs) else None
 
     def checked_modes(

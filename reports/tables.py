@@ -33,6 +33,16 @@ def settings_table(table_id: str, caption: str, section: dict, units: str = "si"
     return Table(table_id, caption, ("quantity", "value"), rows)
 
 
+def case_settings_tables(case: dict, units: str = "si") -> list[Table]:
+    """The case's wellbore, operating point, and simulation and resonance settings."""
+    settings = {**case.get("simulation", {}), **case.get("resonance", {})}
+    return [
+        settings_table("tab-wellbore", "Wellbore, mud and formation", case["wellbore"], units),
+        settings_table("tab-operation", "Operating point", case["operation"], units),
+        settings_table("tab-settings", "Simulation and resonance settings", settings, units),
+    ]
+
+
 def components_table(table_id: str, caption: str, case: dict, units: str = "si") -> Table:
     """The string from the bit up: kind, heights, sizes and the kind's own fields."""
     rows = []

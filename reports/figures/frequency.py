@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
+from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
@@ -170,48 +173,56 @@ def _mode_rows(source: Source) -> list[Run]:
 
 def lateral_modes_figure(source: Source) -> Figure:
     """Lateral mode shapes (normalised) along the BHA; zero at the supports."""
-    runs = _mode_rows(source)
-    fig = new_figure(2.6 * len(runs) + 0.6)
-    axes = fig.subplots(len(runs), 1, squeeze=False, sharex=True)[:, 0]
-    for ax, run in zip(axes, runs, strict=True):
-        shapes = run.doc["mode_shapes"]
-        heights = np.asarray(shapes["lateral_heights_m"])
-        count = min(MAX_SHAPES, len(shapes["lateral"]), max(1, len(run.checked_modes()["lateral"])))
-        for i in range(count):
-            f = run.lateral_hz[i] if i < len(run.lateral_hz) else float("nan")
-            shape = _oriented(np.asarray(shapes["lateral"][i]))
-            ax.plot(heights, shape, label=f"lateral {i + 1} ({f:.3g} Hz)")
-        supports = run.supports_m
-        ax.plot(supports, np.zeros(len(supports)), "^", color="black", ms=5, label="support")
-        for h in supports:
-            ax.axvline(h, color="black", linewidth=0.4, linestyle=":")
-        ax.set_ylabel("shape (normalised)")
-        ax.set_title(f"{run.label}: lateral mode shapes between the supports")
-        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=6.5)
-        ax.set_ylim(-1.1, 1.1)
-    axes[-1].set_xlabel("height above bit (m)")
+    fig = _mode_shapes_figure(
+        source, "lateral", 2.6, _mark_supports, "lateral mode shapes between the supports"
+    )
     fig.suptitle("Lateral mode shapes (bit and stabilizer centres are supports)")
     return fig
 
 
 def axial_modes_figure(source: Source) -> Figure:
     """Axial mode shapes (normalised) along the whole string."""
+    fig = _mode_shapes_figure(
+        source, "axial", 2.4, _mark_top_stabilizer, "axial mode shapes (dotted: top stabilizer)"
+    )
+    fig.suptitle("Axial mode shapes along the string")
+    return fig
+
+
+def _mark_supports(ax: Axes, run: Run) -> None:
+    """Every lateral support: a marker on the axis and a dotted line."""
+    supports = run.supports_m
+    ax.plot(supports, np.zeros(len(supports)), "^", color="black", ms=5, label="support")
+    for h in supports:
+        ax.axvline(h, color="black", linewidth=0.4, linestyle=":")
+
+
+def _mark_top_stabilizer(ax: Axes, run: Run) -> None:
+    """The top stabilizer, a dotted line."""
+    ax.axvline(run.supports_m[-1], color="black", linewidth=0.5, linestyle=":")
+
+
+def _mode_shapes_figure(
+    source: Source, family: str, panel_in: float, mark: Callable[[Axes, Run], None], title: str
+) -> Figure:
+    """A panel ``panel_in`` inches high per run with mode shapes: the first shapes of
+    ``family`` against height, the string's supports as ``mark`` draws them, ``title``."""
     runs = _mode_rows(source)
-    fig = new_figure(2.4 * len(runs) + 0.6)
+    fig = new_figure(panel_in * len(runs) + 0.6)
     axes = fig.subplots(len(runs), 1, squeeze=False, sharex=True)[:, 0]
     for ax, run in zip(axes, runs, strict=True):
         shapes = run.doc["mode_shapes"]
-        heights = np.asarray(shapes["axial_heights_m"])
-        count = min(MAX_SHAPES, len(shapes["axial"]), max(1, len(run.checked_modes()["axial"])))
+        heights = np.asarray(shapes[f"{family}_heights_m"])
+        count = min(MAX_SHAPES, len(shapes[family]), max(1, len(run.checked_modes()[family])))
+        frequencies = run.family_hz(family)
         for i in range(count):
-            f = run.axial_hz[i] if i < len(run.axial_hz) else float("nan")
-            shape = _oriented(np.asarray(shapes["axial"][i]))
-            ax.plot(heights, shape, label=f"axial {i + 1} ({f:.3g} Hz)")
-        ax.axvline(run.supports_m[-1], color="black", linewidth=0.5, linestyle=":")
+            f = frequencies[i] if i < len(frequencies) else float("nan")
+            shape = _oriented(np.asarray(shapes[family][i]))
+            ax.plot(heights, shape, label=f"{family} {i + 1} ({f:.3g} Hz)")
+        mark(ax, run)
         ax.set_ylabel("shape (normalised)")
-        ax.set_title(f"{run.label}: axial mode shapes (dotted: top stabilizer)")
+        ax.set_title(f"{run.label}: {title}")
         ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=6.5)
         ax.set_ylim(-1.1, 1.1)
     axes[-1].set_xlabel("height above bit (m)")
-    fig.suptitle("Axial mode shapes along the string")
     return fig

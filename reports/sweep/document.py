@@ -138,7 +138,6 @@ def _figures(sweep: Sweep) -> tuple[str, str]:
 
 def _base_case(sweep: Sweep) -> list[str]:
     case = sweep.case
-    settings = {**case.get("simulation", {}), **case.get("resonance", {})}
     base = Source(
         "simulation", (Run("simulation", None, {"input": case, "case": sweep.name}),), None, None
     )
@@ -152,21 +151,7 @@ def _base_case(sweep: Sweep) -> list[str]:
             "the values given here.",
             class_="note",
         ),
-        html.table(
-            tables.settings_table(
-                "tab-wellbore", "Wellbore, mud and formation", case["wellbore"], sweep.units
-            )
-        ),
-        html.table(
-            tables.settings_table(
-                "tab-operation", "Operating point", case["operation"], sweep.units
-            )
-        ),
-        html.table(
-            tables.settings_table(
-                "tab-settings", "Simulation and resonance settings", settings, sweep.units
-            )
-        ),
+        *(html.table(t) for t in tables.case_settings_tables(case, sweep.units)),
         html.table(
             tables.components_table(
                 "tab-components", "Components from the bit up", case, sweep.units

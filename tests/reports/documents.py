@@ -10,10 +10,13 @@ from __future__ import annotations
 
 import json
 
+import pytest
+
 from documents.loading import parse_case
 from documents.results.documents import read_result
 from model.analysis import run_simulation
 from model.examples import example_case
+from reports import ReportError, render_html
 from reports.source import Source, source_of
 
 SHORT = {"duration_s": 1.0, "axial_modes": 6, "lateral_modes": 6}
@@ -24,6 +27,14 @@ INCLINATION_DEG = 30.0  # MODEL.md 'Directional wells': the bit side force is ab
 
 def _json(doc: dict) -> dict:
     return json.loads(json.dumps(doc))
+
+
+def report_error(doc: dict) -> str:
+    """The message of the ReportError that rendering ``doc`` raises (the test fails without
+    one)."""
+    with pytest.raises(ReportError) as caught:
+        render_html(doc)
+    return str(caught.value)
 
 
 def short_case_doc(**simulation) -> dict:

@@ -10,11 +10,11 @@ from html.parser import HTMLParser
 import pytest
 
 from documents.results.units import in_units
-from reports import ReportError, render_html
+from reports import render_html
 from reports.document import figure
 from reports.figures import SPECS
 from reports.summary import summary
-from tests.reports.documents import optimization_doc, source
+from tests.reports.documents import optimization_doc, report_error, source
 
 # Per figure: its title (start of) and the axis labels, each with its unit.
 LABELS = {
@@ -208,11 +208,8 @@ def test_a_figure_whose_data_does_not_fit_says_so(simulation):
 def test_a_malformed_part_is_a_one_line_report_error_naming_it(simulation):
     doc = copy.deepcopy(simulation)
     doc["contact"] = [{"span": 0}]
-    with pytest.raises(
-        ReportError,
-        match=r"^simulation result: contact\[0\]\.bottom_m: required field is missing \(and 9",
-    ):
-        render_html(doc)
+    pattern = r"simulation result: contact\[0\]\.bottom_m: required field is missing \(and 9"
+    assert re.match(pattern, report_error(doc))
 
 
 def test_a_robust_design_states_its_sample_statistics(optimization):

@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 import copy
+import re
 
 import pytest
 
-from reports import ReportError, render_html
-from tests.reports.documents import source
+from tests.reports.documents import report_error, source
 
 
 def test_the_two_kinds_are_told_apart(simulation, optimization):
@@ -61,24 +61,18 @@ def _modes_result(simulation: dict) -> dict:
     ],
 )
 def test_anything_else_is_a_one_line_report_error(simulation, make, words):
-    with pytest.raises(ReportError) as caught:
-        render_html(make(simulation))
-    message = str(caught.value)
+    message = report_error(make(simulation))
     assert words in message and "\n" not in message
 
 
 def test_a_broken_optimized_part_is_named(optimization):
     doc = copy.deepcopy(optimization)
     del doc["optimized"]["input"]["string"][2]["length_m"]
-    with pytest.raises(
-        ReportError,
-        match=r"^optimization result: optimized\.input\.string\[2\]\.length_m: required field",
-    ):
-        render_html(doc)
+    pattern = r"optimization result: optimized\.input\.string\[2\]\.length_m: required field"
+    assert re.match(pattern, report_error(doc))
 
 
 def test_a_string_component_that_is_not_a_number(simulation):
     doc = copy.deepcopy(simulation)
     doc["input"]["string"][0]["outer_diameter_m"] = "twelve"
-    with pytest.raises(ReportError, match=r"input\.string\[0\]\.outer_diameter_m: "):
-        render_html(doc)
+    assert re.search(r"input\.string\[0\]\.outer_diameter_m: ", report_error(doc))

@@ -19,13 +19,14 @@ from documents.requests.sweep import SweepRequest
 from documents.results.documents import read_result
 from documents.results.statistics import vibration_statistics
 from model.examples import short_case
-from reports import ReportError, render_html, render_pdf
+from reports import render_html, render_pdf
 from reports.sweep import read_sweep
 from reports.sweep.maps import map_figure
 from reports.sweep.tables import points_table
 from reports.units import number
 from sweeps.executors import Serial
 from sweeps.run import run_sweep
+from tests.reports.documents import report_error
 from tests.reports.test_html import EXTERNAL_TAGS, Report
 
 GRID = {"rotary_speed_rpm": [22.0, 34.0, 100.0], "weight_on_bit_n": [50e3, 150e3]}
@@ -244,9 +245,8 @@ def _broken(doc: dict, change) -> dict:
     ],
 )
 def test_a_malformed_sweep_is_a_one_line_report_error(docs, change, words):
-    with pytest.raises(ReportError) as caught:
-        render_html(_broken(docs["grid"], change))
-    assert words in str(caught.value) and "\n" not in str(caught.value)
+    message = report_error(_broken(docs["grid"], change))
+    assert words in message and "\n" not in message
 
 
 def _before_vibration(doc: dict) -> dict:
