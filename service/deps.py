@@ -4,15 +4,17 @@ parameters several routes share."""
 
 from __future__ import annotations
 
-from typing import Annotated
+from collections.abc import Callable
+from typing import Annotated, Any
 
-from fastapi import Depends, Path, Query, Request
+from fastapi import APIRouter, Depends, Path, Query, Request
 from sqlalchemy import Engine
 
 from documents.results.units import UNITS_DESCRIPTION, Units
 from service import auth, documents
 from service.analysis import AnalysisPool
 from service.reports import ReportPool
+from service.responses import body_schema
 from service.settings import Settings
 
 CacheQuery = Annotated[
@@ -51,3 +53,9 @@ JobId = Annotated[str, Path(pattern="^[0-9a-f]{32}$", description="Job id (32 he
 
 
 JSON_BODY = [Depends(auth.media_types("application/json"))]
+
+
+def json_post(router: APIRouter, path: str, body: str, **route: Any) -> Callable:
+    """The decorator of a POST ``path`` that reads its JSON body itself (BodyDep): the body
+    must come as application/json, and the OpenAPI document gives it schema ``body``."""
+    return router.post(path, openapi_extra=body_schema(body), dependencies=JSON_BODY, **route)

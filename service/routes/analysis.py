@@ -4,6 +4,7 @@ case imported from WITSML."""
 from __future__ import annotations
 
 import asyncio
+from collections.abc import Callable
 from typing import Any
 
 from fastapi import APIRouter, Depends, Request, Response
@@ -14,15 +15,15 @@ from documents.results.units import FieldUnitsResult, in_units
 from service import auth, documents, errors, store
 from service.analysis import AnalysisFailed, AnalysisPool, PoolBusy, TimeLimitExceeded
 from service.deps import (
-    JSON_BODY,
     AnalysisDep,
     BodyDep,
     ClientDep,
     EngineDep,
     SettingsDep,
     UnitsQuery,
+    json_post,
 )
-from service.responses import ANALYSIS_ERRORS, BODY_ERRORS, body_schema
+from service.responses import ANALYSIS_ERRORS, BODY_ERRORS
 from service.schemas import (
     ImportedCase,
 )
@@ -60,15 +61,20 @@ async def analyse(pool: AnalysisPool, kind: str, case: Case, settings: Settings)
         raise errors.ApiError(500, ["server"], str(exc), "analysis_failed") from None
 
 
-@router.post(
-    "/simulate",
-    operation_id="simulate",
-    response_model=SimulationResult | FieldUnitsResult,
-    responses=ANALYSIS_ERRORS,
-    openapi_extra=body_schema("Case"),
-    dependencies=JSON_BODY,
-    tags=["analysis"],
-)
+def _analysis_route(name: str, result: type) -> Callable:
+    """POST /``name``: a case document in, ``result`` (or its field-units form) out."""
+    return json_post(
+        router,
+        f"/{name}",
+        "Case",
+        operation_id=name,
+        response_model=result | FieldUnitsResult,
+        responses=ANALYSIS_ERRORS,
+        tags=["analysis"],
+    )
+
+
+@_analysis_route("simulate", SimulationResult)
 async def simulate(
     raw: BodyDep,
     settings: SettingsDep,
@@ -102,15 +108,7 @@ async def simulate(
     return in_units(result, units)
 
 
-@router.post(
-    "/modes",
-    operation_id="modes",
-    response_model=ModesResult | FieldUnitsResult,
-    responses=ANALYSIS_ERRORS,
-    openapi_extra=body_schema("Case"),
-    dependencies=JSON_BODY,
-    tags=["analysis"],
-)
+@_analysis_route("modes", ModesResult)
 async def modes(
     raw: BodyDep, settings: SettingsDep, pool: AnalysisDep, units: UnitsQuery = "si"
 ) -> dict[str, Any]:

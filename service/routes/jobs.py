@@ -4,6 +4,7 @@ cancelled or deleted, each client seeing its own (an admin everyone's)."""
 from __future__ import annotations
 
 import asyncio
+from collections.abc import Callable
 from typing import Annotated, Any, Literal
 
 from fastapi import APIRouter, Query, Request, Response
@@ -14,7 +15,6 @@ from documents.results.units import UNITS_DESCRIPTION, Units
 from reports import ReportError
 from service import auth, documents, errors, store
 from service.deps import (
-    JSON_BODY,
     AnalysisDep,
     BodyDep,
     CacheQuery,
@@ -23,6 +23,7 @@ from service.deps import (
     JobId,
     ReportsDep,
     SettingsDep,
+    json_post,
 )
 from service.reports import ReportFailed, ReportTimeLimit
 from service.responses import (
@@ -31,7 +32,6 @@ from service.responses import (
     JOB_ERRORS,
     LIST_ERRORS,
     QUEUE_ERRORS,
-    body_schema,
 )
 from service.routes.analysis import analyse
 from service.schemas import (
@@ -50,16 +50,22 @@ from sweeps.points import points
 router = APIRouter()
 
 
-@router.post(
-    "/optimize",
-    operation_id="optimize",
-    status_code=202,
-    response_model=JobSummary,
-    responses={**ANALYSIS_ERRORS, **QUEUE_ERRORS},
-    openapi_extra=body_schema("OptimizeRequest"),
-    dependencies=JSON_BODY,
-    tags=["jobs"],
-)
+def _job_route(path: str, operation_id: str, body: str, responses: dict) -> Callable:
+    """POST ``path``: a request document (schema ``body``) queued as a job, answered 202
+    with the job's summary."""
+    return json_post(
+        router,
+        path,
+        body,
+        operation_id=operation_id,
+        status_code=202,
+        response_model=JobSummary,
+        responses=responses,
+        tags=["jobs"],
+    )
+
+
+@_job_route("/optimize", "optimize", "OptimizeRequest", {**ANALYSIS_ERRORS, **QUEUE_ERRORS})
 async def submit_optimize(
     raw: BodyDep,
     settings: SettingsDep,
@@ -155,16 +161,7 @@ def _queue_full(exc: store.QueueFull, settings: Settings) -> errors.ApiError:
     )
 
 
-@router.post(
-    "/sweeps",
-    operation_id="sweep",
-    status_code=202,
-    response_model=JobSummary,
-    responses={**BODY_ERRORS, **QUEUE_ERRORS},
-    openapi_extra=body_schema("SweepRequest"),
-    dependencies=JSON_BODY,
-    tags=["jobs"],
-)
+@_job_route("/sweeps", "sweep", "SweepRequest", {**BODY_ERRORS, **QUEUE_ERRORS})
 def submit_sweep(
     raw: BodyDep,
     settings: SettingsDep,
