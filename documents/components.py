@@ -38,6 +38,19 @@ COMPONENT_KINDS: tuple[str, ...] = (
 )
 
 
+def _against_body(diameter: float, info: ValidationInfo, error: str, inside: bool) -> float:
+    """``diameter`` (m) held against the outer_diameter_m validated before it: smaller
+    (``inside``: a bore) or at least as large (blades); ``error`` is the error's type."""
+    outer = info.data.get("outer_diameter_m")
+    if outer is not None and (diameter >= outer if inside else diameter < outer):
+        relation, shown = ("smaller than", ">=") if inside else ("at least", "<")
+        raise PydanticCustomError(
+            error,
+            f"must be {relation} outer_diameter_m ({_fmt(diameter)} m {shown} {_fmt(outer)} m)",
+        )
+    return diameter
+
+
 class _ComponentBase(SchemaModel):
     """Fields common to every string component."""
 
@@ -62,13 +75,7 @@ class _ComponentBase(SchemaModel):
     @field_validator("inner_diameter_m")
     @classmethod
     def _bore_inside_body(cls, inner: float, info: ValidationInfo) -> float:
-        outer = info.data.get("outer_diameter_m")
-        if outer is not None and inner >= outer:
-            raise PydanticCustomError(
-                "inner_diameter_too_large",
-                f"must be smaller than outer_diameter_m ({_fmt(inner)} m >= {_fmt(outer)} m)",
-            )
-        return inner
+        return _against_body(inner, info, "inner_diameter_too_large", inside=True)
 
 
 class Bit(_ComponentBase):
@@ -113,13 +120,7 @@ class Stabilizer(_ComponentBase):
     @field_validator("blade_diameter_m")
     @classmethod
     def _blades_outside_body(cls, blade: float, info: ValidationInfo) -> float:
-        outer = info.data.get("outer_diameter_m")
-        if outer is not None and blade < outer:
-            raise PydanticCustomError(
-                "blade_smaller_than_body",
-                f"must be at least outer_diameter_m ({_fmt(blade)} m < {_fmt(outer)} m)",
-            )
-        return blade
+        return _against_body(blade, info, "blade_smaller_than_body", inside=False)
 
 
 class VardTool(_ComponentBase):

@@ -7,14 +7,21 @@ document kind was first published have defaults, so a stored older document stil
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
+
+KIND = "The result's kind (text)."
 
 
 def described(text: str, **kwargs: Any) -> Any:
     """A field with its OpenAPI description (which says its unit)."""
     return Field(description=text, **kwargs)
+
+
+SiUnits = Annotated[
+    Literal["si"], described("The figures are in SI, the unit their field names say (text).")
+]
 
 
 class Document(BaseModel):

@@ -6,7 +6,7 @@ from __future__ import annotations
 from typing import Annotated, Literal
 
 from documents.case import Case
-from documents.results.base import Document
+from documents.results.base import KIND, Document, SiUnits
 from documents.results.base import described as _
 from documents.results.simulation import Excitation, ResonanceMargin, SimulationResult
 from documents.results.statistics import SeverityStatistics
@@ -119,10 +119,8 @@ class OptimizationWork(Document):
 
 
 class OptimizationResult(Document):
-    kind: Annotated[Literal["optimization"], _("The result's kind (text).")] = "optimization"
-    units: Annotated[
-        Literal["si"], _("The figures are in SI, the unit their field names say (text).")
-    ] = "si"
+    kind: Annotated[Literal["optimization"], _(KIND)] = "optimization"
+    units: SiUnits = "si"
     success: Annotated[bool, _("status is optimal.")]
     status: Annotated[
         Literal["optimal", "max_evaluations", "infeasible", "time_limit", "failed"],

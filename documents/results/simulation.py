@@ -8,7 +8,7 @@ from __future__ import annotations
 from typing import Annotated, Any, Literal
 
 from documents.case import Case
-from documents.results.base import Document
+from documents.results.base import KIND, Document, SiUnits
 from documents.results.base import described as _
 
 
@@ -228,10 +228,8 @@ class Series(Document):
 
 
 class ModesResult(Document):
-    kind: Annotated[Literal["modes"], _("The result's kind (text).")] = "modes"
-    units: Annotated[
-        Literal["si"], _("The figures are in SI, the unit their field names say (text).")
-    ] = "si"
+    kind: Annotated[Literal["modes"], _(KIND)] = "modes"
+    units: SiUnits = "si"
     success: Annotated[bool, _SUCCESS]
     status: Annotated[str, _STATUS]
     message: Annotated[str, _MESSAGE]
@@ -245,10 +243,8 @@ class ModesResult(Document):
 
 
 class SimulationResult(Document):
-    kind: Annotated[Literal["simulation"], _("The result's kind (text).")] = "simulation"
-    units: Annotated[
-        Literal["si"], _("The figures are in SI, the unit their field names say (text).")
-    ] = "si"
+    kind: Annotated[Literal["simulation"], _(KIND)] = "simulation"
+    units: SiUnits = "si"
     success: Annotated[bool, _SUCCESS]
     status: Annotated[str, _STATUS]
     message: Annotated[str, _MESSAGE]

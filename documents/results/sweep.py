@@ -10,7 +10,7 @@ from pydantic import ValidationError, model_validator
 from documents.base import field_error
 from documents.case import Case
 from documents.requests.sweep import Samples
-from documents.results.base import Document
+from documents.results.base import KIND, Document, SiUnits
 from documents.results.base import described as _
 from documents.results.simulation import BitForce, ResonanceMargin
 from documents.results.statistics import SeverityStatistics, grid_product
@@ -85,10 +85,8 @@ class SweepWork(Document):
 
 
 class SweepResult(Document):
-    kind: Annotated[Literal["sweep"], _("The result's kind (text).")] = "sweep"
-    units: Annotated[
-        Literal["si"], _("The figures are in SI, the unit their field names say (text).")
-    ] = "si"
+    kind: Annotated[Literal["sweep"], _(KIND)] = "sweep"
+    units: SiUnits = "si"
     case: Annotated[str, _("The base case's name (text).")]
     input: Annotated[Case, _("The base case document, SI.")]
     grid: Annotated[

@@ -14,6 +14,7 @@ from typing import Annotated, Literal
 from pydantic import BaseModel, ConfigDict
 
 from documents.quantities import from_field_units, registry, to_field_units
+from documents.results.base import KIND
 from documents.results.base import described as _
 
 Units = Literal["si", "field"]
@@ -31,9 +32,7 @@ class FieldUnitsResult(BaseModel):
 
     model_config = ConfigDict(extra="allow", frozen=True)
 
-    kind: Annotated[
-        Literal["simulation", "modes", "optimization", "sweep"], _("The result's kind (text).")
-    ]
+    kind: Annotated[Literal["simulation", "modes", "optimization", "sweep"], _(KIND)]
     units: Annotated[Literal["field"], _("The figures are in field units (text).")]
 
 
