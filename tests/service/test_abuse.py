@@ -133,13 +133,20 @@ def _big(result: dict, points: int) -> dict:
     }
 
 
+def _server(tmp_path_factory, name: str, **options) -> Server:
+    """A Server on a SQLite file in a new folder ``name``; ``database`` is that file."""
+    tmp = tmp_path_factory.mktemp(name)
+    server = Server(tmp / "bha.db", tmp / "server.log", **options)
+    server.database = tmp / "bha.db"
+    return server
+
+
 @pytest.fixture(scope="module")
 def team(tmp_path_factory):
     """A real uvicorn with named clients and one worker, its retention cut to seconds."""
-    tmp = tmp_path_factory.mktemp("team")
-    server = Server(
-        tmp / "bha.db",
-        tmp / "server.log",
+    server = _server(
+        tmp_path_factory,
+        "team",
         BHA_API_TOKENS=TOKENS,
         BHA_ANALYSIS_PROCESSES="1",
         BHA_POLL_INTERVAL_S="0.2",
@@ -147,7 +154,6 @@ def team(tmp_path_factory):
         BHA_SIMULATION_RETENTION_DAYS=str(1.0 / 86400),  # 1 s
         BHA_PURGE_INTERVAL_S="0.3",
     )
-    server.database = tmp / "bha.db"
     yield server
     server.stop()
 
@@ -170,10 +176,9 @@ def team_api(team):
 def loopback(tmp_path_factory):
     """`bha serve` without tokens, no workers, one analysis and one report process, a
     waiting room of 2, 12 connections, 2 s keep-alive, 2 integrators per model."""
-    tmp = tmp_path_factory.mktemp("loopback")
-    server = Server(
-        tmp / "bha.db",
-        tmp / "server.log",
+    server = _server(
+        tmp_path_factory,
+        "loopback",
         serve=True,
         BHA_WORKERS="0",
         BHA_ANALYSIS_PROCESSES="1",
@@ -184,7 +189,6 @@ def loopback(tmp_path_factory):
         BHA_KEEP_ALIVE_TIMEOUT_S="2",
         BHA_MAX_INTEGRATORS_PER_MODEL="2",
     )
-    server.database = tmp / "bha.db"
     server.api = httpx.Client(base_url=server.base, timeout=120)
     yield server
     server.api.close()
