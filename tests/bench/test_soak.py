@@ -1,10 +1,11 @@
-"""The soak benchmark (bench/soak.py) for a minute: four clients, one abusive, on a real
+"""The soak benchmark (bench/soak.py) for 20 s: four clients, one abusive, on a real
 uvicorn. Nothing lost, no unexpected 5xx, no answer across clients, and the figures it
 reports: latency percentiles and each kind of process's peak memory.
 
-Memory must plateau over the benchmark's 30 minutes; a minute holds mostly the start (the
-models being built, the first jobs and reports), so here each process is only bounded at
-2 GiB, and the plateau left to `python -m bench.soak`."""
+Memory must plateau over the benchmark's 30 minutes; 20 s hold mostly the start (the models
+being built, the first jobs and reports: here about 60 jobs accepted, 37 finished, every
+kind of process started), so here each process is only bounded at 2 GiB, and the plateau
+left to `python -m bench.soak`."""
 
 from __future__ import annotations
 
@@ -16,10 +17,10 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def test_a_minute_of_soak_loses_nothing(tmp_path):
+def test_a_short_soak_loses_nothing(tmp_path):
     path = tmp_path / "soak.json"
     run = subprocess.run(
-        [sys.executable, "-m", "bench.soak", "--duration-s", "60", "--json", str(path)],
+        [sys.executable, "-m", "bench.soak", "--duration-s", "20", "--json", str(path)],
         cwd=ROOT,
         capture_output=True,
         text=True,

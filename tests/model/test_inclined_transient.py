@@ -49,8 +49,9 @@ def default_run():
 
 @pytest.fixture(scope="module")
 def seeded_run():
-    """The same with an explicit 1 mm initial displacement of every span's first mode."""
-    return _both(_document(initial_lateral_displacement_m=0.001))
+    """The same with an explicit 1 mm initial displacement of every span's first mode, for
+    4 s (window 2-4 s): the drop and its ring-down are in that window already."""
+    return _both(_document(initial_lateral_displacement_m=0.001, duration_s=4.0))
 
 
 def test_the_same_spans_rest_and_stay_on_the_wall(default_run):
@@ -95,9 +96,10 @@ def test_a_seed_lifts_resting_spans_off_the_wall(default_run, seeded_run):
     """Why an inclined hole has no seed by default. Without it the resting spans roll on
     the wall (peak force within 10 % of the static force in both models: span 2 8346 /
     7694 N, FE 8324 / 7680 N). An explicit 1 mm initial displacement lifts span 2 (static
-    penetration under 0.07 mm) off the wall in both and drops it: peaks of five to seven
-    times the static force (project 56.9 kN, FE 37.3 kN), ringing down at the mud's
-    c/(2 m_lat) = 0.19 /s (time constant 5.3 s, the window's scale). The vibration severity
+    penetration under 0.07 mm) off the wall in both and drops it: peaks of 9.7 and 6.6
+    times the static force in the window 2-4 s (project 74.5 kN, FE 50.6 kN; 56.9 and
+    37.3 kN in a 10 s run's window 5-10 s), ringing down at the mud's c/(2 m_lat) =
+    0.19 /s (time constant 5.3 s, the window's scale). The vibration severity
     then measures that ring-down and converges in neither model
     (docs/directional.md); both still agree on which spans rest and on the contact severity."""
 

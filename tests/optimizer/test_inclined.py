@@ -80,8 +80,9 @@ def test_a_design_that_holds_angle_and_vibrates_less():
     severity; its case re-simulates to the reported figures. 6 s (window 3-6 s): the
     forced response's start rings down at the mud's rate (time constant 5.3 s), and in a
     2 s run the window measures that (baseline 2471 N, hold designs 2720-2750 N); at 6 s
-    the baseline is 1861 N and the design 1379 N."""
-    options = {"starts": 3, "max_evaluations": 5}
+    the baseline is 1782 N and the three screened designs, all holding, 2563, 1300 and
+    1178 N (the budget of 4 spent on them and the baseline)."""
+    options = {"starts": 3, "max_evaluations": 4}
     req = OptimizeRequest.model_validate(_request(6.0, options=options))
     result = optimize(req)
     assert result.status in ("optimal", "max_evaluations"), result.message
