@@ -13,6 +13,7 @@ import os
 import shutil
 import tempfile
 
+import pytest
 from hypothesis import settings
 
 settings.register_profile("ci", max_examples=25)
@@ -22,3 +23,15 @@ settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
 os.environ["BHA_COMPILE"] = "off"
 os.environ["BHA_CACHE_DIR"] = tempfile.mkdtemp(prefix="bha-test-cache-")
 atexit.register(shutil.rmtree, os.environ["BHA_CACHE_DIR"], ignore_errors=True)
+
+
+@pytest.fixture(scope="session")
+def dask_scheduler():
+    """A real Dask scheduler with two single-threaded worker processes on loopback, one per
+    test process for every test that runs work on Dask: its address."""
+    from distributed import LocalCluster
+
+    with LocalCluster(
+        n_workers=2, threads_per_worker=1, host="127.0.0.1", dashboard_address=None
+    ) as cluster:
+        yield cluster.scheduler_address

@@ -153,17 +153,12 @@ def test_optimized_case_resimulates_to_the_reported_severity(contact_result, tmp
             assert m.natural_frequency_hz == pytest.approx(lateral[m.mode - 1], rel=1e-5)
 
 
-def test_the_search_on_a_dask_cluster_gives_the_pool_result(contact_result):
+def test_the_search_on_a_dask_cluster_gives_the_pool_result(contact_result, dask_scheduler):
     """The same designs and severities when the simulations run on Dask workers."""
-    from distributed import LocalCluster
-
     from sweeps.executors import DaskCluster
 
     req, pooled = contact_result
-    with LocalCluster(
-        n_workers=2, threads_per_worker=1, host="127.0.0.1", dashboard_address=None
-    ) as cluster:
-        dask = optimize(req, executor=DaskCluster(cluster.scheduler_address))
+    dask = optimize(req, executor=DaskCluster(dask_scheduler))
     assert dask.design == pooled.design and dask.status == pooled.status
     assert [e.severity_n for e in dask.evaluations] == [e.severity_n for e in pooled.evaluations]
 

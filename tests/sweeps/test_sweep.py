@@ -99,21 +99,14 @@ def _without_build_time(result: dict) -> list[dict]:
     return [{k: v for k, v in p.items() if k != "build_s"} for p in result["points"]]
 
 
-def test_process_pool_and_dask_give_exactly_the_serial_results(serial):
-    from distributed import LocalCluster
-
+def test_process_pool_and_dask_give_exactly_the_serial_results(serial, dask_scheduler):
     from sweeps.executors import DaskCluster
 
     request, expected = serial
     pooled = run_sweep(request, LocalPool(workers=2)).to_dict()
     assert _without_build_time(pooled) == _without_build_time(expected)
-    with LocalCluster(
-        n_workers=2, threads_per_worker=1, host="127.0.0.1", dashboard_address=None
-    ) as cluster:
-        progress = []
-        dask = run_sweep(
-            request, DaskCluster(cluster.scheduler_address), lambda *p: progress.append(p)
-        ).to_dict()
+    progress = []
+    dask = run_sweep(request, DaskCluster(dask_scheduler), lambda *p: progress.append(p)).to_dict()
     assert progress[-1] == (8, 8) and len(progress) == 8
     assert _without_build_time(dask) == _without_build_time(expected)
     assert dask["work"]["workers"] == 2 and dask["work"]["executor"] == "dask"
