@@ -42,35 +42,40 @@ REQUESTS = sorted((Path(__file__).parent / "requests").glob("contact-*.json"))
 TOLERANCE = 0.02  # the optimizer may trail the grid's best by this fraction
 
 
-def grid_search(request: OptimizeRequest, points: int, pool: LocalPool) -> dict:
-    """Best feasible design of a full-product grid, each point fully simulated on the pool."""
-    start = time.perf_counter()
+def grid_designs(request: OptimizeRequest, points: int) -> tuple[int, list[dict]]:
+    """The full-product grid's size, and its points that meet the margins and spacing on
+    the reduced model: unit coordinates `z`, physical design `x` and design case `case`."""
     model = built_model(design_model_case(request))
     p0 = placed_case_parameters(request.case)
     variables = design_variables(request, model, p0)
     problem = build_problem(model, request, p0, variables)
-    cons = request.constraints
     units = list(itertools.product(*[np.linspace(0, 1, points)] * len(variables)))
     xs = [np.array([v.physical(z) for v, z in zip(variables, u, strict=True)]) for u in units]
-    met = [i for i, x in enumerate(xs) if slack(problem, x) >= 0]  # margins and spacing
-    tasks = [(design_case(request.case, model, variables, xs[i]).model_dump(),) for i in met]
+    return len(units), [
+        {"z": list(u), "x": x, "case": design_case(request.case, model, variables, x)}
+        for u, x in zip(units, xs, strict=True)
+        if slack(problem, x) >= 0  # margins and spacing
+    ]
+
+
+def grid_search(request: OptimizeRequest, points: int, pool: LocalPool) -> dict:
+    """Best feasible design of a full-product grid, each point fully simulated on the pool."""
+    start = time.perf_counter()
+    size, met = grid_designs(request, points)
+    tasks = [(m["case"].model_dump(),) for m in met]
+    floor = request.constraints.min_bit_dynamic_amplitude_n or 0.0
     rows = []
     for k, run in pool.run(simulate_design, tasks):
         if isinstance(run, str) or run.contact_severity_n is None:  # buckles, or IDAS failed
             continue
-        floor = cons.min_bit_dynamic_amplitude_n or 0.0
         if run.bit_force.dynamic_amplitude_n < floor:
             continue
         rows.append(
-            {
-                "z": list(units[met[k]]),
-                "x": xs[met[k]].tolist(),
-                "severity_n": run.contact_severity_n,
-            }
+            {"z": met[k]["z"], "x": met[k]["x"].tolist(), "severity_n": run.contact_severity_n}
         )
     best = min(rows, key=lambda r: r["severity_n"], default=None)
     return {
-        "size": len(units),
+        "size": size,
         "simulated": len(tasks),
         "feasible": len(rows),
         "best": best,
