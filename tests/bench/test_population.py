@@ -1,0 +1,132 @@
+"""The population benchmark's requests (bench/population.py), run as a program as a test
+runs a bench (`--write-requests`): what they draw, and their sets.
+
+The requests of both sets are drawn once for the module (about 25 s: a modal analysis of
+each BHA)."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from documents.requests.optimize import OptimizeRequest
+from model.analysis import run_modes
+from model.build import built_model
+from model.windows import placed_case_parameters
+from optimizer.design import design_variables
+from optimizer.feasibility import FEASIBLE, slack
+from optimizer.problem import build_problem
+from optimizer.solve import design_model_case
+
+ROOT = Path(__file__).resolve().parents[2]
+IN = 0.0254
+HOLES_IN = {8.5, 9.875, 12.25, 14.75, 17.5}  # 8-1/2 to 17-1/2 in
+NEAR = 0.10  # the rotary speed within 10 % of a lateral critical speed
+
+
+def bench(*args: str, cwd: Path = ROOT) -> subprocess.CompletedProcess:
+    run = subprocess.run(
+        [sys.executable, "-m", "bench.population", *args],
+        cwd=cwd,
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    assert run.returncode == 0, run.stderr[-4000:]
+    return run
+
+
+@pytest.fixture(scope="module")
+def written(tmp_path_factory) -> Path:
+    folder = tmp_path_factory.mktemp("population")
+    bench("--write-requests", str(folder), "--set", "all")
+    return folder
+
+
+@pytest.fixture(scope="module")
+def requests(written) -> dict[str, dict[int, OptimizeRequest]]:
+    return {
+        name: {
+            int(p.stem.split("-")[1]): OptimizeRequest.model_validate_json(p.read_text())
+            for p in sorted((written / name).glob("seed-*.json"))
+        }
+        for name in ("development", "held-out")
+    }
+
+
+def every(requests) -> list[OptimizeRequest]:
+    return [r for s in requests.values() for r in s.values()]
+
+
+def variable_count(request: OptimizeRequest) -> int:
+    v = request.variables
+    tools = [v.shock_sub_stiffness_n_m, v.vard_frequency_hz]
+    return sum(t is not None for t in tools) + len(v.stabilizer_positions_m)
+
+
+def test_the_sets_are_disjoint_and_of_eight_seeds_at_least(requests):
+    development, held_out = (set(requests[name]) for name in ("development", "held-out"))
+    assert len(development) >= 8 and len(held_out) >= 8
+    assert not development & held_out
+
+
+def test_a_seed_draws_the_same_request_every_time(written, tmp_path, requests):
+    seed = sorted(requests["held-out"])[3]
+    bench("--write-requests", str(tmp_path), "--seeds", str(seed))
+    name = f"held-out/seed-{seed:04d}.json"
+    assert (tmp_path / name).read_text() == (written / name).read_text()
+    assert len({r.case.model_dump_json() for r in every(requests)}) == len(every(requests))
+
+
+def test_every_request_is_a_short_vertical_case_on_the_issues_budget(requests):
+    durations = set()
+    for request in every(requests):
+        case = request.case
+        durations.add(case.simulation.duration_s)
+        assert case.wellbore.inclination_deg == 0
+        assert request.options.max_evaluations == 40
+        assert 2 <= variable_count(request) <= 4
+        collars = [c for c in case.string if c.kind == "collar"]
+        assert all(0.005 <= c.mass_eccentricity_m <= 0.020 for c in collars)
+        hole = case.wellbore.hole_diameter_m
+        for stab in (c for c in case.string if c.kind == "stabilizer"):
+            assert 2e-3 <= hole - stab.blade_diameter_m <= 5e-3  # a few mm under gauge
+            assert 0.04 <= hole - stab.outer_diameter_m  # collars well inside the hole
+        assert 0.02 <= request.constraints.resonance_margin <= 0.10
+        assert 2 <= request.constraints.resonance_modes <= 4
+    assert len(durations) == 1 and 2 <= durations.pop() <= 3
+
+
+def test_the_population_covers_the_ranges_asked(requests):
+    cases = [r.case for r in every(requests)]
+    holes = {min(HOLES_IN, key=lambda h: abs(h * IN - c.wellbore.hole_diameter_m)) for c in cases}
+    assert holes == HOLES_IN
+    assert {sum(k.kind == "stabilizer" for k in c.string) for c in cases} == {2, 3, 4, 5}
+    assert {variable_count(r) for r in every(requests)} == {2, 3, 4}
+    for kind in ("shock_sub", "vard_tool"):
+        assert {any(k.kind == kind for k in c.string) for c in cases} == {True, False}
+    v = [r.variables for r in every(requests)]
+    assert any(x.stabilizer_positions_m for x in v) and any(not x.stabilizer_positions_m for x in v)
+    assert any(x.shock_sub_stiffness_n_m for x in v) and any(x.vard_frequency_hz for x in v)
+    assert len({r.constraints.resonance_modes for r in every(requests)}) == 3
+
+
+@pytest.mark.parametrize("name, index", [("development", 0), ("development", 3), ("held-out", 7)])
+def test_the_rotary_speed_is_near_a_lateral_critical_speed_of_its_own_case(requests, name, index):
+    case = requests[name][sorted(requests[name])[index]].case
+    lateral = run_modes(case).natural_frequencies_hz.lateral_per_mode
+    rpm = case.operation.rotary_speed_rpm
+    assert min(abs(rpm / (60 * f) - 1) for f in lateral) <= NEAR + 0.005
+
+
+def test_the_baseline_meets_the_constraints_so_some_design_does(requests):
+    request = requests["held-out"][sorted(requests["held-out"])[2]]
+    model = built_model(design_model_case(request))
+    p0 = placed_case_parameters(request.case)
+    variables = design_variables(request, model, p0)
+    problem = build_problem(model, request, p0, variables)
+    assert slack(problem, np.array([v.baseline for v in variables])) >= -FEASIBLE
