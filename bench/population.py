@@ -2,31 +2,42 @@
 
 Each request is drawn from a seed (`population_request`): a vertical hole of 8-1/2 to
 17-1/2 in with the collars, blades and pipe that go with it, 2 to 5 stabilizers, eccentric
-collars (5-20 mm) turning within 10 % of one of the BHA's own lateral critical speeds (so
-the wellbore contact cannot be removed), with or without shock sub and VARD tool, 2 to 4
-design variables and resonance margins of 2-10 % on 2-4 modes. Two disjoint seed sets:
-`DEVELOPMENT`, to tune on, and `HELD_OUT`, never tuned on.
+collars (5-20 mm) turning within 10 % of one of the BHA's own lateral critical speeds,
+the stabilizers either side of the span that mode whirls in left where they are (so the
+wellbore contact cannot be removed), with or without shock sub and VARD tool, 2 to 4
+design variables and resonance margins of 2-10 % on 2-4 modes that the baseline meets.
+Two disjoint seed sets: `DEVELOPMENT`, to tune on, and `HELD_OUT`, never tuned on.
 
-Run: .venv/bin/python -m bench.population [--set development|held-out|all] [--seeds S ...]
---write-requests DIR (each request as DIR/<set>/seed-NNNN.json).
+For each request the optimizer (run fresh) is held against a grid even in its unit
+coordinates (bench/grid.py), whose full simulations are kept in bench/population/cache
+(bench/simulation_cache.py): a change of the search leaves them valid. Run:
+.venv/bin/python -m bench.population [--set development|held-out|all] [--seeds S ...]
+[--points 5] [--grid-only] [-o FILE] (`--write-requests DIR`: the requests alone).
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
+import statistics
+import time
 from pathlib import Path
 
 import numpy as np
 from pydantic import ValidationError
 
+from bench import simulation_cache
+from bench.grid import TOLERANCE, grid_designs
 from documents.case import Case
 from documents.heights import support_heights
 from documents.loading import CaseError
 from documents.requests.optimize import OptimizeRequest
 from model.analysis import run_modes
+from model.build import worker_initializer
 from model.outputs import resonance
-from optimizer.solve import DESIGN_AXIAL_MODES, DESIGN_LATERAL_MODES
+from optimizer.solve import DESIGN_AXIAL_MODES, DESIGN_LATERAL_MODES, optimize
+from sweeps.executors import Executor, LocalPool
 
 DEVELOPMENT = list(range(8))  # seeds of the requests one may tune on
 HELD_OUT = list(range(1000, 1008))  # seeds of the requests never tuned on
@@ -46,6 +57,7 @@ NEAR = 0.10  # the rotary speed lies within this fraction of the critical speed
 DURATION_S = 2.5  # simulated time of every design, grid and search alike, s
 ATTEMPTS = 50  # draws of one seed before giving up
 RPM_DRAWS = 20  # draws of the rotary speed of one BHA before drawing another
+CACHE = Path(__file__).resolve().parent / "population" / "cache"
 
 
 def population_request(seed: int) -> dict:
@@ -283,6 +295,146 @@ def set_of(seed: int) -> str:
     return next((name for name, seeds in SETS.items() if seed in seeds), "other")
 
 
+def cache_file(cache: Path, seed: int) -> Path:
+    return cache / f"seed-{seed:04d}.jsonl"
+
+
+def grid_evaluation(request: OptimizeRequest, path: Path, points: int, executor: Executor) -> dict:
+    """The request's grid (bench.grid's points that meet the margins and spacing), each
+    point's full simulation taken from the cache file or run on the executor and cached; the
+    best point at or above the bit-force floor. Wall time: the grid's screening and the
+    simulations run, measured, plus the cached ones' wall seconds over the process count."""
+    start = time.perf_counter()
+    size, met = grid_designs(request, points)
+    records = simulation_cache.load(path)
+    cases = [m["case"].model_dump() for m in met]
+    keys = [simulation_cache.case_key(c) for c in cases]
+    cached = {k: records[k] for k in keys if k in records}
+    missing = list({k: (c,) for k, c in zip(keys, cases, strict=True) if k not in cached}.values())
+    for _, record in executor.run(simulation_cache.simulate_record, missing):
+        simulation_cache.append(path, record)
+        records[record["key"]] = record
+    floor = request.constraints.min_bit_dynamic_amplitude_n or 0.0
+    rows = [
+        {"z": m["z"], "x": m["x"].tolist(), "key": k, "severity_n": r["contact_severity_n"]}
+        for m, k, r in zip(met, keys, (records[k] for k in keys), strict=True)
+        if r["contact_severity_n"] is not None and r["bit_dynamic_amplitude_n"] >= floor
+    ]
+    measured = time.perf_counter() - start
+    return {
+        "size": size,
+        "simulated": len(met),
+        "run": len(missing),
+        "cached": len(cached),
+        "feasible": len(rows),
+        "best": min(rows, key=lambda r: r["severity_n"], default=None),
+        "points": rows,
+        "wall_time_s": measured + sum(r["wall_s"] for r in cached.values()) / executor.workers,
+    }
+
+
+def compare(seed: int, points: int, pool: Executor, cache: Path = CACHE) -> dict:
+    """The optimizer, run fresh, against the request's grid on the same executor."""
+    request = OptimizeRequest.model_validate(population_request(seed))
+    result = optimize(request, executor=pool)
+    grid = grid_evaluation(request, cache_file(cache, seed), points, pool)
+    optimized = None if result.optimized is None else result.optimized.contact_severity_n
+    best = grid["best"]["severity_n"] if grid["best"] else None
+    return {
+        **describe(seed, request),
+        "status": result.status,
+        "message": result.message,
+        "baseline_severity_n": None
+        if result.baseline is None
+        else result.baseline.contact_severity_n,
+        "optimized_severity_n": optimized,
+        "design": result.design.to_dict(),
+        "designs_simulated": result.work.designs,
+        "optimizer_wall_time_s": result.wall_time_s,
+        "grid": grid,
+        "ratio": None if not best or optimized is None else optimized / best,
+        "wall_time_ratio": result.wall_time_s / grid["wall_time_s"],
+    }
+
+
+def describe(seed: int, request: OptimizeRequest) -> dict:
+    """The seed, its set and the request's shape: hole (in), stabilizers, variables."""
+    v = request.variables
+    return {
+        "seed": seed,
+        "set": set_of(seed),
+        "hole_in": round(request.case.wellbore.hole_diameter_m / IN, 3),
+        "stabilizers": sum(c.kind == "stabilizer" for c in request.case.string),
+        "variables": [k for k in ("shock_sub_stiffness_n_m", "vard_frequency_hz") if getattr(v, k)]
+        + [f"stabilizer {s.stabilizer}" for s in v.stabilizer_positions_m],
+    }
+
+
+def summary(rows: list[dict]) -> dict:
+    """Per set: the median severity ratio, the fraction within TOLERANCE of the grid's
+    best, the median wall-time ratio, and the `optimal` designs the grid beats by more."""
+    out = {}
+    for name in dict.fromkeys(r["set"] for r in rows):
+        ratios = [r["ratio"] for r in rows if r["set"] == name and r["ratio"] is not None]
+        walls = [r["wall_time_ratio"] for r in rows if r["set"] == name]
+        out[name] = {
+            "requests": len(walls),
+            "compared": len(ratios),
+            "median_ratio": statistics.median(ratios) if ratios else None,
+            "within_tolerance": sum(q <= 1 + TOLERANCE for q in ratios) / len(ratios)
+            if ratios
+            else None,
+            "median_wall_time_ratio": statistics.median(walls),
+            "optimal_beaten": sum(
+                r["status"] == "optimal" and r["ratio"] is not None and r["ratio"] > 1 + TOLERANCE
+                for r in rows
+                if r["set"] == name
+            ),
+        }
+    return out
+
+
+HEADER = (
+    "| seed | set | hole in | stabilizers | variables | baseline N | optimizer N | status "
+    "| designs | optimizer s | grid feasible / size | grid best N | grid s | severity ratio "
+    "| wall-time ratio |\n" + "|" + "---|" * 15
+)
+SET_HEADER = (
+    "| set | requests | compared | median ratio | within 2 % | median wall-time ratio "
+    "| optimal, grid better by > 2 % |\n" + "|" + "---|" * 7
+)
+
+
+def _num(value, fmt: str) -> str:
+    return "-" if value is None else format(value, fmt)
+
+
+def table_row(r: dict) -> str:
+    """One request's comparison as a row of HEADER."""
+    g = r["grid"]
+    best = g["best"]["severity_n"] if g["best"] else None
+    return (
+        f"| {r['seed']} | {r['set']} | {r['hole_in']} | {r['stabilizers']} | "
+        f"{', '.join(r['variables'])} | {_num(r['baseline_severity_n'], '.0f')} | "
+        f"{_num(r['optimized_severity_n'], '.1f')} | {r['status']} | "
+        f"{r['designs_simulated']} | {r['optimizer_wall_time_s']:.0f} | "
+        f"{g['feasible']} / {g['size']} | {_num(best, '.1f')} | {g['wall_time_s']:.0f} | "
+        f"{_num(r['ratio'], '.3f')} | {r['wall_time_ratio']:.2f} |"
+    )
+
+
+def table(rows: list[dict], sets: dict) -> str:
+    """The comparison as Markdown: a row per request, then a row per set."""
+    lines = [HEADER, *map(table_row, rows), "", SET_HEADER]
+    for name, s in sets.items():
+        lines.append(
+            f"| {name} | {s['requests']} | {s['compared']} | {_num(s['median_ratio'], '.3f')} "
+            f"| {_num(s['within_tolerance'], '.0%')} | {s['median_wall_time_ratio']:.2f} "
+            f"| {s['optimal_beaten']} |"
+        )
+    return "\n".join(lines)
+
+
 def write_requests(folder: Path, seeds: list[int]) -> None:
     """Each seed's request as folder/<set>/seed-NNNN.json."""
     for seed in seeds:
@@ -291,16 +443,45 @@ def write_requests(folder: Path, seeds: list[int]) -> None:
         path.write_text(json.dumps(population_request(seed), indent=2) + "\n")
 
 
+def run(seeds: list[int], points: int, grid_only: bool, cache: Path, workers: int) -> dict:
+    """The comparison of every seed (or its grid alone), a table row printed as each ends."""
+    rows = []
+    with LocalPool(workers, initializer=worker_initializer()) as pool:
+        for seed in seeds:
+            if grid_only:
+                request = OptimizeRequest.model_validate(population_request(seed))
+                grid = grid_evaluation(request, cache_file(cache, seed), points, pool)
+                rows.append({"seed": seed, "set": set_of(seed), "grid": grid})
+                shown = {k: v for k, v in grid.items() if k != "points"}
+                print(f"seed {seed}: {json.dumps(shown)}", flush=True)
+            else:
+                rows.append(compare(seed, points, pool, cache))
+                print(table_row(rows[-1]), flush=True)
+    return {"rows": rows} if grid_only else {"rows": rows, "sets": summary(rows)}
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--set", choices=[*SETS, "all"], default="all")
     parser.add_argument("--seeds", nargs="+", type=int, help="these seeds instead of a set")
+    parser.add_argument("--points", type=int, default=5, help="grid values per variable")
+    parser.add_argument("--grid-only", action="store_true", help="fill the cache only")
+    parser.add_argument("--cache", type=Path, default=CACHE, help="the cache's folder")
+    parser.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="processes")
     parser.add_argument(
-        "--write-requests", type=Path, metavar="DIR", required=True, help="write the requests"
+        "--write-requests", type=Path, metavar="DIR", help="write the requests, run nothing"
     )
+    parser.add_argument("-o", "--output", type=Path, help="write the comparison as JSON")
     args = parser.parse_args()
     seeds = args.seeds or (DEVELOPMENT + HELD_OUT if args.set == "all" else SETS[args.set])
-    write_requests(args.write_requests, seeds)
+    if args.write_requests:
+        write_requests(args.write_requests, seeds)
+        return
+    output = run(seeds, args.points, args.grid_only, args.cache, args.workers)
+    if "sets" in output:
+        print(table(output["rows"], output["sets"]))
+    if args.output:
+        args.output.write_text(json.dumps(output, indent=2))
 
 
 if __name__ == "__main__":

@@ -1,11 +1,15 @@
-"""The population benchmark's requests (bench/population.py), run as a program as a test
-runs a bench (`--write-requests`): what they draw, and their sets.
+"""The population benchmark (bench/population.py), run as a program as a test runs a
+bench: its requests (`--write-requests`), their sets, and the grid's simulation cache
+(bench/simulation_cache.py) on a 2 x 2 grid of the one request with two variables.
 
 The requests of both sets are drawn once for the module (about 25 s: a modal analysis of
-each BHA)."""
+each BHA); the grid's four simulations (2.5 s each) run twice, on one worker."""
 
 from __future__ import annotations
 
+import hashlib
+import json
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -17,7 +21,7 @@ from documents.requests.optimize import OptimizeRequest
 from model.analysis import run_modes
 from model.build import built_model
 from model.windows import placed_case_parameters
-from optimizer.design import design_variables
+from optimizer.design import design_case, design_variables
 from optimizer.feasibility import FEASIBLE, slack
 from optimizer.problem import build_problem
 from optimizer.solve import design_model_case
@@ -130,3 +134,54 @@ def test_the_baseline_meets_the_constraints_so_some_design_does(requests):
     variables = design_variables(request, model, p0)
     problem = build_problem(model, request, p0, variables)
     assert slack(problem, np.array([v.baseline for v in variables])) >= -FEASIBLE
+
+
+def grid_only(tree: Path, seed: int, cache: Path) -> dict:
+    out = cache.parent / "grid.json"
+    args = ["--grid-only", "--points", "2", "--workers", "1", "--cache", str(cache), "-o", str(out)]
+    bench(*args, "--seeds", str(seed), cwd=tree)
+    return json.loads(out.read_text())["rows"][0]["grid"]
+
+
+def test_the_cache_keeps_a_grid_for_a_new_search_not_for_a_new_model(requests, tmp_path):
+    seed, request = next(
+        (s, r) for s, r in sorted(requests["development"].items()) if variable_count(r) == 2
+    )
+    tree = tmp_path / "tree"  # a copy of the sources, changed below
+    for name in ("bench", "documents", "model", "optimizer", "sweeps"):
+        shutil.copytree(ROOT / name, tree / name, ignore=shutil.ignore_patterns("__pycache__"))
+    cache = tmp_path / "cache"
+    first = grid_only(tree, seed, cache)
+    assert first["size"] == 4 and first["run"] == first["simulated"] > 0
+    path = cache / f"seed-{seed:04d}.jsonl"
+    lines = [json.loads(line) for line in path.read_text().splitlines()]
+    assert len(lines) == first["simulated"]
+    fields = {"key", "model_version", "contact_severity_n", "bit_dynamic_amplitude_n"}
+    assert all(fields | {"success", "message", "wall_s"} <= set(r) for r in lines)
+    assert all(r["contact_severity_n"] > 0 for r in lines if r["success"])  # contact stays
+
+    # The key: SHA-256 of the design case's canonical JSON, which a case field changes.
+    model = built_model(design_model_case(request))
+    variables = design_variables(request, model, placed_case_parameters(request.case))
+    point = first["points"][0]
+    case = design_case(request.case, model, variables, np.array(point["x"])).model_dump()
+    assert point["key"] == hashlib.sha256(canonical(case)).hexdigest()
+    case["operation"]["rotary_speed_rpm"] += 0.1
+    assert hashlib.sha256(canonical(case)).hexdigest() not in {r["key"] for r in lines}
+
+    with (tree / "optimizer" / "search.py").open("a") as search:
+        search.write("\n# a new search\n")
+    again = grid_only(tree, seed, cache)  # read back from the cache: nothing simulated
+    assert again["run"] == 0 and again["cached"] == first["simulated"]
+    assert again["best"] == first["best"] and again["feasible"] == first["feasible"]
+
+    with (tree / "model" / "contact.py").open("a") as contact:
+        contact.write("\n# a new contact law\n")
+    renewed = grid_only(tree, seed, cache)
+    assert renewed["run"] == first["simulated"] and renewed["cached"] == 0
+    versions = [json.loads(line)["model_version"] for line in path.read_text().splitlines()]
+    assert len(versions) == 2 * len(lines) and len(set(versions)) == 2
+
+
+def canonical(doc: dict) -> bytes:
+    return json.dumps(doc, sort_keys=True, separators=(",", ":")).encode()
