@@ -12,7 +12,8 @@ For each request the optimizer (run fresh) is held against a grid even in its un
 coordinates (bench/grid.py), whose full simulations are kept in bench/population/cache
 (bench/simulation_cache.py): a change of the search leaves them valid. Run:
 .venv/bin/python -m bench.population [--set development|held-out|all] [--seeds S ...]
-[--points 5] [--grid-only] [-o FILE] (`--write-requests DIR`: the requests alone).
+[--points 5] [--grid-only] [-o FILE] (`--write-requests DIR`: the requests alone;
+`--from FILE`: the table of a saved comparison).
 """
 
 from __future__ import annotations
@@ -352,9 +353,18 @@ def compare(seed: int, points: int, pool: Executor, cache: Path = CACHE) -> dict
         "designs_simulated": result.work.designs,
         "optimizer_wall_time_s": result.wall_time_s,
         "grid": grid,
-        "ratio": None if not best or optimized is None else optimized / best,
+        **versus(optimized, best),
         "wall_time_ratio": result.wall_time_s / grid["wall_time_s"],
     }
+
+
+def versus(optimized: float | None, best: float | None) -> dict:
+    """The optimizer's severity over the grid's best (1 when both are free of contact) and
+    whether it is within TOLERANCE of it; None for each when either is missing."""
+    if optimized is None or best is None:
+        return {"ratio": None, "within_tolerance": None}
+    ratio = optimized / best if best > 0 else (1.0 if optimized == 0 else None)
+    return {"ratio": ratio, "within_tolerance": optimized <= best * (1 + TOLERANCE) + 1e-9}
 
 
 def describe(seed: int, request: OptimizeRequest) -> dict:
@@ -375,20 +385,19 @@ def summary(rows: list[dict]) -> dict:
     best, the median wall-time ratio, and the `optimal` designs the grid beats by more."""
     out = {}
     for name in dict.fromkeys(r["set"] for r in rows):
-        ratios = [r["ratio"] for r in rows if r["set"] == name and r["ratio"] is not None]
-        walls = [r["wall_time_ratio"] for r in rows if r["set"] == name]
+        members = [r for r in rows if r["set"] == name]
+        compared = [r for r in members if r["within_tolerance"] is not None]
+        ratios = [r["ratio"] for r in compared if r["ratio"] is not None]
         out[name] = {
-            "requests": len(walls),
-            "compared": len(ratios),
+            "requests": len(members),
+            "compared": len(compared),
             "median_ratio": statistics.median(ratios) if ratios else None,
-            "within_tolerance": sum(q <= 1 + TOLERANCE for q in ratios) / len(ratios)
-            if ratios
+            "within_tolerance": sum(r["within_tolerance"] for r in compared) / len(compared)
+            if compared
             else None,
-            "median_wall_time_ratio": statistics.median(walls),
+            "median_wall_time_ratio": statistics.median(r["wall_time_ratio"] for r in members),
             "optimal_beaten": sum(
-                r["status"] == "optimal" and r["ratio"] is not None and r["ratio"] > 1 + TOLERANCE
-                for r in rows
-                if r["set"] == name
+                r["status"] == "optimal" and not r["within_tolerance"] for r in compared
             ),
         }
     return out
@@ -427,10 +436,11 @@ def table(rows: list[dict], sets: dict) -> str:
     """The comparison as Markdown: a row per request, then a row per set."""
     lines = [HEADER, *map(table_row, rows), "", SET_HEADER]
     for name, s in sets.items():
+        within = s["within_tolerance"]
         lines.append(
             f"| {name} | {s['requests']} | {s['compared']} | {_num(s['median_ratio'], '.3f')} "
-            f"| {_num(s['within_tolerance'], '.0%')} | {s['median_wall_time_ratio']:.2f} "
-            f"| {s['optimal_beaten']} |"
+            f"| {'-' if within is None else f'{100 * within:.0f} %'} "
+            f"| {s['median_wall_time_ratio']:.2f} | {s['optimal_beaten']} |"
         )
     return "\n".join(lines)
 
@@ -471,13 +481,20 @@ def main() -> None:
     parser.add_argument(
         "--write-requests", type=Path, metavar="DIR", help="write the requests, run nothing"
     )
+    parser.add_argument(
+        "--from", dest="saved", type=Path, metavar="FILE", help="the table of a saved -o FILE"
+    )
     parser.add_argument("-o", "--output", type=Path, help="write the comparison as JSON")
     args = parser.parse_args()
     seeds = args.seeds or (DEVELOPMENT + HELD_OUT if args.set == "all" else SETS[args.set])
     if args.write_requests:
         write_requests(args.write_requests, seeds)
         return
-    output = run(seeds, args.points, args.grid_only, args.cache, args.workers)
+    if args.saved:
+        rows = json.loads(args.saved.read_text())["rows"]
+        output = {"rows": rows, "sets": summary(rows)}
+    else:
+        output = run(seeds, args.points, args.grid_only, args.cache, args.workers)
     if "sets" in output:
         print(table(output["rows"], output["sets"]))
     if args.output:

@@ -185,3 +185,47 @@ def test_the_cache_keeps_a_grid_for_a_new_search_not_for_a_new_model(requests, t
 
 def canonical(doc: dict) -> bytes:
     return json.dumps(doc, sort_keys=True, separators=(",", ":")).encode()
+
+
+def comparison(seed: int, set_: str, ratio: float | None, status: str, wall: float) -> dict:
+    best = None if ratio is None else {"severity_n": 1000.0}
+    return {
+        "seed": seed,
+        "set": set_,
+        "hole_in": 8.5,
+        "stabilizers": 3,
+        "variables": ["stabilizer 1", "vard_frequency_hz"],
+        "baseline_severity_n": 2000.0,
+        "optimized_severity_n": 1000.0 * (ratio or 1),
+        "status": status,
+        "designs_simulated": 12,
+        "optimizer_wall_time_s": 30.0,
+        "grid": {"feasible": 20 if best else 0, "size": 25, "best": best, "wall_time_s": 60.0},
+        "ratio": ratio,
+        "within_tolerance": None if ratio is None else ratio <= 1.02,
+        "wall_time_ratio": wall,
+    }
+
+
+def test_the_table_of_a_saved_comparison_counts_each_set_apart(tmp_path):
+    rows = [
+        comparison(0, "development", 1.0, "optimal", 0.5),
+        comparison(1, "development", 1.05, "optimal", 0.4),
+        comparison(2, "development", 0.9, "max_evaluations", 0.3),
+        comparison(1000, "held-out", None, "infeasible", 0.1),
+    ]
+    saved, out = tmp_path / "saved.json", tmp_path / "table.json"
+    saved.write_text(json.dumps({"rows": rows}))
+    printed = bench("--from", str(saved), "-o", str(out)).stdout
+    sets = json.loads(out.read_text())["sets"]
+    assert sets["development"] == {
+        "requests": 3,
+        "compared": 3,
+        "median_ratio": 1.0,
+        "within_tolerance": pytest.approx(2 / 3),
+        "median_wall_time_ratio": 0.4,
+        "optimal_beaten": 1,  # seed 1: optimal, yet the grid is 5 % better
+    }
+    assert sets["held-out"]["compared"] == 0 and sets["held-out"]["median_ratio"] is None
+    assert "| development | 3 | 3 | 1.000 | 67 % | 0.40 | 1 |" in printed
+    assert "| 1 | development | 8.5 | 3 | stabilizer 1, vard_frequency_hz |" in printed
