@@ -3,14 +3,17 @@
 Each request is drawn from a seed (`population_request`): a vertical hole of 8-1/2 to
 17-1/2 in with the collars, blades and pipe that go with it, 2 to 5 stabilizers, eccentric
 collars (5-20 mm) turning within 10 % of one of the BHA's own lateral critical speeds,
-the stabilizers either side of the span that mode whirls in left where they are (so the
-wellbore contact cannot be removed), with or without shock sub and VARD tool, 2 to 4
-design variables and resonance margins of 2-10 % on 2-4 modes that the baseline meets.
+the stabilizers either side of the span that mode whirls in left where they are, and the
+baseline in contact with the wall (so that no design removes the contact), with or
+without shock sub and VARD tool, 2 to 4 design variables and resonance margins of 2-10 %
+on 2-4 modes that the baseline meets.
 Two disjoint seed sets: `DEVELOPMENT`, to tune on, and `HELD_OUT`, never tuned on.
 
-For each request the optimizer (run fresh) is held against a grid even in its unit
-coordinates (bench/grid.py), whose full simulations are kept in bench/population/cache
-(bench/simulation_cache.py): a change of the search leaves them valid. Run:
+The requests are kept in bench/population/requests (written by `--write-requests`, which
+draws them; a test checks that the drawing still gives them). For each the optimizer (run
+fresh) is held against a grid even in its unit coordinates (bench/grid.py), whose full
+simulations are kept in bench/population/cache (bench/simulation_cache.py): a change of
+the search leaves them valid. Run:
 .venv/bin/python -m bench.population [--set development|held-out|all] [--seeds S ...]
 [--points 5] [--grid-only] [-o FILE] (`--write-requests DIR`: the requests alone;
 `--from FILE`: the table of a saved comparison).
@@ -34,7 +37,7 @@ from documents.case import Case
 from documents.heights import support_heights
 from documents.loading import CaseError
 from documents.requests.optimize import OptimizeRequest
-from model.analysis import run_modes
+from model.analysis import run_modes, run_simulation
 from model.build import worker_initializer
 from model.outputs import resonance
 from optimizer.solve import DESIGN_AXIAL_MODES, DESIGN_LATERAL_MODES, optimize
@@ -59,13 +62,15 @@ DURATION_S = 2.5  # simulated time of every design, grid and search alike, s
 ATTEMPTS = 50  # draws of one seed before giving up
 RPM_DRAWS = 20  # draws of the rotary speed of one BHA before drawing another
 CACHE = Path(__file__).resolve().parent / "population" / "cache"
+REQUESTS = Path(__file__).resolve().parent / "population" / "requests"  # --write-requests
 
 
 def population_request(seed: int) -> dict:
     """The optimize request document of a seed: the first draw of numpy's default_rng(seed)
     that validates, does not buckle, has a lateral critical speed in CRITICAL_RPM and a
-    rotary speed near it whose baseline meets the margins (so some design does), and has two
-    variables besides the stabilizers either side of the span that mode whirls in."""
+    rotary speed near it whose baseline meets the margins (so some design does), has two
+    variables besides the stabilizers either side of the span that mode whirls in, and whose
+    baseline's full simulation touches the wall."""
     rng = np.random.default_rng(seed)
     for _ in range(ATTEMPTS):
         doc, tools = _draw(rng, seed)
@@ -85,10 +90,12 @@ def population_request(seed: int) -> dict:
         )
         doc["variables"] = _variables(rng, doc["case"]["string"], tools, {span - 1, span})
         try:
-            OptimizeRequest.model_validate(doc)
+            request = OptimizeRequest.model_validate(doc)
         except ValidationError:  # fewer than two variables
             continue
-        return doc
+        baseline, _ = run_simulation(request.case, detail=False)
+        if baseline.success and baseline.contact_severity_n > 0:
+            return doc
     raise RuntimeError(f"seed {seed}: no valid request in {ATTEMPTS} draws")
 
 
@@ -296,6 +303,19 @@ def set_of(seed: int) -> str:
     return next((name for name, seeds in SETS.items() if seed in seeds), "other")
 
 
+def request_path(folder: Path, seed: int) -> Path:
+    return folder / set_of(seed) / f"seed-{seed:04d}.json"
+
+
+def request_of(seed: int) -> OptimizeRequest:
+    """The seed's request as written in REQUESTS (the population the benchmark keeps, so a
+    change of the model does not change it unseen), or drawn when it is not there."""
+    path = request_path(REQUESTS, seed)
+    if path.exists():
+        return OptimizeRequest.model_validate_json(path.read_text())
+    return OptimizeRequest.model_validate(population_request(seed))
+
+
 def cache_file(cache: Path, seed: int) -> Path:
     return cache / f"seed-{seed:04d}.jsonl"
 
@@ -336,7 +356,7 @@ def grid_evaluation(request: OptimizeRequest, path: Path, points: int, executor:
 
 def compare(seed: int, points: int, pool: Executor, cache: Path = CACHE) -> dict:
     """The optimizer, run fresh, against the request's grid on the same executor."""
-    request = OptimizeRequest.model_validate(population_request(seed))
+    request = request_of(seed)
     result = optimize(request, executor=pool)
     grid = grid_evaluation(request, cache_file(cache, seed), points, pool)
     optimized = None if result.optimized is None else result.optimized.contact_severity_n
@@ -446,9 +466,9 @@ def table(rows: list[dict], sets: dict) -> str:
 
 
 def write_requests(folder: Path, seeds: list[int]) -> None:
-    """Each seed's request as folder/<set>/seed-NNNN.json."""
+    """Each seed's request, drawn, as folder/<set>/seed-NNNN.json."""
     for seed in seeds:
-        path = folder / set_of(seed) / f"seed-{seed:04d}.json"
+        path = request_path(folder, seed)
         path.parent.mkdir(parents=True, exist_ok=True)
         path.write_text(json.dumps(population_request(seed), indent=2) + "\n")
 
@@ -459,8 +479,7 @@ def run(seeds: list[int], points: int, grid_only: bool, cache: Path, workers: in
     with LocalPool(workers, initializer=worker_initializer()) as pool:
         for seed in seeds:
             if grid_only:
-                request = OptimizeRequest.model_validate(population_request(seed))
-                grid = grid_evaluation(request, cache_file(cache, seed), points, pool)
+                grid = grid_evaluation(request_of(seed), cache_file(cache, seed), points, pool)
                 rows.append({"seed": seed, "set": set_of(seed), "grid": grid})
                 shown = {k: v for k, v in grid.items() if k != "points"}
                 print(f"seed {seed}: {json.dumps(shown)}", flush=True)

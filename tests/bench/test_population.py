@@ -1,9 +1,7 @@
 """The population benchmark (bench/population.py), run as a program as a test runs a
-bench: its requests (`--write-requests`), their sets, and the grid's simulation cache
-(bench/simulation_cache.py) on a 2 x 2 grid of the one request with two variables.
-
-The requests of both sets are drawn once for the module (about 25 s: a modal analysis of
-each BHA); the grid's four simulations (2.5 s each) run twice, on one worker."""
+bench: its requests (those it keeps, and that their seeds still draw them), their sets,
+the grid's simulation cache (bench/simulation_cache.py) on a 2 x 2 grid of a request with
+two variables (four simulations of 2.5 s, run twice, on one worker), and the table."""
 
 from __future__ import annotations
 
@@ -44,19 +42,15 @@ def bench(*args: str, cwd: Path = ROOT) -> subprocess.CompletedProcess:
     return run
 
 
-@pytest.fixture(scope="module")
-def written(tmp_path_factory) -> Path:
-    folder = tmp_path_factory.mktemp("population")
-    bench("--write-requests", str(folder), "--set", "all")
-    return folder
+REQUESTS = ROOT / "bench" / "population" / "requests"  # the population the benchmark keeps
 
 
 @pytest.fixture(scope="module")
-def requests(written) -> dict[str, dict[int, OptimizeRequest]]:
+def requests() -> dict[str, dict[int, OptimizeRequest]]:
     return {
         name: {
             int(p.stem.split("-")[1]): OptimizeRequest.model_validate_json(p.read_text())
-            for p in sorted((written / name).glob("seed-*.json"))
+            for p in sorted((REQUESTS / name).glob("seed-*.json"))
         }
         for name in ("development", "held-out")
     }
@@ -78,11 +72,12 @@ def test_the_sets_are_disjoint_and_of_eight_seeds_at_least(requests):
     assert not development & held_out
 
 
-def test_a_seed_draws_the_same_request_every_time(written, tmp_path, requests):
-    seed = sorted(requests["held-out"])[3]
-    bench("--write-requests", str(tmp_path), "--seeds", str(seed))
-    name = f"held-out/seed-{seed:04d}.json"
-    assert (tmp_path / name).read_text() == (written / name).read_text()
+def test_the_kept_requests_are_what_their_seeds_draw(tmp_path, requests):
+    seeds = [sorted(requests["development"])[1], sorted(requests["held-out"])[3]]
+    bench("--write-requests", str(tmp_path), "--seeds", *map(str, seeds))
+    for name, seed in zip(("development", "held-out"), seeds, strict=True):
+        path = f"{name}/seed-{seed:04d}.json"
+        assert (tmp_path / path).read_text() == (REQUESTS / path).read_text()
     assert len({r.case.model_dump_json() for r in every(requests)}) == len(every(requests))
 
 
