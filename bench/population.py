@@ -4,10 +4,10 @@ Each request is drawn from a seed (`population_request`): a vertical hole of 8-1
 17-1/2 in with the collars, blades and pipe that go with it, 2 to 5 stabilizers, eccentric
 collars (5-20 mm) turning within 10 % of one of the BHA's own lateral critical speeds,
 the stabilizers either side of the span that mode whirls in left where they are, and the
-baseline in contact with the wall (so that no design removes the contact), with or
-without shock sub and VARD tool, 2 to 4 design variables and resonance margins of 2-10 %
-on 2-4 modes that the baseline meets.
-Two disjoint seed sets: `DEVELOPMENT`, to tune on, and `HELD_OUT`, never tuned on.
+baseline in contact with the wall (so that no design removes the contact: checked on the
+corners of five requests, docs/optimizer.md), with or without shock sub and VARD tool,
+2 to 4 design variables and resonance margins of 2-10 % on 2-4 modes that the baseline
+meets. Two disjoint seed sets: `DEVELOPMENT`, to tune on, and `HELD_OUT`, never tuned on.
 
 The requests are kept in bench/population/requests (written by `--write-requests`, which
 draws them; a test checks that the drawing still gives them). For each the optimizer (run
@@ -91,9 +91,9 @@ def population_request(seed: int) -> dict:
         doc["variables"] = _variables(rng, doc["case"]["string"], tools, {span - 1, span})
         try:
             request = OptimizeRequest.model_validate(doc)
-        except ValidationError:  # fewer than two variables
+            baseline, _ = run_simulation(request.case, detail=False)
+        except (ValidationError, CaseError):  # fewer than two variables, or no static state
             continue
-        baseline, _ = run_simulation(request.case, detail=False)
         if baseline.success and baseline.contact_severity_n > 0:
             return doc
     raise RuntimeError(f"seed {seed}: no valid request in {ATTEMPTS} draws")
