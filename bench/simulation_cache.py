@@ -4,8 +4,9 @@ A record holds what judges a design (contact severity, N; the bit force's VARD-h
 amplitude, N; success and message) and the wall seconds of its simulation. It is found by
 the SHA-256 of the design's case document (canonical JSON) and is valid only for the model
 version it was simulated with: the SHA-256 of the sources that turn a design into its
-simulation (model/, documents/, optimizer/evaluate.py, optimizer/design.py), so a change
-of the search leaves the cache valid and a change of the physics empties it.
+simulation (model/, documents/ but for the optimizer's request and result, optimizer/evaluate.py,
+optimizer/design.py), so a change of the search leaves the cache valid and a change of the
+physics empties it.
 """
 
 from __future__ import annotations
@@ -20,6 +21,8 @@ from optimizer.evaluate import simulate_design
 
 ROOT = Path(__file__).resolve().parent.parent
 MODEL_SOURCES = ("model", "documents", "optimizer/evaluate.py", "optimizer/design.py")
+# what a search reads and writes (its request, its result), not how a design simulates
+SEARCH_DOCUMENTS = ("documents/requests", "documents/results/optimization.py")
 
 
 def case_key(case: dict) -> str:
@@ -35,11 +38,15 @@ def model_version() -> str:
 
 
 def source_digest(root: Path) -> str:
-    """SHA-256 over the paths and contents of the Python sources of MODEL_SOURCES."""
+    """SHA-256 over the paths and contents of the Python sources of MODEL_SOURCES, but
+    those of SEARCH_DOCUMENTS."""
     digest = hashlib.sha256()
+    skipped = [root / name for name in SEARCH_DOCUMENTS]
     for name in MODEL_SOURCES:
         path = root / name
         for source in sorted(path.rglob("*.py")) if path.is_dir() else [path]:
+            if any(source == s or s in source.parents for s in skipped):
+                continue
             digest.update(source.relative_to(root).as_posix().encode() + b"\0")
             digest.update(source.read_bytes() + b"\0")
     return digest.hexdigest()
