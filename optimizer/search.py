@@ -11,9 +11,12 @@ with the GP's exact derivatives and the exact constraints of the reduced model
 - the minimum of the GP mean from the best design so far (exploitation), and
 - the minimum of the lower confidence bound mean - 2 std (exploration), from the screened
   feasible design where that bound is lowest,
-for the next round's simulations. The search ends at a design free of contact (nothing can
-do better), at the evaluation budget, or when the GP mean's minimum has stayed at the best
-simulated design for two rounds.
+and, where the executor has more processes than that, the screened feasible designs with
+the next lowest bounds, so that every round fills the executor. The search ends at a
+design free of contact (nothing can do better), at the evaluation budget, or early when the
+surrogate has earned trust: the GP mean's minimum has stayed at the best simulated design
+for two rounds and the GP predicted each of the last designs it proposed within its own
+stated uncertainty (`Search.calibration`).
 """
 
 from __future__ import annotations
@@ -36,6 +39,8 @@ EXPLORATION = 2.0  # standard deviations below the mean, the exploration bound
 SAME = 0.02  # unit-coordinate distance (max norm) at which two designs count as one
 IMPROVEMENT = 0.01  # a surrogate minimum promising less than this fraction is no better
 DUPLICATE = 0.005  # a proposal this close to a simulated design is not simulated again
+CALIBRATION = 2.0  # a prediction holds when the simulation lies within this many std (y)
+CALIBRATED_DESIGNS = 4  # the last proposals that must all hold before the search stops early
 NOT_RUN = "not simulated: the optimization reached its time limit first"
 
 
@@ -45,6 +50,39 @@ def to_y(severity_n: float) -> float:
 
 def to_severity(y: float) -> float:
     return float(SEVERITY_SCALE_N * np.expm1(max(y, 0.0)))
+
+
+@dataclass(frozen=True)
+class Prediction:
+    """The surrogate at a design before it was simulated: the mean and standard deviation of
+    y = log(1 + S / 100 N)."""
+
+    y: float
+    std: float
+
+    @property
+    def severity_n(self) -> float:
+        return to_severity(self.y)
+
+    @property
+    def interval_n(self) -> tuple[float, float]:
+        """The objective's interval of CALIBRATION standard deviations about the mean, N."""
+        return to_severity(self.y - CALIBRATION * self.std), to_severity(
+            self.y + CALIBRATION * self.std
+        )
+
+    def holds(self, objective_n: float) -> bool:
+        """The simulated objective lies within the stated interval."""
+        return abs(to_y(objective_n) - self.y) <= CALIBRATION * self.std
+
+
+@dataclass(frozen=True)
+class Calibration:
+    """Evidence that the surrogate predicts: how many of its last proposals it predicted
+    inside their stated intervals, and the largest relative error among them."""
+
+    designs: int
+    worst_error: float
 
 
 def _severity(run, quantity: str) -> float | None:
@@ -60,7 +98,7 @@ class Sample:
     source: str  # baseline, screened, surrogate minimum, exploration
     run: object  # nominal SimulationResult, or the reason it cannot be simulated (str)
     slack: float  # smallest scaled slack of margins and spacing (reduced model)
-    predicted_n: float | None = None  # the GP mean's objective there before it was simulated
+    predicted: Prediction | None = None  # the surrogate there before it was simulated
     in_box: bool = True  # z is x's unit coordinate (the baseline may lie outside the box)
     sample_runs: list = field(default_factory=list)  # one per uncertainty sample
     statistic: Callable[[np.ndarray], float] | None = None  # of the sample's severities
@@ -70,6 +108,11 @@ class Sample:
     def severity_n(self) -> float | None:
         """The severity of the nominal case's full simulation, N."""
         return _severity(self.run, self.quantity)
+
+    @property
+    def predicted_n(self) -> float | None:
+        """The GP mean's objective there before it was simulated, N."""
+        return None if self.predicted is None else self.predicted.severity_n
 
     @property
     def sample_severities_n(self) -> list[float | None]:
@@ -137,7 +180,7 @@ class Search:
         return self._solver
 
     def simulate(self, batch: list[tuple]) -> None:
-        """Simulate (unit design, source, predicted severity[, physical design]) in full, on
+        """Simulate (unit design, source, Prediction or None[, physical design]) in full, on
         the executor; the physical design, when given, is one outside the box (the
         baseline may be), kept out of the surrogate. A run the deadline leaves out is the
         reason NOT_RUN."""
@@ -210,6 +253,20 @@ class Search:
         points = [s.z for s in self.samples] + others
         return all(np.max(np.abs(z - p)) > DUPLICATE for p in points)
 
+    def calibration(self, count: int = CALIBRATED_DESIGNS) -> Calibration | None:
+        """The evidence when the surrogate predicted each of the last `count` designs it
+        proposed (and that were simulated) inside its stated interval; None otherwise."""
+        proposed = [s for s in self.samples if s.predicted is not None and s.objective_n]
+        last = proposed[-count:]
+        if len(last) < count or not all(s.predicted.holds(s.objective_n) for s in last):
+            return None
+        errors = [abs(s.predicted_n - s.objective_n) / s.objective_n for s in last]
+        return Calibration(len(last), max(errors))
+
+    def lowest_expected(self, gp: Surrogate, points: list[np.ndarray]) -> float:
+        """The least objective the GP mean expects at any of `points`, N."""
+        return min(to_severity(gp.predict(z)[0]) for z in points)
+
     def settled(self, gp: Surrogate, z_mean: np.ndarray, best: Sample) -> bool:
         """The surrogate mean's minimum z_mean is the best simulated design: it lies there
         (within SAME), or it promises less than IMPROVEMENT over it (a flat direction)."""
@@ -223,21 +280,24 @@ class Search:
         """The next designs to simulate, the GP mean's minimum from the best design, and
         whether that minimum is settled at the best design."""
         best = self.best()
-        out: list[tuple[np.ndarray, str, float | None]] = []
+        out: list[tuple[np.ndarray, str, Prediction]] = []
         z_mean, at_best = None, False
         if best is not None:
             z_mean, _ = self.minimise(gp, best.z, 0.0)
             at_best = self.settled(gp, z_mean, best)
             if self.is_new(z_mean, []):
-                out.append((z_mean, "surrogate minimum", to_severity(gp.predict(z_mean)[0])))
+                out.append((z_mean, "surrogate minimum", Prediction(*gp.predict(z_mean))))
         bounds = [gp.predict(z) for z in candidates]
         order = np.argsort([m - EXPLORATION * s for m, s in bounds])
-        for i in order:  # one IPOPT run, from the candidate with the lowest bound
+        refined = False
+        for i in order:  # IPOPT from the candidate with the lowest bound; the next as they are
             if len(out) >= count or not self.is_new(candidates[i], [p[0] for p in out]):
                 continue
-            z_low, _ = self.minimise(gp, candidates[i], EXPLORATION)
-            if not self.is_new(z_low, [p[0] for p in out]):
-                z_low = candidates[i]
-            out.append((z_low, "exploration", to_severity(gp.predict(z_low)[0])))
-            break
+            z_low = candidates[i]
+            if not refined:
+                z_low, _ = self.minimise(gp, candidates[i], EXPLORATION)
+                refined = True
+                if not self.is_new(z_low, [p[0] for p in out]):
+                    z_low = candidates[i]
+            out.append((z_low, "exploration", Prediction(*gp.predict(z_low))))
         return out, z_mean, at_best

@@ -4,10 +4,15 @@ What is minimised is the full simulation's `vibration_severity_n` (the request's
 the contact severity in a vertical well) or `contact_severity_n` (MODEL.md), through a
 Gaussian-process surrogate of it (`optimizer.search`); what is reported is always a full
 simulation at the case's own resolution. Statuses:
-- `optimal`: the design is free of wellbore contact with every constraint met (no design
-  can do better), or it is the best simulated design and the surrogate mean's local
-  minimum (IPOPT from it) lies at it (within 0.02 of the unit box) or promises less than
-  1 % better: a local optimum of the objective the result reports, to that tolerance;
+- `optimal`: the design is free of wellbore contact with every constraint met: no design
+  can do better (the objective's floor), the one status a search can prove;
+- `converged`: the best simulated design, the search stopped before its budget because
+  the surrogate earned trust: its mean's local minimum (IPOPT from the best design) has lain
+  at that design (within 0.02 of the unit box) or promised less than 1 % better for two
+  rounds, and it predicted each of its last 4 proposals within its own stated uncertainty
+  (2 standard deviations); the message gives that evidence and the least the surrogate
+  expects at the screened designs of the box. Not a proof: a rugged landscape can hide a
+  better basin no design came near;
 - `max_evaluations`: the evaluation budget ran out first; the design is the best simulated
   one, and the message says where the surrogate's minimum lies;
 - `infeasible`: no design in the box meets the constraints; the result names the binding
@@ -21,6 +26,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -34,7 +40,16 @@ from optimizer import feasibility, robust
 from optimizer.design import design_case, design_document, design_variables
 from optimizer.feasibility import FEASIBLE, physical
 from optimizer.problem import build_problem
-from optimizer.search import DUPLICATE, Sample, Search, to_severity
+from optimizer.search import (
+    CALIBRATED_DESIGNS,
+    CALIBRATION,
+    DUPLICATE,
+    SAME,
+    Calibration,
+    Sample,
+    Search,
+    to_severity,
+)
 from sweeps.executors import Executor, LocalPool
 
 DESIGN_AXIAL_MODES, DESIGN_LATERAL_MODES = 4, 8
@@ -148,7 +163,8 @@ def optimize(
         count = min(opts.starts, opts.max_evaluations - 1)  # the baseline is one evaluation
         initial = screened.spread(count, base[0]) or feasible[:count]
         search.simulate([base] + [(z, "screened", None) for z in initial])
-        status, rounds, settled = _search(search, feasible, opts, report)
+        batch = max(2, executor.workers)  # a round fills the executor (known once it ran)
+        status, rounds, settled = _search(search, feasible, opts, report, batch)
         report("confirming", search, rounds)
         return _result(request, search, nominal, model, status, t0, settled)
 
@@ -180,8 +196,23 @@ def _problems(request, model, variables):
     return nominal, problem, cases_of, robust.sample_statistic(u.statistic)
 
 
-def _search(search: Search, candidates, opts, report) -> tuple[str, int, tuple | None]:
-    """Rounds of proposals until zero contact, the budget, or a settled surrogate minimum."""
+@dataclass(frozen=True)
+class Settled:
+    """Where the search left its surrogate: the GP mean's minimum (unit design) and its
+    value (N); for a converged search, the calibration evidence and the least objective
+    the GP mean expects at the screened designs and that minimum (N)."""
+
+    z_mean: np.ndarray
+    predicted_n: float
+    calibration: Calibration | None = None
+    lowest_expected_n: float | None = None
+
+
+def _search(
+    search: Search, candidates, opts, report, batch_size: int = 2
+) -> tuple[str, int, Settled | None]:
+    """Rounds of `batch_size` proposals until zero contact, the budget, or a settled
+    surrogate minimum that a calibrated surrogate vouches for."""
     settled_rounds, rounds = 0, 0
     while True:
         best = search.best()
@@ -194,11 +225,16 @@ def _search(search: Search, candidates, opts, report) -> tuple[str, int, tuple |
             return ("failed" if failed else "max_evaluations"), rounds, None
         gp = search.surrogate()
         room = opts.max_evaluations - len(search.samples)
-        batch, z_mean, at_best = search.proposals(gp, candidates, max(0, min(2, room)))
+        batch, z_mean, at_best = search.proposals(gp, candidates, max(0, min(batch_size, room)))
         settled_rounds = settled_rounds + 1 if at_best else 0
-        if settled_rounds >= 2 or room <= 0 or not batch:
-            settled = (z_mean, to_severity(gp.predict(z_mean)[0]))
-            return ("optimal" if at_best else "max_evaluations"), rounds, settled
+        settled = Settled(z_mean, to_severity(gp.predict(z_mean)[0]))
+        calibration = search.calibration()
+        if (settled_rounds >= 2 or not batch) and calibration is not None:
+            lowest = search.lowest_expected(gp, [z_mean, *candidates])
+            evidence = replace(settled, calibration=calibration, lowest_expected_n=lowest)
+            return "converged", rounds, evidence
+        if room <= 0 or not batch:
+            return "max_evaluations", rounds, settled
         rounds += 1
         search.simulate(batch)
         report("search", search, rounds)
@@ -213,6 +249,7 @@ def _record(s: Sample, variables, floor_n) -> EvaluationRecord:
         objective_n=s.objective_n,
         sample=None if s.statistic is None else statistics(s.sample_severities_n),
         predicted_n=s.predicted_n,
+        predicted_interval_n=None if s.predicted is None else list(s.predicted.interval_n),
         bit_dynamic_amplitude_n=None
         if isinstance(run, str) or run.bit_force is None
         else run.bit_force.dynamic_amplitude_n,
@@ -238,8 +275,8 @@ def _objective(request, search: Search, chosen: Sample, fitted: bool, settled, v
         "surrogate_minimum": None
         if settled is None
         else {
-            "design": design_document(variables, physical(variables, settled[0])),
-            "surrogate_n": settled[1],
+            "design": design_document(variables, physical(variables, settled.z_mean)),
+            "surrogate_n": settled.predicted_n,
         },
     }
 
@@ -269,7 +306,7 @@ def _result(request, search: Search, nominal, model, status, t0, settled) -> Opt
     fitted = best is not None and sum(s.objective_n is not None and s.in_box for s in samples) > 1
     run, baseline = chosen.run, samples[0].run
     return OptimizationResult(
-        success=status == "optimal",
+        success=status in ("optimal", "converged"),
         status=status,
         message=message,
         objective=_objective(request, search, chosen, fitted, settled, variables),
@@ -293,18 +330,31 @@ def _result(request, search: Search, nominal, model, status, t0, settled) -> Opt
     )
 
 
-def _message(status: str, search: Search, best: Sample, settled) -> str:
+def _message(status: str, search: Search, best: Sample, settled: Settled | None) -> str:
     n = len(search.samples)
-    if status == "optimal" and best.objective_n == 0:
-        return f"free of wellbore contact with every constraint met, after {n} designs"
     if status == "optimal":
-        return f"the best of {n} fully simulated designs, a local minimum of the surrogate (to 1 %)"
+        return f"free of wellbore contact with every constraint met, after {n} designs"
+    if status == "converged":
+        evidence = settled.calibration
+        less = max(0.0, 1 - settled.lowest_expected_n / best.objective_n)
+        return (
+            f"the best of {n} fully simulated designs; the surrogate, which predicted its "
+            f"last {evidence.designs} designs within {100 * evidence.worst_error:.0f} % (each "
+            f"inside its {CALIBRATION:g}-sigma interval), expects at most {100 * less:.0f} % "
+            "less at any screened design of the box"
+        )
     if status == "time_limit":
         return f"the best of {n} designs tried (time limit reached; the search was cut short)"
     where = ""
-    if settled is not None:
+    if settled is not None and np.max(np.abs(settled.z_mean - best.z)) <= SAME:
         where = (
-            f"; the surrogate's minimum lies elsewhere (predicted {settled[1]:.0f} N), not "
-            "yet confirmed by a simulation: allow more evaluations"
+            "; the surrogate's minimum lies at it, but the surrogate has not yet predicted "
+            f"its last {CALIBRATED_DESIGNS} designs within their stated uncertainty: allow "
+            "more evaluations to confirm it"
+        )
+    elif settled is not None:
+        where = (
+            f"; the surrogate's minimum lies elsewhere (predicted {settled.predicted_n:.0f} N), "
+            "not yet confirmed by a simulation: allow more evaluations"
         )
     return f"the best of {n} fully simulated designs (evaluation budget reached){where}"

@@ -185,7 +185,7 @@ def _optimize(args) -> int:
         except CaseError as exc:
             return _refused(exc)
     _write(result.to_dict(), args.output, args.units or request.units)
-    return 0 if result.status in ("optimal", "infeasible", "max_evaluations") else 1
+    return 0 if result.status in ("optimal", "converged", "infeasible", "max_evaluations") else 1
 
 
 def _sweep(args) -> int:

@@ -52,7 +52,7 @@ from sweeps.orphans import exit_when_orphaned
 
 log = logging.getLogger("bha.worker")
 
-ACCEPTED_STATUSES = ("optimal", "max_evaluations", "infeasible")
+ACCEPTED_STATUSES = ("optimal", "converged", "max_evaluations", "infeasible")
 STEADY_RUN_S = 60.0  # a worker that ran this long before it died is restarted at once
 
 

@@ -102,6 +102,14 @@ class EvaluationRecord(Document):
     predicted_n: Annotated[
         float | None, _("The surrogate's objective there before it was simulated, N.")
     ]
+    predicted_interval_n: Annotated[
+        list[float] | None,
+        _(
+            "The surrogate's stated interval there before it was simulated (2 standard "
+            "deviations either side of its mean), low and high, N; null for the designs it "
+            "did not propose (and in results stored before it was recorded)."
+        ),
+    ] = None
     bit_dynamic_amplitude_n: Annotated[float | None, _("Of its full simulation, N.")]
     violation: Annotated[
         float, _("Largest scaled violation of margins and spacing (ratio; 0: met).")
@@ -121,10 +129,19 @@ class OptimizationWork(Document):
 class OptimizationResult(Document):
     kind: Annotated[Literal["optimization"], _(KIND)] = "optimization"
     units: SiUnits = "si"
-    success: Annotated[bool, _("status is optimal.")]
+    success: Annotated[bool, _("status is optimal or converged.")]
     status: Annotated[
-        Literal["optimal", "max_evaluations", "infeasible", "time_limit", "failed"],
-        _("How the search ended (optimizer/solve.py) (text)."),
+        Literal["optimal", "converged", "max_evaluations", "infeasible", "time_limit", "failed"],
+        _(
+            "How the search ended (text): optimal, the design is free of wellbore contact "
+            "with every constraint met (nothing can do better); converged, the best "
+            "simulated design, the search stopped early because its surrogate settled there "
+            "and predicted its last designs within their stated uncertainty (the message "
+            "gives the evidence; not a proof); max_evaluations, the evaluation budget ran "
+            "out first (the best simulated design); infeasible, no design in the box meets "
+            "the constraints (the closest is reported, infeasibility says why); time_limit, "
+            "the time limit came first; failed, no design could be simulated."
+        ),
     ]
     message: Annotated[str, _("What happened, in words (text).")]
     objective: Annotated[Objective, _("What was minimised and its values at the design.")]

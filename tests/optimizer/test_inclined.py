@@ -85,7 +85,7 @@ def test_a_design_that_holds_angle_and_vibrates_less():
     options = {"starts": 3, "max_evaluations": 4}
     req = OptimizeRequest.model_validate(_request(6.0, options=options))
     result = optimize(req)
-    assert result.status in ("optimal", "max_evaluations"), result.message
+    assert result.status in ("converged", "max_evaluations"), result.message
     assert result.objective.quantity == "vibration_severity_n"
     baseline, optimized = result.baseline, result.optimized
     assert baseline.static.supports[0].side_force_n < -2000  # drops angle

@@ -115,8 +115,8 @@ def test_the_design_is_the_best_simulated_and_its_status_is_honest(contact_resul
     assert result.objective.full_simulation_n == result.optimized.contact_severity_n
     assert result.baseline.contact_severity_n > 0  # a design with wellbore contact
     assert 4 <= result.work.simulations <= 7  # the baseline, 3 screened, proposals
-    assert result.status in ("optimal", "max_evaluations")
-    if result.status == "optimal" and result.optimized.contact_severity_n > 0:
+    assert result.status in ("converged", "max_evaluations")  # contact: never optimal
+    if result.status == "converged":
         minimum = result.objective.surrogate_minimum
         design = result.design.shock_sub_stiffness_n_m
         k_min = minimum.design.shock_sub_stiffness_n_m
@@ -126,6 +126,9 @@ def test_the_design_is_the_best_simulated_and_its_status_is_honest(contact_resul
     sources = [e.source for e in result.evaluations]
     assert sources[0] == "baseline" and sources[1:4] == ["screened"] * 3
     assert all(e.predicted_n is not None for e in result.evaluations[4:])
+    for e in result.evaluations[4:]:  # the interval the surrogate stated, about its mean
+        low, high = e.predicted_interval_n
+        assert low < e.predicted_n < high
 
 
 def test_optimized_case_resimulates_to_the_reported_severity(contact_result, tmp_path):

@@ -151,7 +151,7 @@ def test_the_robust_design_has_a_lower_p90_on_a_fresh_sample_than_the_nominal_on
     with LocalPool() as pool:
         nominal = optimize(nominal_req, executor=pool)
         robust = optimize(robust_req, executor=pool)
-        assert robust.status in ("optimal", "max_evaluations")
+        assert robust.status in ("converged", "max_evaluations")
         chosen = [e for e in robust.evaluations if e.design == robust.design][0]
         assert chosen.sample.p90_n == pytest.approx(robust.objective.full_simulation_n)
         assert robust.evaluations[0].sample.count == 6  # the baseline's spread too

@@ -50,7 +50,7 @@ def test_simulate_cancel_optimize_across_a_restart(server_factory):
     server = server_factory()
     first, second = (server.wait(j["id"], {"succeeded", "failed", "cancelled"}) for j in jobs)
     assert first["status"] == "succeeded", first
-    assert first["result"]["status"] in ("optimal", "max_evaluations", "infeasible")
+    assert first["result"]["status"] in ("optimal", "converged", "max_evaluations", "infeasible")
     assert first["progress"]["fraction"] == 1.0 and first["finished_at"] >= first["started_at"]
     # what the optimization last said of itself: its phase, designs and best severity
     assert first["progress"]["unit"] == "evaluations"

@@ -6,6 +6,8 @@ from typing import TYPE_CHECKING, Any, TypeVar, cast
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..types import UNSET, Unset
+
 if TYPE_CHECKING:
     from ..models.design import Design
     from ..models.severity_statistics import SeverityStatistics
@@ -30,6 +32,9 @@ class EvaluationRecord:
         severity_n (float | None): The objective's severity of its nominal full simulation, N.
         source (str): baseline, screened, surrogate minimum or exploration: why it was simulated.
         violation (float): Largest scaled violation of margins and spacing (ratio; 0: met).
+        predicted_interval_n (list[float] | None | Unset): The surrogate's stated interval there before it was simulated
+            (2 standard deviations either side of its mean), low and high, N; null for the designs it did not propose (and
+            in results stored before it was recorded).
     """
 
     bit_dynamic_amplitude_n: float | None
@@ -43,6 +48,7 @@ class EvaluationRecord:
     severity_n: float | None
     source: str
     violation: float
+    predicted_interval_n: list[float] | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -78,6 +84,15 @@ class EvaluationRecord:
 
         violation = self.violation
 
+        predicted_interval_n: list[float] | None | Unset
+        if isinstance(self.predicted_interval_n, Unset):
+            predicted_interval_n = UNSET
+        elif isinstance(self.predicted_interval_n, list):
+            predicted_interval_n = self.predicted_interval_n
+
+        else:
+            predicted_interval_n = self.predicted_interval_n
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -95,6 +110,8 @@ class EvaluationRecord:
                 "violation": violation,
             }
         )
+        if predicted_interval_n is not UNSET:
+            field_dict["predicted_interval_n"] = predicted_interval_n
 
         return field_dict
 
@@ -160,6 +177,23 @@ class EvaluationRecord:
 
         violation = d.pop("violation")
 
+        def _parse_predicted_interval_n(data: object) -> list[float] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                predicted_interval_n_type_0 = cast(list[float], data)
+
+                return predicted_interval_n_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(list[float] | None | Unset, data)
+
+        predicted_interval_n = _parse_predicted_interval_n(d.pop("predicted_interval_n", UNSET))
+
         evaluation_record = cls(
             bit_dynamic_amplitude_n=bit_dynamic_amplitude_n,
             design=design,
@@ -172,6 +206,7 @@ class EvaluationRecord:
             severity_n=severity_n,
             source=source,
             violation=violation,
+            predicted_interval_n=predicted_interval_n,
         )
 
         evaluation_record.additional_properties = d

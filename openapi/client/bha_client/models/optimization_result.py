@@ -39,8 +39,13 @@ class OptimizationResult:
         message (str): What happened, in words (text).
         objective (Objective): What was minimised, and its values at the design.
         optimized (None | SimulationResult): Full simulation of the design; null when it cannot be simulated.
-        status (OptimizationResultStatus): How the search ended (optimizer/solve.py) (text).
-        success (bool): status is optimal.
+        status (OptimizationResultStatus): How the search ended (text): optimal, the design is free of wellbore contact
+            with every constraint met (nothing can do better); converged, the best simulated design, the search stopped
+            early because its surrogate settled there and predicted its last designs within their stated uncertainty (the
+            message gives the evidence; not a proof); max_evaluations, the evaluation budget ran out first (the best
+            simulated design); infeasible, no design in the box meets the constraints (the closest is reported,
+            infeasibility says why); time_limit, the time limit came first; failed, no design could be simulated.
+        success (bool): status is optimal or converged.
         wall_time_s (float): Wall time of the optimization, s.
         work (OptimizationWork):
         kind (Literal['optimization'] | Unset): The result's kind (text). Default: 'optimization'.

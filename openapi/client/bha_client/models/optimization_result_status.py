@@ -1,8 +1,9 @@
 from typing import Literal
 
-OptimizationResultStatus = Literal["failed", "infeasible", "max_evaluations", "optimal", "time_limit"]
+OptimizationResultStatus = Literal["converged", "failed", "infeasible", "max_evaluations", "optimal", "time_limit"]
 
 OPTIMIZATION_RESULT_STATUS_VALUES: set[OptimizationResultStatus] = {
+    "converged",
     "failed",
     "infeasible",
     "max_evaluations",
