@@ -402,7 +402,8 @@ def describe(seed: int, request: OptimizeRequest) -> dict:
 
 def summary(rows: list[dict]) -> dict:
     """Per set: the median severity ratio, the fraction within TOLERANCE of the grid's
-    best, the median wall-time ratio, and the `optimal` designs the grid beats by more."""
+    best, the median wall-time ratio, and the `optimal` and the `converged` designs the
+    grid beats by more."""
     out = {}
     for name in dict.fromkeys(r["set"] for r in rows):
         members = [r for r in rows if r["set"] == name]
@@ -416,9 +417,12 @@ def summary(rows: list[dict]) -> dict:
             if compared
             else None,
             "median_wall_time_ratio": statistics.median(r["wall_time_ratio"] for r in members),
-            "optimal_beaten": sum(
-                r["status"] == "optimal" and not r["within_tolerance"] for r in compared
-            ),
+            **{
+                f"{status}_beaten": sum(
+                    r["status"] == status and not r["within_tolerance"] for r in compared
+                )
+                for status in ("optimal", "converged")
+            },
         }
     return out
 
@@ -430,7 +434,7 @@ HEADER = (
 )
 SET_HEADER = (
     "| set | requests | compared | median ratio | within 2 % | median wall-time ratio "
-    "| optimal, grid better by > 2 % |\n" + "|" + "---|" * 7
+    "| optimal, grid better by > 2 % | converged, grid better by > 2 % |\n" + "|" + "---|" * 8
 )
 
 
@@ -460,7 +464,8 @@ def table(rows: list[dict], sets: dict) -> str:
         lines.append(
             f"| {name} | {s['requests']} | {s['compared']} | {_num(s['median_ratio'], '.3f')} "
             f"| {'-' if within is None else f'{100 * within:.0f} %'} "
-            f"| {s['median_wall_time_ratio']:.2f} | {s['optimal_beaten']} |"
+            f"| {s['median_wall_time_ratio']:.2f} | {s['optimal_beaten']} "
+            f"| {s.get('converged_beaten', '-')} |"
         )
     return "\n".join(lines)
 

@@ -207,6 +207,7 @@ def test_the_table_of_a_saved_comparison_counts_each_set_apart(tmp_path):
         comparison(0, "development", 1.0, "optimal", 0.5),
         comparison(1, "development", 1.05, "optimal", 0.4),
         comparison(2, "development", 0.9, "max_evaluations", 0.3),
+        comparison(3, "development", 1.04, "converged", 0.35),
         comparison(1000, "held-out", None, "infeasible", 0.1),
     ]
     saved, out = tmp_path / "saved.json", tmp_path / "table.json"
@@ -214,13 +215,14 @@ def test_the_table_of_a_saved_comparison_counts_each_set_apart(tmp_path):
     printed = bench("--from", str(saved), "-o", str(out)).stdout
     sets = json.loads(out.read_text())["sets"]
     assert sets["development"] == {
-        "requests": 3,
-        "compared": 3,
-        "median_ratio": 1.0,
-        "within_tolerance": pytest.approx(2 / 3),
-        "median_wall_time_ratio": 0.4,
+        "requests": 4,
+        "compared": 4,
+        "median_ratio": pytest.approx(1.02),
+        "within_tolerance": pytest.approx(2 / 4),
+        "median_wall_time_ratio": pytest.approx(0.375),
         "optimal_beaten": 1,  # seed 1: optimal, yet the grid is 5 % better
+        "converged_beaten": 1,  # seed 3: converged, yet the grid is 4 % better
     }
     assert sets["held-out"]["compared"] == 0 and sets["held-out"]["median_ratio"] is None
-    assert "| development | 3 | 3 | 1.000 | 67 % | 0.40 | 1 |" in printed
+    assert "| development | 4 | 4 | 1.020 | 50 % | 0.38 | 1 | 1 |" in printed
     assert "| 1 | development | 8.5 | 3 | stabilizer 1, vard_frequency_hz |" in printed
