@@ -9,10 +9,10 @@ simulation at the case's own resolution. Statuses:
 - `converged`: the best simulated design, the search stopped before its budget because
   the surrogate earned trust: its mean's local minimum (IPOPT from the best design) has lain
   at that design (within 0.02 of the unit box) or promised less than 1 % better for two
-  rounds, and it predicted each of its last 4 proposals within its own stated uncertainty
-  (2 standard deviations); the message gives that evidence and the least the surrogate
-  expects at the screened designs of the box. Not a proof: a rugged landscape can hide a
-  better basin no design came near;
+  rounds (or no screened design is left to propose), and it predicted each of its last 4
+  proposals within its own stated uncertainty (2 standard deviations); the message gives
+  that evidence and the least the surrogate expects at the screened designs of the box.
+  Not a proof: a rugged landscape can hide a better basin no design came near;
 - `max_evaluations`: the evaluation budget ran out first; the design is the best simulated
   one, and the message says where the surrogate's minimum lies;
 - `infeasible`: no design in the box meets the constraints; the result names the binding
