@@ -100,6 +100,15 @@ def surrogate_ranking(result, grid: dict, request: OptimizeRequest) -> float | N
     return float(spearmanr(predicted, [r["severity_n"] for r in contact]).statistic)
 
 
+def versus(optimized: float | None, best: float | None) -> dict:
+    """The optimizer's severity over the grid's best (1 when both are free of contact) and
+    whether it is within TOLERANCE of it; None for each when either is missing."""
+    if optimized is None or best is None:
+        return {"ratio": None, "within_tolerance": None}
+    ratio = optimized / best if best > 0 else (1.0 if optimized == 0 else None)
+    return {"ratio": ratio, "within_tolerance": optimized <= best * (1 + TOLERANCE) + 1e-9}
+
+
 def compare(path: Path, points: int, pool: LocalPool) -> dict:
     request = OptimizeRequest.model_validate(json.loads(path.read_text()))
     result = optimize(request, executor=pool)
@@ -120,8 +129,7 @@ def compare(path: Path, points: int, pool: LocalPool) -> dict:
         "optimizer_wall_time_s": result.wall_time_s,
         "work": result.work.to_dict(),
         "grid": grid,
-        "ratio": None if not best else optimized / best,
-        "within_tolerance": best is None or optimized <= best * (1 + TOLERANCE) + 1e-9,
+        **versus(optimized, best),
         "surrogate_spearman_in_contact": surrogate_ranking(result, grid, request),
     }
 

@@ -32,7 +32,7 @@ import numpy as np
 from pydantic import ValidationError
 
 from bench import simulation_cache
-from bench.grid import TOLERANCE, grid_designs
+from bench.grid import grid_designs, versus
 from documents.case import Case
 from documents.heights import support_heights
 from documents.loading import CaseError
@@ -376,15 +376,6 @@ def compare(seed: int, points: int, pool: Executor, cache: Path = CACHE) -> dict
         **versus(optimized, best),
         "wall_time_ratio": result.wall_time_s / grid["wall_time_s"],
     }
-
-
-def versus(optimized: float | None, best: float | None) -> dict:
-    """The optimizer's severity over the grid's best (1 when both are free of contact) and
-    whether it is within TOLERANCE of it; None for each when either is missing."""
-    if optimized is None or best is None:
-        return {"ratio": None, "within_tolerance": None}
-    ratio = optimized / best if best > 0 else (1.0 if optimized == 0 else None)
-    return {"ratio": ratio, "within_tolerance": optimized <= best * (1 + TOLERANCE) + 1e-9}
 
 
 def describe(seed: int, request: OptimizeRequest) -> dict:

@@ -293,11 +293,11 @@ class Search:
         for i in order:  # IPOPT from the candidate with the lowest bound; the next as they are
             if len(out) >= count or not self.is_new(candidates[i], [p[0] for p in out]):
                 continue
-            z_low = candidates[i]
+            z_low, prediction = candidates[i], Prediction(*bounds[i])
             if not refined:
-                z_low, _ = self.minimise(gp, candidates[i], EXPLORATION)
                 refined = True
-                if not self.is_new(z_low, [p[0] for p in out]):
-                    z_low = candidates[i]
-            out.append((z_low, "exploration", Prediction(*gp.predict(z_low))))
+                z, _ = self.minimise(gp, candidates[i], EXPLORATION)
+                if self.is_new(z, [p[0] for p in out]):
+                    z_low, prediction = z, Prediction(*gp.predict(z))
+            out.append((z_low, "exploration", prediction))
         return out, z_mean, at_best

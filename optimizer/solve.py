@@ -44,7 +44,6 @@ from optimizer.search import (
     CALIBRATED_DESIGNS,
     CALIBRATION,
     DUPLICATE,
-    SAME,
     Calibration,
     Sample,
     Search,
@@ -198,12 +197,14 @@ def _problems(request, model, variables):
 
 @dataclass(frozen=True)
 class Settled:
-    """Where the search left its surrogate: the GP mean's minimum (unit design) and its
-    value (N); for a converged search, the calibration evidence and the least objective
-    the GP mean expects at the screened designs and that minimum (N)."""
+    """Where the search left its surrogate: the GP mean's minimum (unit design), its value
+    (N) and whether it is settled at the best design (`Search.settled`); for a converged
+    search, the calibration evidence and the least objective the GP mean expects at the
+    screened designs and that minimum (N)."""
 
     z_mean: np.ndarray
     predicted_n: float
+    at_best: bool
     calibration: Calibration | None = None
     lowest_expected_n: float | None = None
 
@@ -227,7 +228,7 @@ def _search(
         room = opts.max_evaluations - len(search.samples)
         batch, z_mean, at_best = search.proposals(gp, candidates, max(0, min(batch_size, room)))
         settled_rounds = settled_rounds + 1 if at_best else 0
-        settled = Settled(z_mean, to_severity(gp.predict(z_mean)[0]))
+        settled = Settled(z_mean, to_severity(gp.predict(z_mean)[0]), at_best)
         calibration = search.calibration()
         if (settled_rounds >= 2 or not batch) and calibration is not None:
             lowest = search.lowest_expected(gp, [z_mean, *candidates])
@@ -346,7 +347,7 @@ def _message(status: str, search: Search, best: Sample, settled: Settled | None)
     if status == "time_limit":
         return f"the best of {n} designs tried (time limit reached; the search was cut short)"
     where = ""
-    if settled is not None and np.max(np.abs(settled.z_mean - best.z)) <= SAME:
+    if settled is not None and settled.at_best:
         where = (
             "; the surrogate's minimum lies at it, but the surrogate has not yet predicted "
             f"its last {CALIBRATED_DESIGNS} designs within their stated uncertainty: allow "
